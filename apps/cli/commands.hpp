@@ -1,0 +1,30 @@
+// Subcommands of the `shizuku` program. Each returns the process exit status:
+// 0 success, 2 bad input (one-line message naming the file and key), 1 other failure.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace shizuku::cli {
+
+struct RunOptions {
+  std::string scene;
+  std::string out;
+  std::vector<std::string> sets;
+  int threads = -1;  ///< -1 = from the scene
+  bool quiet = false;
+};
+int run_command(const RunOptions& options);
+
+struct BenchOptions {
+  std::vector<int> particles{150, 400, 1000, 10000, 100000};
+  std::vector<int> threads{1, 2};
+  std::string json;
+  double seconds = 2.0;  ///< timed wall seconds per row (after warm-up)
+};
+int bench_command(const BenchOptions& options);
+
+/// Exit status for bad input (DESIGN.md §4).
+inline constexpr int kExitBadInput = 2;
+
+}  // namespace shizuku::cli

@@ -1,0 +1,37 @@
+// shizuku: command-line front end (DESIGN.md §4). Subcommands live in their own files.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace shizuku::cli;
+  CLI::App app{"Shizuku - SPH water drops on solid surfaces"};
+  app.require_subcommand(1);
+
+  RunOptions run;
+  auto* run_cmd = app.add_subcommand("run", "Run a scene headless, write results into --out");
+  run_cmd->add_option("scene", run.scene, "Scene file (JSON)")->required();
+  run_cmd->add_option("--out", run.out, "Output directory")->required();
+  run_cmd->add_option("--set", run.sets, "Override a scene value: key.path=value (repeatable)");
+  run_cmd->add_option("--threads", run.threads, "Worker threads (0 = all)");
+  run_cmd->add_flag("--quiet", run.quiet, "No progress line");
+
+  BenchOptions bench;
+  auto* bench_cmd = app.add_subcommand("bench", "Particles-versus-speed table, full model");
+  bench_cmd->add_option("--particles", bench.particles, "Particle counts")->delimiter(',');
+  bench_cmd->add_option("--threads", bench.threads, "Thread counts")->delimiter(',');
+  bench_cmd->add_option("--json", bench.json, "Write the rows as JSON");
+  bench_cmd->add_option("--seconds", bench.seconds, "Timed seconds per row");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // Usage errors are bad input too: exit 2 (CLI11 prints the message).
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : kExitBadInput;
+  }
+  if (*run_cmd) return run_command(run);
+  if (*bench_cmd) return bench_command(bench);
+  return kExitBadInput;
+}

@@ -1,0 +1,132 @@
+// Scene configuration: plain structs with SI units and defaults (DESIGN.md §3).
+// The io layer fills them from JSON; the core validates and consumes them. Nothing here
+// touches files: a mesh solid carries its triangles, already loaded.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "shizuku/vec3.hpp"
+
+namespace shizuku {
+
+/// Which wetting model acts between a solid and the liquid.
+enum class WettingModel {
+  kAbe,     ///< Abe et al. 2009 interfacial tension (+ Sato et al. kinetic contact angle)
+  kAkinci,  ///< Akinci et al. 2013 adhesion (comparison model)
+  kNone,    ///< no wetting force: the boundary only repels
+};
+
+struct WettingConfig {
+  WettingModel model = WettingModel::kAbe;
+  /// Abe strength k_ift in units of gamma * s (surface tension x particle spacing, the
+  /// capillary force on one particle). Positive pulls contact-line particles towards their
+  /// neighbours (raises the contact angle); negative pushes them outward (lowers it).
+  float k_ift = 0.0f;
+  /// Abe neighbour threshold c: the force acts only where N_i < c (N_i = fluid neighbours
+  /// within the support radius). 0 disables the threshold (every near-solid particle).
+  float c = 15.0f;
+  /// Kinetic contact angle strength k_ca in units of gamma * s (Sato, Moriya & Takahashi);
+  /// 0 = off.
+  float k_ca = 0.0f;
+  /// Width of the near-solid band [m], measured from a particle's surface (centre distance
+  /// minus half a spacing) to the nearest boundary particle. Negative = one particle spacing.
+  float band = -1.0f;
+  /// Adhesion coefficient beta [-] (Akinci 2013 adhesion kernel): the wetting base of the abe
+  /// model and the whole of the akinci model. beta = 1 is about where complete wetting begins
+  /// without Abe forces; 0.9 with k_ift = 0 gives about 70 degrees (docs/models.md).
+  float beta = 0.9f;
+  /// Target static contact angle [deg] when given in degrees (< 0 when raw constants are used).
+  float contact_angle_deg = -1.0f;
+  /// Hysteresis (advancing - receding) target [deg], < 0 when not given.
+  float hysteresis_deg = -1.0f;
+  /// Name of the material preset the angles came from, if any.
+  std::string material;
+};
+
+enum class SolidShape { kPlane, kBox, kMesh };
+
+struct Triangle {
+  Vec3 a, b, c;
+};
+
+struct SolidConfig {
+  std::string name = "solid";
+  SolidShape shape = SolidShape::kBox;
+  // box: axis-aligned extent before tilting [m]
+  Vec3 min{-0.01f, -0.001f, -0.01f};
+  Vec3 max{0.01f, 0.0f, 0.01f};
+  // plane: a square patch through `point` with unit `normal`, half-size `half_size` [m]
+  Vec3 point{0, 0, 0};
+  Vec3 normal{0, 1, 0};
+  float half_size = 0.01f;
+  // mesh: triangles in scene coordinates [m] (loaded by io from `file`)
+  std::string file;
+  std::vector<Triangle> triangles;
+  /// Rotation about the solid's own centre, degrees about x, y, z applied in that order.
+  Vec3 tilt_deg{0, 0, 0};
+  WettingConfig wetting;
+};
+
+struct DropConfig {
+  Vec3 center{0, 0.0012f, 0};
+  /// Radius [m]; used when `particles` is 0.
+  float radius = 1.0e-3f;
+  /// Exact particle count (the paper's 150-particle drops); 0 = use radius.
+  int particles = 0;
+  Vec3 velocity{0, 0, 0};
+};
+
+/// A uniform acceleration [m/s^2] applied to all fluid particles for start <= t < end [s].
+struct ForceConfig {
+  Vec3 acceleration{0, 0, 0};
+  float start = 0.0f;
+  float end = 1e30f;
+};
+
+struct FluidConfig {
+  float density = 1000.0f;          ///< rest density rho0 [kg/m^3]
+  float surface_tension = 0.0728f;  ///< gamma [N/m], drives the Akinci 2013 cohesion
+  float viscosity = 0.001f;         ///< dynamic viscosity mu [Pa s]
+  /// Artificial (Monaghan) viscosity alpha [-], for stability of the weakly compressible solver.
+  float artificial_viscosity = 0.05f;
+  /// Speed of sound [m/s]; <= 0 chooses it from the scene (see docs/models.md).
+  float sound_speed = 0.0f;
+  /// Weight of the Akinci 2013 curvature term relative to gamma s [-]. Off by default: the
+  /// term is not derived from a potential and, at drop sizes of a few spacings, sustains a
+  /// particle-scale jitter (docs/models.md); cohesion alone carries the surface tension.
+  float curvature = 0.0f;
+  /// XSPH velocity averaging epsilon [-] (Monaghan 1989), applied as a viscosity; 0 = off.
+  float xsph = 0.0f;
+};
+
+struct SimulationConfig {
+  float particle_spacing = 2.0e-4f;  ///< s [m]; support radius h = 2 s
+  float duration = 1.0f;             ///< simulated time [s]
+  float time_step = 0.0f;            ///< fixed dt [s]; <= 0 means "auto"
+  float cfl = 0.4f;                  ///< CFL number for the automatic time step
+  Vec3 gravity{0, -9.81f, 0};        ///< [m/s^2]
+  int threads = 0;                   ///< 0 = all hardware threads
+};
+
+struct OutputConfig {
+  float every = 0.01f;  ///< interval between output frames [s]
+  bool vtk = false;     ///< write ParaView frames
+  bool pov = false;     ///< write POV-Ray scenes
+};
+
+struct SceneConfig {
+  std::string name = "scene";
+  SimulationConfig simulation;
+  FluidConfig fluid;
+  std::vector<SolidConfig> solids;
+  std::vector<DropConfig> drops;
+  std::vector<ForceConfig> forces;
+  OutputConfig output;
+};
+
+/// Checks physical sanity of a configuration. Returns an empty string when valid, otherwise
+/// one message naming the key path (e.g. "simulation.particle_spacing: must be > 0, got -1").
+std::string validate(const SceneConfig& scene);
+
+}  // namespace shizuku

@@ -1,0 +1,62 @@
+// Drop measurements (DESIGN.md §2): height, footprint, volume, centroid, contact angles.
+// Works on plain particle positions so it can be proven on synthetic spherical caps before it
+// is trusted on simulations. The estimators are described in docs/measurements.md.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "shizuku/vec3.hpp"
+
+namespace shizuku {
+
+/// The solid surface the drop sits on: a point on it and its outward unit normal.
+struct SurfacePlane {
+  Vec3 point{0, 0, 0};
+  Vec3 normal{0, 1, 0};
+};
+
+struct DropMetrics {
+  int particles = 0;               ///< particles in the measured (largest connected) drop
+  float height = 0;                ///< apex height above the liquid's base plane [m]
+  float footprint_radius = 0;      ///< radius of the wetted area (contact-line radius) [m]
+  float volume = 0;                ///< particles x particle volume [m^3]
+  float contact_angle = 0;         ///< static angle from a spherical-cap fit [deg]
+  float advancing_angle = 0;       ///< front angle along the direction of motion [deg]
+  float receding_angle = 0;        ///< back angle along the direction of motion [deg]
+  Vec3 centroid;                   ///< [m]
+  Vec3 centroid_velocity;          ///< [m/s]
+  Vec3 motion_direction{1, 0, 0};  ///< in-plane unit direction used for advancing/receding
+};
+
+struct MeasureInput {
+  const float* x = nullptr;
+  const float* y = nullptr;
+  const float* z = nullptr;
+  const float* vx = nullptr;  ///< may be null (velocity reported as zero)
+  const float* vy = nullptr;
+  const float* vz = nullptr;
+  std::size_t count = 0;
+  float spacing = 0;          ///< particle spacing s [m]
+  float particle_volume = 0;  ///< volume per particle [m^3] (mass / rest density)
+  SurfacePlane plane;
+  /// Direction of motion to use for advancing/receding when the drop is (nearly) at rest or
+  /// the caller knows better (e.g. the push direction). Zero = derive from centroid velocity.
+  Vec3 motion_hint{0, 0, 0};
+};
+
+/// Measures the largest connected drop among the particles.
+DropMetrics measure_drop(const MeasureInput& in);
+
+/// Particles of a spherical cap of contact angle `theta_deg` sitting on the plane y = 0,
+/// sampled on a cubic lattice of spacing s (centres at y = s/2, 3s/2, ...), with volume as
+/// close as the lattice allows to `volume`. For testing the estimators.
+struct CapSample {
+  std::vector<float> x, y, z;
+  float sphere_radius = 0;  ///< R of the analytic cap
+  float height = 0;         ///< analytic cap height
+  float footprint = 0;      ///< analytic contact-line radius
+};
+CapSample sample_spherical_cap(float theta_deg, float volume, float spacing);
+
+}  // namespace shizuku

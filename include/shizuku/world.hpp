@@ -1,0 +1,142 @@
+// The simulation world: fluid and boundary particles, solids, and one step function whose
+// phases are timed into a StepProfile. No I/O, no GUI, no globals: worlds are independent.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "shizuku/config.hpp"
+#include "shizuku/measure.hpp"
+#include "shizuku/vec3.hpp"
+
+namespace shizuku {
+
+/// Per-particle flags (bit set).
+enum ParticleFlag : uint8_t {
+  kNearSolid = 1,    ///< within the wetting band of a solid
+  kReceivesIft = 2,  ///< receives Abe interfacial tension (the red particles)
+};
+
+/// Fluid particles as struct-of-arrays. The state (x, v, id) is what a step advances and what
+/// every sort permutes; everything else is derived within a step and valid after it.
+struct FluidParticles {
+  // --- state ---
+  std::vector<float> x, y, z;     ///< position [m]
+  std::vector<float> vx, vy, vz;  ///< velocity [m/s]
+  std::vector<uint32_t> id;       ///< stable particle id (creation order)
+  // --- derived in a step ---
+  std::vector<float> density;     ///< [kg/m^3]
+  std::vector<float> pressure;    ///< [Pa]
+  std::vector<float> nx, ny, nz;  ///< Akinci 2013 surface normal (h * colour gradient) [-]
+  std::vector<float> ax, ay, az;  ///< total acceleration of the last step [m/s^2]
+  std::vector<float> fift_x, fift_y, fift_z;  ///< Abe interfacial tension force [N]
+  std::vector<float> fca_x, fca_y, fca_z;     ///< kinetic contact-angle force applied [N]
+  std::vector<uint16_t> neighbours;           ///< N_i: fluid neighbours within h (self excluded)
+  std::vector<int16_t> solid;                 ///< nearest solid within h, -1 if none
+  std::vector<uint8_t> flags;                 ///< ParticleFlag bits
+
+  std::size_t size() const { return x.size(); }
+  void resize(std::size_t n);
+  std::size_t bytes() const;
+};
+
+/// Boundary particles (Akinci et al. 2012) sampled on the solids' surfaces.
+struct BoundaryParticles {
+  std::vector<float> x, y, z;     ///< position [m]
+  std::vector<float> vx, vy, vz;  ///< velocity of the solid at the particle [m/s]
+  std::vector<float> nx, ny, nz;  ///< outward surface normal [-]
+  std::vector<float> psi;         ///< Psi_b = rho0 * V_b, V_b = 1 / sum_k W_bk [kg]
+  std::vector<int16_t> solid;     ///< owning solid index
+  std::size_t size() const { return x.size(); }
+  std::size_t bytes() const;
+};
+
+/// Wall-clock seconds spent in each phase, accumulated over steps.
+struct StepProfile {
+  double neighbour_search = 0;  ///< sort by cell + grid build
+  double density = 0;           ///< density, pressure, neighbour counts, near-solid test
+  double normals = 0;           ///< Akinci surface normals
+  double forces = 0;            ///< pressure, viscosity, cohesion, curvature, wetting forces
+  double kinetic = 0;           ///< kinetic contact angle (velocity-capped resistance)
+  double integrate = 0;         ///< symplectic Euler, solid collision backstop, dt
+  std::int64_t steps = 0;
+  double total() const {
+    return neighbour_search + density + normals + forces + kinetic + integrate;
+  }
+};
+
+/// Derived constants of a scene, fixed at construction.
+struct Constants {
+  float spacing = 0;            ///< s [m]
+  float h = 0;                  ///< support radius 2 s [m]
+  float mass = 0;               ///< particle mass [kg]
+  float boundary_spacing = 0;   ///< spacing of boundary particles on solid surfaces [m]
+  float rho0 = 0;               ///< rest density [kg/m^3]
+  float sound_speed = 0;        ///< c_s [m/s]
+  float stiffness = 0;          ///< Tait B = rho0 c_s^2 / 7 [Pa]
+  float cohesion_pressure = 0;  ///< background pressure balancing cohesion in the bulk [Pa]
+  float adhesion_pressure = 0;  ///< wall background balancing adhesion, per unit beta [Pa]
+  float capillary_dt = 0;       ///< sqrt(rho s^3 / (2 pi gamma)) [s] (Brackbill et al. 1992)
+  float viscous_dt = 0;         ///< 0.125 h^2 / nu [s]
+};
+
+class World {
+ public:
+  /// Builds the world: validates the scene (throws std::invalid_argument with a message that
+  /// names the key), samples solids into boundary particles and drops into fluid particles.
+  explicit World(const SceneConfig& scene);
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+
+  /// Advances by one time step (automatic or fixed, see SimulationConfig::time_step).
+  /// `max_dt` clips the step, e.g. to land exactly on an output time.
+  void step(double max_dt = 1e30);
+
+  /// Computes the derived per-particle data (density, pressure, neighbour counts, flags,
+  /// forces) for the current state without advancing time.
+  void refresh();
+
+  double time() const;
+  std::int64_t steps() const;
+  double last_dt() const;
+  /// The time step the next step() would take (before clipping).
+  double next_dt() const;
+
+  const SceneConfig& scene() const;
+  const Constants& constants() const;
+  const FluidParticles& fluid() const;
+  const BoundaryParticles& boundary() const;
+  const StepProfile& profile() const;
+  void reset_profile();
+
+  /// Threads used by the parallel loops (0 = all). Results do not depend on it.
+  void set_threads(int threads);
+  int threads() const;
+
+  /// Extra uniform acceleration applied to the fluid from now on (viewer pushes) [m/s^2].
+  void set_user_acceleration(Vec3 a);
+
+  /// Fluid particles that received Abe interfacial tension in the last step.
+  int ift_particle_count() const;
+  /// Largest (rho - rho0) / rho0 over fluid particles in the last step.
+  float max_density_error() const;
+  /// Mean of max(0, rho - rho0) / rho0 over fluid particles in the last step.
+  float mean_density_error() const;
+  float kinetic_energy() const;  ///< [J]
+  float total_mass() const;      ///< [kg]
+
+  /// The plane of the solid the drop rests on (the solid with most fluid particles in its band;
+  /// the first solid if none). For measurements.
+  SurfacePlane contact_plane() const;
+  /// Measures the largest drop on its contact plane (see measure.hpp).
+  DropMetrics measure(Vec3 motion_hint = {}) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace shizuku

@@ -1,0 +1,129 @@
+#include "shizuku/config.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "wetting/contact_angle_table.hpp"
+
+namespace shizuku {
+
+Mat3 rotation_xyz_deg(Vec3 a) {
+  const float k = std::numbers::pi_v<float> / 180.0f;
+  const float cx = std::cos(a.x * k), sx = std::sin(a.x * k);
+  const float cy = std::cos(a.y * k), sy = std::sin(a.y * k);
+  const float cz = std::cos(a.z * k), sz = std::sin(a.z * k);
+  Mat3 rx, ry, rz;
+  rx.m[1][1] = cx;
+  rx.m[1][2] = -sx;
+  rx.m[2][1] = sx;
+  rx.m[2][2] = cx;
+  ry.m[0][0] = cy;
+  ry.m[0][2] = sy;
+  ry.m[2][0] = -sy;
+  ry.m[2][2] = cy;
+  rz.m[0][0] = cz;
+  rz.m[0][1] = -sz;
+  rz.m[1][0] = sz;
+  rz.m[1][1] = cz;
+  // x first, then y, then z: v' = Rz Ry Rx v
+  return rz * (ry * rx);
+}
+
+namespace {
+
+bool finite(Vec3 v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+std::string num(float v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+std::string validate(const SceneConfig& sc) {
+  const auto& sim = sc.simulation;
+  if (!(sim.particle_spacing > 0) || !std::isfinite(sim.particle_spacing))
+    return "simulation.particle_spacing: must be a positive length in m, got " +
+           num(sim.particle_spacing);
+  if (!(sim.duration >= 0) || !std::isfinite(sim.duration))
+    return "simulation.duration: must be >= 0 s, got " + num(sim.duration);
+  if (!(sim.time_step >= 0) || !std::isfinite(sim.time_step))
+    return "simulation.time_step: must be \"auto\" or a positive time in s, got " +
+           num(sim.time_step);
+  if (!(sim.cfl > 0 && sim.cfl <= 1))
+    return "simulation.cfl: must be in (0, 1], got " + num(sim.cfl);
+  if (!finite(sim.gravity)) return "simulation.gravity: must be finite";
+  if (sim.threads < 0) return "simulation.threads: must be >= 0, got " + num(float(sim.threads));
+
+  const auto& fl = sc.fluid;
+  if (!(fl.density > 0)) return "fluid.density: must be > 0 kg/m^3, got " + num(fl.density);
+  if (!(fl.surface_tension >= 0))
+    return "fluid.surface_tension: must be >= 0 N/m, got " + num(fl.surface_tension);
+  if (!(fl.viscosity >= 0)) return "fluid.viscosity: must be >= 0 Pa s, got " + num(fl.viscosity);
+  if (!(fl.artificial_viscosity >= 0))
+    return "fluid.artificial_viscosity: must be >= 0, got " + num(fl.artificial_viscosity);
+  if (!(fl.sound_speed >= 0))
+    return "fluid.sound_speed: must be \"auto\" or > 0 m/s, got " + num(fl.sound_speed);
+  if (!(fl.curvature >= 0)) return "fluid.curvature: must be >= 0, got " + num(fl.curvature);
+  if (!(fl.xsph >= 0 && fl.xsph <= 1)) return "fluid.xsph: must be in [0, 1], got " + num(fl.xsph);
+
+  for (std::size_t i = 0; i < sc.solids.size(); ++i) {
+    const auto& s = sc.solids[i];
+    const std::string key = "solids[" + std::to_string(i) + "]";
+    if (s.shape == SolidShape::kBox &&
+        !(s.max.x >= s.min.x && s.max.y >= s.min.y && s.max.z >= s.min.z))
+      return key + ".max: must be >= min on every axis";
+    if (s.shape == SolidShape::kPlane) {
+      if (!(length(s.normal) > 0)) return key + ".normal: must be a non-zero vector";
+      if (!(s.half_size > 0)) return key + ".half_size: must be > 0 m, got " + num(s.half_size);
+    }
+    if (s.shape == SolidShape::kMesh && s.triangles.empty())
+      return key + ".file: mesh has no triangles";
+    if (!finite(s.tilt_deg)) return key + ".tilt_deg: must be finite";
+    const auto& w = s.wetting;
+    if (!std::isfinite(w.k_ift)) return key + ".wetting.k_ift: must be finite";
+    if (!(w.c >= 0)) return key + ".wetting.c: must be >= 0 (0 disables), got " + num(w.c);
+    if (!(w.k_ca >= 0)) return key + ".wetting.k_ca: must be >= 0, got " + num(w.k_ca);
+    if (!(w.beta >= 0)) return key + ".wetting.beta: must be >= 0, got " + num(w.beta);
+    if (w.contact_angle_deg >= 0) {
+      if (w.model != WettingModel::kAbe)
+        return key + ".wetting.contact_angle_deg: only the abe model is calibrated in degrees";
+      if (w.contact_angle_deg < contact_angle_table::min_angle() ||
+          w.contact_angle_deg > contact_angle_table::max_angle())
+        return key + ".wetting.contact_angle_deg: " + num(w.contact_angle_deg) +
+               " deg is outside the calibrated range " + num(contact_angle_table::min_angle()) +
+               "-" + num(contact_angle_table::max_angle()) + " deg (or give k_ift and beta)";
+    }
+    if (w.hysteresis_deg >= 0)
+      return key +
+             ".wetting.hysteresis_deg: hysteresis in degrees is not calibrated yet; give "
+             "k_ca (units of gamma s, docs/models.md)";
+  }
+
+  if (sc.drops.empty()) return "drops: at least one drop is needed";
+  for (std::size_t i = 0; i < sc.drops.size(); ++i) {
+    const auto& d = sc.drops[i];
+    const std::string key = "drops[" + std::to_string(i) + "]";
+    if (!finite(d.center)) return key + ".center: must be finite";
+    if (d.particles < 0) return key + ".particles: must be >= 0, got " + num(float(d.particles));
+    if (d.particles == 0 && !(d.radius > 0))
+      return key + ".radius: must be > 0 m (or give particles), got " + num(d.radius);
+    if (d.particles == 0 && d.radius < sim.particle_spacing)
+      return key + ".radius: " + num(d.radius) + " m is smaller than particle_spacing " +
+             num(sim.particle_spacing) + " m";
+  }
+  for (std::size_t i = 0; i < sc.forces.size(); ++i) {
+    const auto& f = sc.forces[i];
+    const std::string key = "forces[" + std::to_string(i) + "]";
+    if (!finite(f.acceleration)) return key + ".acceleration: must be finite";
+    if (!(f.end >= f.start)) return key + ".end: must be >= start";
+  }
+  if (!(sc.output.every > 0)) return "output.every: must be > 0 s, got " + num(sc.output.every);
+  return {};
+}
+
+}  // namespace shizuku

@@ -1,0 +1,69 @@
+// Uniform grid with cell size h over an axis-aligned box. Particles are sorted by cell
+// (counting sort, stable, x fastest) so that the particles of a row of three cells along x
+// are contiguous: a neighbour query visits at most 9 contiguous index ranges, in a fixed
+// order, which is what makes the sums independent of the thread count.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "shizuku/vec3.hpp"
+
+namespace shizuku {
+
+class Grid {
+ public:
+  /// Covers [lo, hi] with cells of size `cell`. Cheap; call before sort().
+  void setup(Vec3 lo, Vec3 hi, float cell);
+
+  /// Computes the stable permutation that sorts the points by cell: after it, point k of the
+  /// sorted order is old point order[k]. Points outside the grid are dropped (they do not
+  /// appear in `order`). Fills the cell start table for the sorted order.
+  void sort(const float* x, const float* y, const float* z, std::size_t n,
+            std::vector<uint32_t>& order);
+
+  /// Calls f(begin, end) for each contiguous range of sorted indices of the 27 cells around p
+  /// (9 rows of 3 cells), in a fixed order.
+  template <class F>
+  void for_each_neighbour_range(float px, float py, float pz, F&& f) const {
+    const int cx = coord(px, 0), cy = coord(py, 1), cz = coord(pz, 2);
+    const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, dims_[0] - 1);
+    if (x0 > x1) return;
+    const int y0 = std::max(cy - 1, 0), y1 = std::min(cy + 1, dims_[1] - 1);
+    const int z0 = std::max(cz - 1, 0), z1 = std::min(cz + 1, dims_[2] - 1);
+    for (int iz = z0; iz <= z1; ++iz) {
+      for (int iy = y0; iy <= y1; ++iy) {
+        const std::size_t row = (static_cast<std::size_t>(iz) * dims_[1] + iy) * dims_[0];
+        const uint32_t b = start_[row + x0], e = start_[row + x1 + 1];
+        if (b < e) f(b, e);
+      }
+    }
+  }
+
+  int dim(int axis) const { return dims_[axis]; }
+  std::size_t cells() const { return static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2]; }
+  float cell_size() const { return cell_; }
+  Vec3 origin() const { return lo_; }
+  std::size_t bytes() const {
+    return start_.capacity() * sizeof(uint32_t) + keys_.capacity() * sizeof(uint32_t);
+  }
+
+ private:
+  /// Cell coordinate along `axis`, unclamped (may be < 0 or >= dim for outside points).
+  int coord(float v, int axis) const {
+    const float o = axis == 0 ? lo_.x : (axis == 1 ? lo_.y : lo_.z);
+    const float c = std::floor((v - o) * inv_cell_);
+    // Clamp into int range before converting; far-away points map outside the grid.
+    return static_cast<int>(std::clamp(c, -2.0f, 1.0e8f));
+  }
+
+  Vec3 lo_;
+  float cell_ = 1, inv_cell_ = 1;
+  int dims_[3] = {0, 0, 0};
+  std::vector<uint32_t> start_;  // cells() + 1 entries: first sorted index of each cell
+  std::vector<uint32_t> keys_;   // scratch: cell of each input point
+};
+
+}  // namespace shizuku

@@ -1,0 +1,858 @@
+// The world and its step. step() reads top to bottom as the list of phases, each timed into
+// the StepProfile:
+//   1. neighbour search  — drop particles that left the domain, sort by grid cell
+//   2. density           — rho (fluid + boundary, Akinci 2012), Tait pressure, N_i, near-solid
+//   3. normals           — Akinci 2013 surface normals
+//   4. forces            — pressure, viscosity, cohesion + curvature, adhesion, Abe 2009 IFT
+//   5. kinetic           — Sato et al. kinetic contact-angle resistance
+//   6. integrate         — symplectic Euler, boundary backstop, next time step
+// Every per-particle quantity is a gather over neighbours in the grid's fixed order, so one
+// and N threads give bitwise the same particles (tests/determinism_test.cpp).
+#include "shizuku/world.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "grid.hpp"
+#include "kernel.hpp"
+#include "solids.hpp"
+#include "sph/wcsph.hpp"
+#include "surface_tension/akinci2013.hpp"
+#include "wetting/abe2009_interfacial_tension.hpp"
+#include "wetting/contact_angle_table.hpp"
+#include "wetting/kinetic_contact_angle.hpp"
+
+namespace shizuku {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// Boundary particles are sampled at half the fluid spacing. At the fluid spacing the wall is
+/// corrugated on the particle scale and fluid particles lock into its hollows: a 150-particle
+/// drop stayed pinned under a 3 m/s^2 push with no hysteresis model at all. At s/2 the wall is
+/// smooth enough that pinning comes from the wetting models, where it belongs.
+constexpr float kBoundarySpacing = 0.5f;
+
+/// Wetting parameters of one solid, resolved to SI.
+struct SolidWetting {
+  WettingModel model = WettingModel::kNone;
+  float k_ift = 0;  // [gamma s]
+  float c = 0;      // threshold on N_i
+  float k_ca = 0;   // [gamma s]
+  float band = 0;   // [m]
+  float beta = 0;   // Akinci adhesion
+};
+
+/// Lattice points of a sphere of `radius` centred on `c`, or exactly `count` points closest to
+/// the centre when count > 0 (ties broken by lattice index, so the choice is deterministic).
+std::vector<Vec3> sample_drop(const DropConfig& d, float s) {
+  const float radius =
+      d.particles > 0
+          ? s * std::cbrt(3.0f * float(d.particles) / (4.0f * std::numbers::pi_v<float>)) + 2 * s
+          : d.radius;
+  const int m = static_cast<int>(std::ceil(radius / s)) + 1;
+  struct P {
+    float r2;
+    int i, j, k;
+  };
+  std::vector<P> pts;
+  for (int k = -m; k <= m; ++k)
+    for (int j = -m; j <= m; ++j)
+      for (int i = -m; i <= m; ++i) {
+        const float r2 = float(i * i + j * j + k * k) * s * s;
+        if (r2 <= radius * radius) pts.push_back({r2, i, j, k});
+      }
+  if (d.particles > 0) {
+    std::sort(pts.begin(), pts.end(), [](const P& a, const P& b) {
+      if (a.r2 != b.r2) return a.r2 < b.r2;
+      if (a.k != b.k) return a.k < b.k;
+      if (a.j != b.j) return a.j < b.j;
+      return a.i < b.i;
+    });
+    pts.resize(std::min<std::size_t>(pts.size(), static_cast<std::size_t>(d.particles)));
+  }
+  std::vector<Vec3> out;
+  out.reserve(pts.size());
+  for (const P& p : pts) out.push_back(d.center + Vec3{float(p.i), float(p.j), float(p.k)} * s);
+  return out;
+}
+
+/// Wall pressure [Pa per unit beta] that balances the Akinci adhesion on a fluid particle
+/// resting one spacing above a flat boundary lattice. Adhesion pulls the first fluid layer
+/// into the wall; without this balance the wall would have to be met by compression
+/// (~6 % at beta = 1). With it, a particle at rest height feels no net normal force from the
+/// wall and adhesion acts where it should: on the energy of the wetted area, at the contact line.
+float adhesion_balance_pressure(const CubicKernel& kernel, float s, float sb, float rho0,
+                                float mass, float gamma) {
+  const int m = static_cast<int>(std::ceil(kernel.h / sb)) + 1;
+  float wsum = 0;  // plane lattice sum for Psi
+  for (int j = -m; j <= m; ++j)
+    for (int i = -m; i <= m; ++i) wsum += kernel.W(sb * std::sqrt(float(i * i + j * j)));
+  const float psi = rho0 / wsum;
+  float adh = 0, press = 0;
+  for (int j = -m; j <= m; ++j)
+    for (int i = -m; i <= m; ++i) {
+      const float r = std::sqrt(sb * sb * float(i * i + j * j) + s * s);  // probe at height s
+      if (r >= kernel.h) continue;
+      const float cos_z = s / r;
+      adh += gamma * s / mass * akinci2013::adhesion_force(r / kernel.h, psi / (rho0 * s * s * s)) *
+             cos_z;
+      press += psi / (rho0 * rho0) * (-kernel.grad_factor(r)) * s;
+    }
+  return press > 0 ? adh / press : 0.0f;
+}
+
+template <class T>
+void permute(std::vector<T>& v, const std::vector<uint32_t>& order, std::vector<T>& scratch) {
+  scratch.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = v[order[k]];
+  v.swap(scratch);
+}
+
+}  // namespace
+
+struct World::Impl {
+  SceneConfig scene;
+  Constants k;
+  CubicKernel kernel;
+  FluidParticles f;
+  BoundaryParticles b;
+  std::vector<SolidWetting> wetting;
+  Grid fluid_grid, boundary_grid;
+  Vec3 domain_lo, domain_hi;
+
+  // Per-step scratch (not state): nearest boundary particle of each fluid particle.
+  std::vector<int32_t> nearest;
+  std::vector<float> ift_scale;  // Abe force scale k_ift gamma s / N_i, 0 if not receiving
+  std::vector<uint32_t> order;
+  std::vector<float> scratch_f;
+  std::vector<uint32_t> scratch_u;
+
+  double t = 0;
+  std::int64_t steps = 0;
+  double last_dt = 0;
+  float max_speed = 0;  // from the last step, for the CFL condition
+  float max_accel = 0;  // from the last step, for the force condition
+  int threads = 0;
+  Vec3 user_accel;
+  StepProfile profile;
+
+  explicit Impl(const SceneConfig& sc);
+  int thread_count() const { return threads > 0 ? threads : omp_get_max_threads(); }
+  Vec3 body_acceleration(double time) const;
+  double compute_dt() const;
+
+  void phase_neighbour_search();
+  void phase_density();
+  void phase_normals();
+  void phase_forces(float dt);
+  void phase_kinetic(float dt);
+  Vec3 sum_tangential_ift_force() const;
+  void phase_integrate(float dt);
+};
+
+Vec3 World::Impl::body_acceleration(double time) const {
+  Vec3 a = scene.simulation.gravity + user_accel;
+  for (const ForceConfig& fc : scene.forces)
+    if (time >= fc.start && time < fc.end) a += fc.acceleration;
+  return a;
+}
+
+World::Impl::Impl(const SceneConfig& sc) : scene(sc) {
+  if (std::string msg = validate(sc); !msg.empty()) throw std::invalid_argument(msg);
+  const auto& sim = sc.simulation;
+  const float s = sim.particle_spacing;
+  k.spacing = s;
+  k.h = 2.0f * s;
+  k.rho0 = sc.fluid.density;
+  k.mass = k.rho0 * s * s * s;
+  k.boundary_spacing = kBoundarySpacing * s;
+  kernel = CubicKernel(k.h);
+  threads = sim.threads;
+
+  // --- solids -> boundary particles ---
+  wetting.resize(sc.solids.size());
+  for (std::size_t si = 0; si < sc.solids.size(); ++si) {
+    const SolidConfig& sd = sc.solids[si];
+    SurfaceSample smp = sample_solid(sd, k.boundary_spacing);
+    for (std::size_t i = 0; i < smp.position.size(); ++i) {
+      b.x.push_back(smp.position[i].x);
+      b.y.push_back(smp.position[i].y);
+      b.z.push_back(smp.position[i].z);
+      b.nx.push_back(smp.normal[i].x);
+      b.ny.push_back(smp.normal[i].y);
+      b.nz.push_back(smp.normal[i].z);
+      b.solid.push_back(static_cast<int16_t>(si));
+    }
+    const WettingConfig& w = sd.wetting;
+    SolidWetting& rw = wetting[si];
+    rw.model = w.model;
+    rw.k_ift = w.k_ift;
+    rw.c = w.c;
+    if (w.contact_angle_deg >= 0) {  // the user's word, in degrees (validated in range)
+      rw.k_ift = contact_angle_table::k_ift_for(w.contact_angle_deg);
+      rw.c = contact_angle_table::kThreshold;
+      scene.solids[si].wetting.k_ift = rw.k_ift;  // reported in summary.json
+    }
+    rw.k_ca = w.k_ca;
+    rw.band = w.band < 0 ? s : w.band;
+    rw.beta = w.model == WettingModel::kNone ? 0.0f : w.beta;
+    if (w.contact_angle_deg >= 0) rw.beta = contact_angle_table::kBeta;
+  }
+  const std::size_t nb = b.x.size();
+  b.vx.assign(nb, 0);
+  b.vy.assign(nb, 0);
+  b.vz.assign(nb, 0);
+  b.psi.assign(nb, 0);
+
+  // --- drops -> fluid particles ---
+  std::vector<Vec3> pos, vel;
+  for (const DropConfig& d : sc.drops)
+    for (Vec3 p : sample_drop(d, s)) {
+      pos.push_back(p);
+      vel.push_back(d.velocity);
+    }
+  f.resize(pos.size());
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    f.x[i] = pos[i].x;
+    f.y[i] = pos[i].y;
+    f.z[i] = pos[i].z;
+    f.vx[i] = vel[i].x;
+    f.vy[i] = vel[i].y;
+    f.vz[i] = vel[i].z;
+    f.id[i] = static_cast<uint32_t>(i);
+  }
+
+  // --- domain: solids and drops, with room for the drop to move and fall a little ---
+  Vec3 lo{1e30f, 1e30f, 1e30f}, hi{-1e30f, -1e30f, -1e30f};
+  auto grow = [&](float x, float y, float z) {
+    lo = {std::min(lo.x, x), std::min(lo.y, y), std::min(lo.z, z)};
+    hi = {std::max(hi.x, x), std::max(hi.y, y), std::max(hi.z, z)};
+  };
+  for (std::size_t i = 0; i < nb; ++i) grow(b.x[i], b.y[i], b.z[i]);
+  for (Vec3 p : pos) grow(p.x, p.y, p.z);
+  const Vec3 ext = hi - lo;
+  const float margin = std::max({ext.x, ext.y, ext.z}) * 0.25f + 10.0f * k.h;
+  domain_lo = lo - Vec3{margin, margin, margin};
+  domain_hi = hi + Vec3{margin, margin, margin};
+
+  // --- boundary grid and volumes: Psi_b = rho0 / sum_k W_bk (Akinci 2012, Eq. 4) ---
+  if (nb > 0) {
+    boundary_grid.setup(lo - Vec3{k.h, k.h, k.h}, hi + Vec3{k.h, k.h, k.h}, k.h);
+    boundary_grid.sort(b.x.data(), b.y.data(), b.z.data(), nb, order);
+    permute(b.x, order, scratch_f);
+    permute(b.y, order, scratch_f);
+    permute(b.z, order, scratch_f);
+    permute(b.nx, order, scratch_f);
+    permute(b.ny, order, scratch_f);
+    permute(b.nz, order, scratch_f);
+    std::vector<int16_t> tmp;
+    permute(b.solid, order, tmp);
+    for (std::size_t i = 0; i < nb; ++i) {
+      float sum = 0;
+      boundary_grid.for_each_neighbour_range(b.x[i], b.y[i], b.z[i], [&](uint32_t j0, uint32_t j1) {
+        for (uint32_t j = j0; j < j1; ++j) {
+          const float dx = b.x[i] - b.x[j], dy = b.y[i] - b.y[j], dz = b.z[i] - b.z[j];
+          const float r2 = dx * dx + dy * dy + dz * dz;
+          if (r2 < kernel.h2) sum += kernel.W(std::sqrt(r2));
+        }
+      });
+      b.psi[i] = k.rho0 / sum;
+    }
+  }
+
+  // --- a drop must not start inside a solid ---
+  for (std::size_t di = 0, first = 0; di < sc.drops.size(); ++di) {
+    const std::size_t count = sample_drop(sc.drops[di], s).size();
+    for (std::size_t i = first; i < first + count; ++i) {
+      for (std::size_t si = 0; si < sc.solids.size(); ++si) {
+        if (box_signed_distance(sc.solids[si], pos[i]) < 0.5f * s)
+          throw std::invalid_argument("drops[" + std::to_string(di) +
+                                      "]: the drop overlaps solid '" + sc.solids[si].name +
+                                      "'; move drops[" + std::to_string(di) + "].center");
+      }
+      if (nb == 0) continue;
+      bool overlap = false;
+      boundary_grid.for_each_neighbour_range(
+          pos[i].x, pos[i].y, pos[i].z, [&](uint32_t j0, uint32_t j1) {
+            for (uint32_t j = j0; j < j1; ++j) {
+              const Vec3 d = pos[i] - Vec3{b.x[j], b.y[j], b.z[j]};
+              if (dot(d, d) < 0.25f * s * s) overlap = true;
+            }
+          });
+      if (overlap)
+        throw std::invalid_argument("drops[" + std::to_string(di) +
+                                    "]: the drop overlaps a solid surface; move drops[" +
+                                    std::to_string(di) + "].center");
+    }
+    first += count;
+  }
+
+  // --- speed of sound and time-step limits (docs/models.md) ---
+  const float gamma = sc.fluid.surface_tension;
+  float r_min = 1e30f;
+  for (const DropConfig& d : sc.drops)
+    r_min = std::min(r_min, d.particles > 0 ? s * std::cbrt(3.0f * float(d.particles) /
+                                                            (4.0f * std::numbers::pi_v<float>))
+                                            : d.radius);
+  // Capillary velocity and the Laplace pressure of the smallest drop; gravity over the drop's
+  // size. c_s >= 10 v keeps density variations ~1 %; the Laplace term keeps the compression
+  // from surface tension near 0.5 %.
+  const float g = length(sim.gravity);
+  const float v_cap = std::sqrt(2.0f * gamma / (k.rho0 * r_min));
+  const float v_grav = std::sqrt(2.0f * g * 2.0f * r_min);
+  const float laplace = 2.0f * gamma / r_min;
+  k.sound_speed =
+      sc.fluid.sound_speed > 0
+          ? sc.fluid.sound_speed
+          : std::max({10.0f * v_cap, 10.0f * v_grav, std::sqrt(laplace / (k.rho0 * 0.005f)), 0.5f});
+  k.stiffness = k.rho0 * k.sound_speed * k.sound_speed / 7.0f;
+  k.cohesion_pressure = akinci2013::cohesive_pressure(gamma, s);
+  k.adhesion_pressure =
+      adhesion_balance_pressure(kernel, s, k.boundary_spacing, k.rho0, k.mass, gamma);
+  k.capillary_dt = gamma > 0
+                       ? std::sqrt(k.rho0 * s * s * s / (2.0f * std::numbers::pi_v<float> * gamma))
+                       : 1e30f;
+  const float nu =
+      sc.fluid.viscosity / k.rho0 +
+      wcsph::artificial_kinematic_viscosity(sc.fluid.artificial_viscosity, k.sound_speed, k.h);
+  k.viscous_dt = nu > 0 ? 0.125f * s * s / nu : 1e30f;
+
+  nearest.assign(f.size(), -1);
+  ift_scale.assign(f.size(), 0);
+  max_accel = length(body_acceleration(0));
+  for (std::size_t i = 0; i < f.size(); ++i)
+    max_speed = std::max(max_speed, length(Vec3{f.vx[i], f.vy[i], f.vz[i]}));
+}
+
+double World::Impl::compute_dt() const {
+  if (scene.simulation.time_step > 0) return scene.simulation.time_step;
+  const double s = k.spacing;
+  const double cfl = scene.simulation.cfl * s / (k.sound_speed + max_speed);
+  const double force = max_accel > 0 ? 0.25 * std::sqrt(s / max_accel) : 1e30;
+  return std::min({cfl, force, double(k.viscous_dt), double(k.capillary_dt)});
+}
+
+// ---------------------------------------------------------------------------------------------
+// 1. Neighbour search: remove particles that left the domain, sort the rest by grid cell.
+// ---------------------------------------------------------------------------------------------
+void World::Impl::phase_neighbour_search() {
+  const std::size_t n = f.size();
+  Vec3 lo = domain_hi, hi = domain_lo;
+  for (std::size_t i = 0; i < n; ++i) {
+    lo = {std::min(lo.x, f.x[i]), std::min(lo.y, f.y[i]), std::min(lo.z, f.z[i])};
+    hi = {std::max(hi.x, f.x[i]), std::max(hi.y, f.y[i]), std::max(hi.z, f.z[i])};
+  }
+  lo = {std::max(lo.x, domain_lo.x), std::max(lo.y, domain_lo.y), std::max(lo.z, domain_lo.z)};
+  hi = {std::min(hi.x, domain_hi.x), std::min(hi.y, domain_hi.y), std::min(hi.z, domain_hi.z)};
+  fluid_grid.setup(lo, hi, k.h);
+  fluid_grid.sort(f.x.data(), f.y.data(), f.z.data(), n, order);
+  // The state is what a permutation must carry; derived arrays are recomputed below.
+  permute(f.x, order, scratch_f);
+  permute(f.y, order, scratch_f);
+  permute(f.z, order, scratch_f);
+  permute(f.vx, order, scratch_f);
+  permute(f.vy, order, scratch_f);
+  permute(f.vz, order, scratch_f);
+  permute(f.id, order, scratch_u);
+  if (order.size() != n) f.resize(order.size());
+  nearest.resize(order.size());
+  ift_scale.resize(order.size());
+}
+
+// ---------------------------------------------------------------------------------------------
+// 2. Density by summation over fluid and boundary neighbours, Tait pressure, neighbour count
+//    N_i and the nearest boundary particle (near-solid test for the wetting models).
+// ---------------------------------------------------------------------------------------------
+void World::Impl::phase_density() {
+  const auto n = static_cast<std::int64_t>(f.size());
+  const float h2 = kernel.h2, m = k.mass, half_s = 0.5f * k.spacing;
+  const float gamma = scene.fluid.surface_tension;
+  const bool has_boundary = b.size() > 0;
+#pragma omp parallel for schedule(static) num_threads(thread_count())
+  for (std::int64_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    const float xi = f.x[i], yi = f.y[i], zi = f.z[i];
+    float wsum = 0;
+    int count = 0;
+    fluid_grid.for_each_neighbour_range(xi, yi, zi, [&](uint32_t j0, uint32_t j1) {
+      for (uint32_t j = j0; j < j1; ++j) {
+        const float dx = xi - f.x[j], dy = yi - f.y[j], dz = zi - f.z[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 < h2) {
+          wsum += kernel.W(std::sqrt(r2));
+          ++count;
+        }
+      }
+    });
+    float rho = m * wsum;  // includes self (r = 0)
+    --count;               // N_i excludes self
+    float best = h2;
+    int32_t near = -1;
+    if (has_boundary) {
+      float bsum = 0;
+      boundary_grid.for_each_neighbour_range(xi, yi, zi, [&](uint32_t j0, uint32_t j1) {
+        for (uint32_t j = j0; j < j1; ++j) {
+          const float dx = xi - b.x[j], dy = yi - b.y[j], dz = zi - b.z[j];
+          const float r2 = dx * dx + dy * dy + dz * dz;
+          if (r2 < h2) {
+            bsum += b.psi[j] * kernel.W(std::sqrt(r2));
+            if (r2 < best) {
+              best = r2;
+              near = static_cast<int32_t>(j);
+            }
+          }
+        }
+      });
+      rho += bsum;
+    }
+    f.density[i] = rho;
+    f.pressure[i] = wcsph::tait_pressure(rho, k.rho0, k.stiffness, k.cohesion_pressure);
+    f.neighbours[i] = static_cast<uint16_t>(std::min(count, 65535));
+    nearest[i] = near;
+    uint8_t flags = 0;
+    int16_t solid = -1;
+    float scale = 0;
+    if (near >= 0) {
+      solid = b.solid[static_cast<std::size_t>(near)];
+      const SolidWetting& w = wetting[static_cast<std::size_t>(solid)];
+      if (std::sqrt(best) - half_s <= w.band) {
+        flags |= kNearSolid;
+        // Abe 2009: who receives the interfacial tension is known once N_i is.
+        if (w.model == WettingModel::kAbe && w.k_ift != 0 && abe2009::receives_force(count, w.c)) {
+          flags |= kReceivesIft;
+          scale = abe2009::force_scale(w.k_ift, gamma, k.spacing, count);
+        }
+      }
+    }
+    f.solid[i] = solid;
+    f.flags[i] = flags;
+    ift_scale[i] = scale;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 3. Akinci 2013 surface normals n_i = h sum_j (m_j / rho_j) grad W_ij (fluid only).
+// ---------------------------------------------------------------------------------------------
+void World::Impl::phase_normals() {
+  const auto n = static_cast<std::int64_t>(f.size());
+  const float h2 = kernel.h2, hm = k.h * k.mass;
+#pragma omp parallel for schedule(static) num_threads(thread_count())
+  for (std::int64_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    const float xi = f.x[i], yi = f.y[i], zi = f.z[i];
+    float sx = 0, sy = 0, sz = 0;
+    fluid_grid.for_each_neighbour_range(xi, yi, zi, [&](uint32_t j0, uint32_t j1) {
+      for (uint32_t j = j0; j < j1; ++j) {
+        const float dx = xi - f.x[j], dy = yi - f.y[j], dz = zi - f.z[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 < h2) {
+          const float g = kernel.grad_factor(std::sqrt(r2)) / f.density[j];
+          sx += g * dx;
+          sy += g * dy;
+          sz += g * dz;
+        }
+      }
+    });
+    f.nx[i] = hm * sx;
+    f.ny[i] = hm * sy;
+    f.nz[i] = hm * sz;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 4. Forces: WCSPH pressure and viscosity (fluid and boundary), Akinci 2013 cohesion and
+//    curvature, Akinci 2013 adhesion (model akinci), Abe 2009 interfacial tension (model abe).
+// ---------------------------------------------------------------------------------------------
+void World::Impl::phase_forces(float dt) {
+  const auto n = static_cast<std::int64_t>(f.size());
+  const float h2 = kernel.h2, m = k.mass, inv_m = 1.0f / k.mass, rho0 = k.rho0;
+  const float inv_h = 1.0f / k.h, eps = 0.01f * h2;
+  const float gamma = scene.fluid.surface_tension, s = k.spacing;
+  const float gs_over_m = gamma * s * inv_m;  // a force of gamma s as an acceleration
+  const float inv_s3 = 1.0f / (s * s * s);
+  const float curv = gs_over_m * scene.fluid.curvature;
+  // XSPH (Monaghan 1989) as a velocity-averaging viscosity, a_i += (eps/dt) sum_j V_ij
+  // (v_j - v_i) W_ij: it damps particle-scale relative motion and leaves bulk flow alone.
+  const float xsph = dt > 0 ? scene.fluid.xsph / dt : 0.0f;
+  const float visc = 10.0f * (scene.fluid.viscosity / rho0 +
+                              wcsph::artificial_kinematic_viscosity(
+                                  scene.fluid.artificial_viscosity, k.sound_speed, k.h));
+  const Vec3 body = body_acceleration(t);
+  const bool has_boundary = b.size() > 0;
+#pragma omp parallel for schedule(static) num_threads(thread_count())
+  for (std::int64_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    const float xi = f.x[i], yi = f.y[i], zi = f.z[i];
+    const float vxi = f.vx[i], vyi = f.vy[i], vzi = f.vz[i];
+    const float rhoi = f.density[i];
+    const float pi_r2 = f.pressure[i] / (rhoi * rhoi);
+    // The wall pushes only with the compression part of the pressure: the background
+    // P_coh stands for the pull of fluid neighbours, which a solid does not have...
+    const float pwall = f.pressure[i] - k.cohesion_pressure;
+    const float inv_rhoi2 = 1.0f / (rhoi * rhoi);
+    const float nxi = f.nx[i], nyi = f.ny[i], nzi = f.nz[i];
+    float ax = 0, ay = 0, az = 0;  // accelerations from pair forces
+    float ux = 0, uy = 0, uz = 0;  // Abe: sum of unit(x_j - x_i)
+    fluid_grid.for_each_neighbour_range(xi, yi, zi, [&](uint32_t j0, uint32_t j1) {
+      for (uint32_t j = j0; j < j1; ++j) {
+        const float dx = xi - f.x[j], dy = yi - f.y[j], dz = zi - f.z[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        if (r2 >= h2 || j == i) continue;
+        const float r = std::sqrt(r2);
+        const float inv_r = 1.0f / r;
+        const float gf = kernel.grad_factor(r);
+        const float rhoj = f.density[j];
+        // pressure (Becker & Teschner 2007, Eq. 5)
+        const float pterm = -m * (pi_r2 + f.pressure[j] / (rhoj * rhoj)) * gf;
+        // viscosity (Laplacian form with nu_eff)
+        const float vdotx = (vxi - f.vx[j]) * dx + (vyi - f.vy[j]) * dy + (vzi - f.vz[j]) * dz;
+        const float kij = 2.0f * rho0 / (rhoi + rhoj);
+        // volume m / rho_ij with the mean density: symmetric, so momentum is conserved
+        const float vterm = visc * (m / rho0) * kij * vdotx / (r2 + eps) * gf;
+        // cohesion (attraction > 0 pulls i towards j) and curvature, symmetrised by K_ij
+        const float coh = -kij * gs_over_m * akinci2013::cohesion_force(r * inv_h) * inv_r;
+        const float s_pair = pterm + vterm + coh;
+        const float xw = xsph * kij * (m / rho0) * kernel.W(r);
+        ax += s_pair * dx - kij * curv * (nxi - f.nx[j]) + xw * (f.vx[j] - vxi);
+        ay += s_pair * dy - kij * curv * (nyi - f.ny[j]) + xw * (f.vy[j] - vyi);
+        az += s_pair * dz - kij * curv * (nzi - f.nz[j]) + xw * (f.vz[j] - vzi);
+        ux -= dx * inv_r;
+        uy -= dy * inv_r;
+        uz -= dz * inv_r;
+      }
+    });
+    if (has_boundary) {
+      boundary_grid.for_each_neighbour_range(xi, yi, zi, [&](uint32_t j0, uint32_t j1) {
+        for (uint32_t j = j0; j < j1; ++j) {
+          const float dx = xi - b.x[j], dy = yi - b.y[j], dz = zi - b.z[j];
+          const float r2 = dx * dx + dy * dy + dz * dz;
+          if (r2 >= h2) continue;
+          const float r = std::sqrt(r2);
+          const float gf = kernel.grad_factor(r);
+          const float psi = b.psi[j];
+          // pressure (Akinci 2012, Eq. 10) and boundary viscosity with V_b = Psi_b / rho0
+          const SolidWetting& w = wetting[static_cast<std::size_t>(b.solid[j])];
+          // ... and with the background that balances this solid's adhesion at rest height.
+          const float pw = std::max(0.0f, pwall + w.beta * k.adhesion_pressure) * inv_rhoi2;
+          const float pterm = -psi * pw * gf;
+          const float vdotx = (vxi - b.vx[j]) * dx + (vyi - b.vy[j]) * dy + (vzi - b.vz[j]) * dz;
+          const float vterm = visc * (psi / rho0) * vdotx / (r2 + eps) * gf;
+          float s_pair = pterm + vterm;
+          if (w.beta > 0 && r > 0)
+            s_pair -=
+                w.beta * gs_over_m * akinci2013::adhesion_force(r * inv_h, psi * inv_s3 / rho0) / r;
+          ax += s_pair * dx;
+          ay += s_pair * dy;
+          az += s_pair * dz;
+        }
+      });
+    }
+    // Abe et al. 2009 interfacial tension at the contact line (Eq. 3). Its net over the liquid
+    // is removed in phase_kinetic (see there).
+    const float scale = ift_scale[i];
+    const float fx = scale * ux, fy = scale * uy, fz = scale * uz;
+    f.fift_x[i] = fx;
+    f.fift_y[i] = fy;
+    f.fift_z[i] = fz;
+    f.ax[i] = body.x + ax + fx * inv_m;
+    f.ay[i] = body.y + ay + fy * inv_m;
+    f.az[i] = body.z + az + fz * inv_m;
+  }
+}
+
+/// Sum of the tangential parts of the Abe forces (along the solid), in blocks of fixed size
+/// added in block order: the same float result for any thread count.
+Vec3 World::Impl::sum_tangential_ift_force() const {
+  constexpr std::size_t kBlock = 4096;
+  const std::size_t n = f.size(), blocks = (n + kBlock - 1) / kBlock;
+  std::vector<Vec3> partial(blocks);
+#pragma omp parallel for schedule(static) num_threads(thread_count())
+  for (std::int64_t bb = 0; bb < static_cast<std::int64_t>(blocks); ++bb) {
+    const auto b0 = static_cast<std::size_t>(bb) * kBlock;
+    Vec3 acc;
+    for (std::size_t i = b0; i < std::min(n, b0 + kBlock); ++i) {
+      if (!(f.flags[i] & kReceivesIft)) continue;
+      // tangential part with respect to the nearest boundary particle's normal
+      const auto j = static_cast<std::size_t>(nearest[i]);
+      const Vec3 nb{b.nx[j], b.ny[j], b.nz[j]};
+      const Vec3 fi{f.fift_x[i], f.fift_y[i], f.fift_z[i]};
+      acc += fi - nb * dot(fi, nb);
+    }
+    partial[static_cast<std::size_t>(bb)] = acc;
+  }
+  Vec3 total;
+  for (const Vec3& p : partial) total += p;
+  return total;
+}
+
+// ---------------------------------------------------------------------------------------------
+// 5. Kinetic contact angle (Sato, Moriya & Takahashi, Eq. 4) on the particles that received the
+//    Abe force, as a velocity-capped resistance on the predicted relative velocity.
+// ---------------------------------------------------------------------------------------------
+void World::Impl::phase_kinetic(float dt) {
+  const auto n = static_cast<std::int64_t>(f.size());
+  const float gamma = scene.fluid.surface_tension, s = k.spacing, m = k.mass;
+  // The Abe force is a pull of the solid on the contact line; on a drop whose contact line is
+  // longer at the back than at the front its sum has a forward part, and the drop propels
+  // itself (measured before this correction: a drop drifted at 14 mm/s with no push, and its
+  // contact-line particles ran at 0.12 m/s while the drop moved at 0.015 m/s). The net part
+  // along the solid is therefore spread evenly over the liquid: the model shapes the drop and
+  // the solid may still pull it normally (that part sets the contact angle), but it exerts no
+  // net force along the surface; resistance to sliding comes from the kinetic term alone.
+  const Vec3 net = sum_tangential_ift_force();
+  const Vec3 net_acc = n > 0 ? net * (1.0f / (m * float(n))) : Vec3{};
+#pragma omp parallel for schedule(static) num_threads(thread_count())
+  for (std::int64_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    f.ax[i] -= net_acc.x;
+    f.ay[i] -= net_acc.y;
+    f.az[i] -= net_acc.z;
+    f.fca_x[i] = f.fca_y[i] = f.fca_z[i] = 0;
+    if (!(f.flags[i] & kReceivesIft)) continue;
+    const SolidWetting& w = wetting[static_cast<std::size_t>(f.solid[i])];
+    if (w.k_ca <= 0) continue;
+    const auto nb = static_cast<std::size_t>(nearest[i]);
+    const Vec3 vsolid{b.vx[nb], b.vy[nb], b.vz[nb]};
+    const Vec3 vnow = Vec3{f.vx[i], f.vy[i], f.vz[i]} - vsolid;
+    const Vec3 vpred = vnow + Vec3{f.ax[i], f.ay[i], f.az[i]} * dt;
+    const Vec3 fdir = normalized(Vec3{f.fift_x[i], f.fift_y[i], f.fift_z[i]});
+    if (length(fdir) == 0) continue;
+    // Direction: the particle's velocity (Eq. 4); at rest, the velocity this step's other
+    // forces would give it, so that the term acts as static friction.
+    const bool moving = length(vnow) > kinetic_contact_angle::kRestSpeed;
+    const Vec3 vhat = normalized(moving ? vnow : vpred);
+    if (length(vhat) == 0) continue;
+    const float along = dot(vpred, vhat);  // what the step would leave along v^
+    if (along <= 0) continue;
+    const float dv =
+        kinetic_contact_angle::velocity_reduction(along, dot(vhat, fdir), w.k_ca, gamma, s, m, dt);
+    const Vec3 acc = vhat * (-dv / dt);
+    f.ax[i] += acc.x;
+    f.ay[i] += acc.y;
+    f.az[i] += acc.z;
+    f.fca_x[i] = m * acc.x;
+    f.fca_y[i] = m * acc.y;
+    f.fca_z[i] = m * acc.z;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// 6. Symplectic Euler, then a backstop against tunnelling: a particle found behind the tangent
+//    plane of its nearest boundary particle is put back on it and loses its inward velocity.
+// ---------------------------------------------------------------------------------------------
+void World::Impl::phase_integrate(float dt) {
+  const auto n = static_cast<std::int64_t>(f.size());
+  float vmax = 0, amax = 0;
+#pragma omp parallel for schedule(static) num_threads(thread_count()) reduction(max : vmax, amax)
+  for (std::int64_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    float vx = f.vx[i] + dt * f.ax[i], vy = f.vy[i] + dt * f.ay[i], vz = f.vz[i] + dt * f.az[i];
+    float x = f.x[i] + dt * vx, y = f.y[i] + dt * vy, z = f.z[i] + dt * vz;
+    if (nearest[i] >= 0) {
+      const auto j = static_cast<std::size_t>(nearest[i]);
+      const float nx = b.nx[j], ny = b.ny[j], nz = b.nz[j];
+      const float d = (x - b.x[j]) * nx + (y - b.y[j]) * ny + (z - b.z[j]) * nz;
+      if (d < 0) {
+        x -= d * nx;
+        y -= d * ny;
+        z -= d * nz;
+        const float vn = (vx - b.vx[j]) * nx + (vy - b.vy[j]) * ny + (vz - b.vz[j]) * nz;
+        if (vn < 0) {
+          vx -= vn * nx;
+          vy -= vn * ny;
+          vz -= vn * nz;
+        }
+      }
+    }
+    f.vx[i] = vx;
+    f.vy[i] = vy;
+    f.vz[i] = vz;
+    f.x[i] = x;
+    f.y[i] = y;
+    f.z[i] = z;
+    vmax = std::max(vmax, vx * vx + vy * vy + vz * vz);
+    amax = std::max(amax, f.ax[i] * f.ax[i] + f.ay[i] * f.ay[i] + f.az[i] * f.az[i]);
+  }
+  max_speed = std::sqrt(vmax);
+  max_accel = std::sqrt(amax);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+World::World(const SceneConfig& scene) : impl_(std::make_unique<Impl>(scene)) {}
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+void World::step(double max_dt) {
+  Impl& w = *impl_;
+  const double dt = std::min(w.compute_dt(), max_dt);
+  if (!(dt > 0)) return;
+  const auto dtf = static_cast<float>(dt);
+  auto t0 = Clock::now();
+  w.phase_neighbour_search();
+  w.profile.neighbour_search += seconds_since(t0);
+  t0 = Clock::now();
+  w.phase_density();
+  w.profile.density += seconds_since(t0);
+  t0 = Clock::now();
+  w.phase_normals();
+  w.profile.normals += seconds_since(t0);
+  t0 = Clock::now();
+  w.phase_forces(dtf);
+  w.profile.forces += seconds_since(t0);
+  t0 = Clock::now();
+  w.phase_kinetic(dtf);
+  w.profile.kinetic += seconds_since(t0);
+  t0 = Clock::now();
+  w.phase_integrate(dtf);
+  w.profile.integrate += seconds_since(t0);
+  w.t += dt;
+  w.last_dt = dt;
+  ++w.steps;
+  ++w.profile.steps;
+}
+
+void World::refresh() {
+  Impl& w = *impl_;
+  w.phase_neighbour_search();
+  w.phase_density();
+  w.phase_normals();
+  w.phase_forces(static_cast<float>(w.compute_dt()));
+}
+
+double World::time() const {
+  return impl_->t;
+}
+std::int64_t World::steps() const {
+  return impl_->steps;
+}
+double World::last_dt() const {
+  return impl_->last_dt;
+}
+double World::next_dt() const {
+  return impl_->compute_dt();
+}
+const SceneConfig& World::scene() const {
+  return impl_->scene;
+}
+const Constants& World::constants() const {
+  return impl_->k;
+}
+const FluidParticles& World::fluid() const {
+  return impl_->f;
+}
+const BoundaryParticles& World::boundary() const {
+  return impl_->b;
+}
+const StepProfile& World::profile() const {
+  return impl_->profile;
+}
+void World::reset_profile() {
+  impl_->profile = {};
+}
+void World::set_threads(int threads) {
+  impl_->threads = std::max(0, threads);
+}
+int World::threads() const {
+  return impl_->thread_count();
+}
+void World::set_user_acceleration(Vec3 a) {
+  impl_->user_accel = a;
+}
+
+int World::ift_particle_count() const {
+  int c = 0;
+  for (uint8_t fl : impl_->f.flags) c += (fl & kReceivesIft) ? 1 : 0;
+  return c;
+}
+
+float World::max_density_error() const {
+  float e = 0;
+  for (float rho : impl_->f.density) e = std::max(e, (rho - impl_->k.rho0) / impl_->k.rho0);
+  return e;
+}
+
+float World::mean_density_error() const {
+  const auto& d = impl_->f.density;
+  if (d.empty()) return 0;
+  double e = 0;
+  for (float rho : d) e += std::max(0.0f, (rho - impl_->k.rho0) / impl_->k.rho0);
+  return static_cast<float>(e / double(d.size()));
+}
+
+float World::kinetic_energy() const {
+  const auto& f = impl_->f;
+  double e = 0;
+  for (std::size_t i = 0; i < f.size(); ++i)
+    e += double(f.vx[i]) * f.vx[i] + double(f.vy[i]) * f.vy[i] + double(f.vz[i]) * f.vz[i];
+  return static_cast<float>(0.5 * impl_->k.mass * e);
+}
+
+float World::total_mass() const {
+  return impl_->k.mass * static_cast<float>(impl_->f.size());
+}
+
+SurfacePlane World::contact_plane() const {
+  const Impl& w = *impl_;
+  const std::size_t ns = w.scene.solids.size();
+  if (ns == 0) return {};
+  // The solid with most near-solid fluid particles; its plane from the boundary particles
+  // those fluid particles are nearest to (mean position and mean normal).
+  std::vector<int> votes(ns, 0);
+  for (std::size_t i = 0; i < w.f.size(); ++i)
+    if ((w.f.flags[i] & kNearSolid) && w.f.solid[i] >= 0) ++votes[w.f.solid[i]];
+  const auto best =
+      static_cast<int16_t>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+  Vec3 p, nrm;
+  int count = 0;
+  for (std::size_t i = 0; i < w.f.size(); ++i) {
+    if (!(w.f.flags[i] & kNearSolid) || w.f.solid[i] != best || w.nearest[i] < 0) continue;
+    const auto j = static_cast<std::size_t>(w.nearest[i]);
+    p += Vec3{w.b.x[j], w.b.y[j], w.b.z[j]};
+    nrm += Vec3{w.b.nx[j], w.b.ny[j], w.b.nz[j]};
+    ++count;
+  }
+  if (count == 0) {
+    // Nothing touches yet: the solid's top face through its centre after tilt.
+    const SolidConfig& sd = w.scene.solids[static_cast<std::size_t>(best)];
+    const Mat3 r = rotation_xyz_deg(sd.tilt_deg);
+    if (sd.shape == SolidShape::kPlane) return {sd.point, r * normalized(sd.normal)};
+    const Vec3 c = solid_centre(sd);
+    const Vec3 up = r * Vec3{0, 1, 0};
+    return {c + up * (0.5f * (sd.max.y - sd.min.y)), up};
+  }
+  return {p / float(count), normalized(nrm)};
+}
+
+DropMetrics World::measure(Vec3 motion_hint) const {
+  const Impl& w = *impl_;
+  MeasureInput in;
+  in.x = w.f.x.data();
+  in.y = w.f.y.data();
+  in.z = w.f.z.data();
+  in.vx = w.f.vx.data();
+  in.vy = w.f.vy.data();
+  in.vz = w.f.vz.data();
+  in.count = w.f.size();
+  in.spacing = w.k.spacing;
+  in.particle_volume = w.k.mass / w.k.rho0;
+  in.plane = contact_plane();
+  in.motion_hint = motion_hint;
+  return measure_drop(in);
+}
+
+}  // namespace shizuku

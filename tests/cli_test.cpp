@@ -1,0 +1,157 @@
+// The `shizuku` program on bad input: exit status 2, a one-line message that names the file
+// and the key (or value), and no summary.json left behind. And one good run end to end.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;
+  std::string output;
+};
+
+Result run_shizuku(const std::string& args) {
+  const std::string cmd = std::string(SHIZUKU_BINARY) + " " + args + " 2>&1";
+  Result r;
+  std::FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) r.output += buf;
+  const int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("shizuku_cli_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::string write_scene(const std::string& text, const std::string& name = "scene.json") {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  // Runs a bad scene and checks the contract: exit 2, message names `needle`, no summary.
+  void expect_bad(const std::string& scene_text, const std::string& needle,
+                  const std::string& extra = "") {
+    const std::string scene = write_scene(scene_text);
+    const fs::path out = dir_ / "out";
+    const Result r = run_shizuku("run " + scene + " --out " + out.string() + " --quiet " + extra);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(needle), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("scene.json"), std::string::npos) << "names the file: " << r.output;
+    EXPECT_FALSE(fs::exists(out / "summary.json"));
+    // One line of message.
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  }
+  fs::path dir_;
+};
+
+const char* kPlate = R"("solids": [ { "shape": "box", "min": [-0.002, -0.0004, -0.002],
+                                       "max": [0.002, 0, 0.002] } ])";
+
+TEST_F(Cli, UnknownKeyIsNamed) {
+  expect_bad(std::string("{ \"simulation\": { \"particle_spacin\": 2e-4 }, ") + kPlate +
+                 ", \"drops\": [ { \"particles\": 50, \"center\": [0, 0.001, 0] } ] }",
+             "simulation.particle_spacin");
+}
+
+TEST_F(Cli, WrongTypeIsNamed) {
+  expect_bad(std::string("{ \"simulation\": { \"duration\": \"long\" }, ") + kPlate +
+                 ", \"drops\": [ { \"particles\": 50, \"center\": [0, 0.001, 0] } ] }",
+             "simulation.duration");
+}
+
+TEST_F(Cli, NegativeSpacingIsNamed) {
+  expect_bad(std::string("{ \"simulation\": { \"particle_spacing\": -1e-4 }, ") + kPlate +
+                 ", \"drops\": [ { \"particles\": 50, \"center\": [0, 0.001, 0] } ] }",
+             "particle_spacing");
+}
+
+TEST_F(Cli, DropInsideASolidIsNamed) {
+  expect_bad(std::string("{ ") + kPlate +
+                 ", \"drops\": [ { \"particles\": 50, \"center\": [0, -0.0002, 0] } ] }",
+             "drops[0]");
+}
+
+TEST_F(Cli, MissingMeshFileIsNamed) {
+  expect_bad(R"({ "solids": [ { "shape": "mesh", "file": "no_such_mesh.obj" } ],
+                  "drops": [ { "particles": 50, "center": [0, 0.001, 0] } ] })",
+             "no_such_mesh.obj");
+}
+
+TEST_F(Cli, BadOverrideIsNamedAndLeavesNoSummary) {
+  const std::string scene = write_scene(std::string("{ ") + kPlate +
+                                        ", \"drops\": [ { \"particles\": 50, \"center\": [0, "
+                                        "0.001, 0] } ] }");
+  const fs::path out = dir_ / "out";
+  const Result r =
+      run_shizuku("run " + scene + " --out " + out.string() + " --set solids.3.wetting.k_ca=2");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("solids.3"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+}
+
+TEST_F(Cli, MissingSceneFileIsNamed) {
+  const Result r =
+      run_shizuku("run " + (dir_ / "absent.json").string() + " --out " + (dir_ / "out").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("absent.json"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, UsageErrorExitsTwo) {
+  EXPECT_EQ(run_shizuku("run").status, 2);
+  EXPECT_EQ(run_shizuku("frobnicate").status, 2);
+}
+
+TEST_F(Cli, GoodRunWritesTheResultFiles) {
+  const std::string scene = write_scene(
+      std::string("{ \"simulation\": { \"duration\": 0.004 }, \"output\": { \"every\": 0.002, "
+                  "\"vtk\": true }, ") +
+      kPlate + ", \"drops\": [ { \"particles\": 60, \"center\": [0, 0.0007, 0] } ] }");
+  const fs::path out = dir_ / "out";
+  // A stale summary from an earlier run must not survive.
+  fs::create_directories(out);
+  std::ofstream(out / "summary.json") << "{\"stale\": true}";
+  const Result r = run_shizuku("run " + scene + " --out " + out.string() +
+                               " --quiet --set simulation.duration=0.006");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(out / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  for (const char* key : {"particles", "boundary_particles", "steps", "sim_time", "wall_seconds",
+                          "particle_steps_per_second", "max_density_error", "ift_particles"})
+    EXPECT_TRUE(s.contains(key)) << key;
+  for (const char* key : {"height", "footprint_radius", "volume", "contact_angle",
+                          "advancing_angle", "receding_angle", "centroid", "centroid_velocity"})
+    EXPECT_TRUE(s["drop"].contains(key)) << key;
+  EXPECT_EQ(s["particles"], 60);
+  EXPECT_NEAR(s["sim_time"].get<double>(), 0.006, 1e-6);  // --set took effect
+  EXPECT_FALSE(s.contains("stale"));
+  // metrics.csv: header + frames at 0, 0.002, 0.004, 0.006.
+  std::ifstream csv(out / "metrics.csv");
+  std::string line;
+  int lines = 0;
+  while (std::getline(csv, line)) ++lines;
+  EXPECT_EQ(lines, 5);
+  EXPECT_TRUE(fs::exists(out / "frames" / "fluid.pvd"));
+  EXPECT_TRUE(fs::exists(out / "frames" / "fluid_000003.vtu"));
+  EXPECT_FALSE(fs::exists(out / "frames" / "fluid_000004.vtu"));
+}
+
+}  // namespace

@@ -1,0 +1,125 @@
+// A drop deposited on a plate comes to rest: density within 1 %, mass conserved, no particle
+// under the plate, kinetic energy decaying; a free drop stays together and rounds up; a drop
+// thrown at a plate one spacing thick does not pass through it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "drop_fixture.hpp"
+
+namespace shizuku {
+namespace {
+
+using testing::DropOnPlate;
+using testing::run_until;
+
+TEST(RestingDrop, SettlesWithSmallDensityErrorAndNoLeak) {
+  DropOnPlate cfg;
+  cfg.wetting.k_ift = 0.5f;
+  World w(cfg.scene());
+  const std::size_t n0 = w.fluid().size();
+  const float mass0 = w.total_mass();
+  float peak_ke = 0, late_ke = 0, worst_mean_error = 0, late_max_error = 0;
+  float lowest = 1e30f;
+  while (w.time() < 0.3) {
+    w.step();
+    peak_ke = std::max(peak_ke, w.kinetic_energy());
+    if (w.time() > 0.25) {
+      late_ke = std::max(late_ke, w.kinetic_energy());
+      worst_mean_error = std::max(worst_mean_error, w.mean_density_error());
+      late_max_error = std::max(late_max_error, w.max_density_error());
+    }
+    for (float y : w.fluid().y) lowest = std::min(lowest, y);
+  }
+  EXPECT_EQ(w.fluid().size(), n0);
+  EXPECT_FLOAT_EQ(w.total_mass(), mass0);
+  EXPECT_LT(worst_mean_error, 0.01f) << "mean compression of the resting drop";
+  EXPECT_LT(late_max_error, 0.10f) << "no particle badly compressed";
+  EXPECT_GE(lowest, 0.0f) << "a particle centre went below the plate surface";
+  EXPECT_GT(peak_ke, 0.0f);
+  EXPECT_LT(late_ke, 0.01f * peak_ke) << "kinetic energy decays towards rest";
+  std::printf("resting drop: mean density error %.3f %%, max particle %.2f %%, KE %.3g -> %.3g J\n",
+              100.0 * worst_mean_error, 100.0 * late_max_error, double(peak_ke), double(late_ke));
+}
+
+/// Two touching 150-particle drops in zero gravity; returns the merged drop's aspect ratio
+/// (x extent over y extent) before and after `t`, and checks it stayed whole with its momentum.
+std::pair<float, float> merge_two_drops(const FluidConfig& fluid, double t) {
+  SceneConfig sc;
+  sc.fluid = fluid;
+  sc.simulation.gravity = {0, 0, 0};
+  const float s = sc.simulation.particle_spacing;
+  DropConfig a, b;
+  a.particles = b.particles = 150;
+  const float r = s * std::cbrt(3.0f * 150.0f / (4.0f * 3.14159265f));
+  // Outermost particle centres of each lattice ball sit about r - s/2 from its centre: place
+  // the balls so that their surfaces touch (1 s between the nearest centres).
+  a.center = {-(r - 0.25f * s), 0, 0};
+  b.center = {r - 0.25f * s, 0, 0};
+  sc.drops = {a, b};
+  World w(sc);
+  auto aspect = [&] {
+    const auto& f = w.fluid();
+    const auto [x0, x1] = std::minmax_element(f.x.begin(), f.x.end());
+    const auto [y0, y1] = std::minmax_element(f.y.begin(), f.y.end());
+    return (*x1 - *x0) / (*y1 - *y0);
+  };
+  const float before = aspect();
+  run_until(w, t);
+  const float after = aspect();
+  double px = 0, py = 0, pz = 0;
+  for (std::size_t i = 0; i < w.fluid().size(); ++i) {
+    px += w.fluid().vx[i];
+    py += w.fluid().vy[i];
+    pz += w.fluid().vz[i];
+  }
+  EXPECT_EQ(w.fluid().size(), 300u) << "the drop stays together";
+  // Pair forces are antisymmetric: total momentum stays at round-off level (sum of velocities
+  // per particle, m/s).
+  EXPECT_LT(std::sqrt(px * px + py * py + pz * pz) / 300.0, 1e-5);
+  EXPECT_LT(w.kinetic_energy(), 1e-10f) << "the merged drop comes to rest";
+  return {before, after};
+}
+
+TEST(FreeDrop, TwoDropsMergeConservingMomentum) {
+  // Cohesion alone (the default): the drops merge, but the particle packing jams before the
+  // pair is round (measured aspect 1.86 -> 1.48, then frozen; docs/models.md).
+  const auto [before, after] = merge_two_drops(FluidConfig{}, 0.08);
+  EXPECT_GT(before, 1.8f);
+  EXPECT_LT(after, 1.6f) << "the drops did not merge";
+}
+
+TEST(FreeDrop, CurvatureTermRoundsTheMergedDropUp) {
+  // Akinci's curvature term minimises the surface; with XSPH damping the particle-scale
+  // jitter it otherwise sustains, the merged pair becomes round (measured aspect 1.08-1.1).
+  FluidConfig fluid;
+  fluid.curvature = 0.05f;
+  fluid.xsph = 0.3f;
+  const auto [before, after] = merge_two_drops(fluid, 0.15);
+  EXPECT_GT(before, 1.8f);
+  EXPECT_LT(after, 1.2f) << "merged drop rounds up";
+}
+
+TEST(ThinPlate, DropThrownAtPlateOneSpacingThickDoesNotPassThrough) {
+  DropOnPlate cfg;
+  cfg.particles = 300;
+  cfg.plate_thickness = cfg.spacing;
+  cfg.gap = 3.0f;
+  SceneConfig sc = cfg.scene();
+  sc.drops[0].velocity = {0, -1.0f, 0};  // a 1 m/s impact (a drop falling ~5 cm)
+  World w(sc);
+  float lowest = 1e30f;
+  while (w.time() < 0.05) {
+    w.step();
+    for (std::size_t i = 0; i < w.fluid().size(); ++i)
+      if (std::fabs(w.fluid().x[i]) < cfg.plate_half && std::fabs(w.fluid().z[i]) < cfg.plate_half)
+        lowest = std::min(lowest, w.fluid().y[i]);
+  }
+  EXPECT_GE(lowest, 0.0f) << "a particle entered or crossed the plate";
+  EXPECT_EQ(w.fluid().size(), 300u);
+}
+
+}  // namespace
+}  // namespace shizuku

@@ -1,0 +1,190 @@
+// The wetting models against their intended physics:
+//  - Abe et al. 2009: the static contact angle grows monotonically with k_ift, from clearly
+//    hydrophilic to clearly hydrophobic;
+//  - the threshold c: a drop larger than the capillary length ends flatter with it than without;
+//  - Sato et al. kinetic contact angle: it acts only on the particles that receive the
+//    interfacial tension, opposes their motion, is strongest at the front and back of a moving
+//    drop, pins a gently pushed drop and slows a strongly pushed one (scenes/push_left.json).
+//    The particles that receive the interfacial tension sit at the contact line.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "drop_fixture.hpp"
+#include "shizuku/io/scene_reader.hpp"
+
+namespace shizuku {
+namespace {
+
+using testing::DropOnPlate;
+using testing::run_until;
+
+float settled_angle(float k_ift) {
+  DropOnPlate cfg;
+  cfg.wetting.k_ift = k_ift;
+  World w(cfg.scene());
+  run_until(w, 0.3);
+  return w.measure().contact_angle;
+}
+
+TEST(Abe2009, ContactAngleGrowsWithKift) {
+  const std::vector<float> k{-0.3f, 0.0f, 0.5f, 1.0f};
+  std::vector<float> theta;
+  for (float ki : k) {
+    theta.push_back(settled_angle(ki));
+    std::printf("k_ift = %5.2f  ->  contact angle %.1f deg\n", double(ki), double(theta.back()));
+  }
+  for (std::size_t i = 1; i < theta.size(); ++i)
+    EXPECT_GT(theta[i], theta[i - 1] + 3.0f) << "not monotonic at k_ift = " << k[i];
+  EXPECT_LT(theta.front(), 65.0f) << "clearly hydrophilic at the low end";
+  EXPECT_GT(theta.back(), 105.0f) << "clearly hydrophobic at the high end";
+}
+
+TEST(Abe2009, ThresholdFlattensDropsLargerThanTheCapillaryLength) {
+  // A 3 mm drop (capillary length of water 2.7 mm) at a coarse spacing.
+  DropOnPlate cfg;
+  cfg.spacing = 4.0e-4f;
+  cfg.particles = 1800;
+  cfg.plate_half = 8.0e-3f;
+  cfg.plate_thickness = 8.0e-4f;
+  // A strong pull: without the threshold every base particle is pulled up and inwards, which
+  // works against the adhesion over the whole wetted area (measured at k_ift = 0.5 the two
+  // differ by < 1 %, at 1.5 by 13 %).
+  cfg.wetting.k_ift = 1.5f;
+  ASSERT_GT(cfg.drop_radius(), 2.7e-3f);
+  auto height = [&](float c) {
+    DropOnPlate run = cfg;
+    run.wetting.c = c;
+    World w(run.scene());
+    run_until(w, 0.3);
+    const DropMetrics m = w.measure();
+    std::printf("c = %4.1f: height %.3g m, footprint %.3g m, %d IFT particles\n", double(c),
+                double(m.height), double(m.footprint_radius), w.ift_particle_count());
+    return m.height;
+  };
+  const float with_threshold = height(15.0f);
+  const float without = height(0.0f);  // c = 0 disables the threshold
+  EXPECT_LT(with_threshold, 0.95f * without);
+  // The thresholded puddle's height approaches 2 / kappa sin(theta / 2) (docs/models.md);
+  // checked properly by the validation suite (issue #3).
+}
+
+/// The push-left scene (the paper's experiment: a 150-particle drop pushed left), optionally
+/// with its push or k_ca changed.
+SceneConfig push_left(float k_ca, float push = -6.0f) {
+  SceneConfig sc = io::load_scene(std::string(SHIZUKU_SOURCE_DIR) + "/scenes/push_left.json");
+  sc.solids.at(0).wetting.k_ca = k_ca;
+  sc.forces.at(0).acceleration = {push, 0, 0};
+  return sc;
+}
+
+double centroid_x(const World& w) {
+  double x = 0;
+  for (float v : w.fluid().x) x += v;
+  return x / double(w.fluid().size());
+}
+
+TEST(KineticContactAngle, ResistsHardestAtFrontAndBackAndNeverDrives) {
+  const SceneConfig sc = push_left(0.04f);
+  World w(sc);
+  run_until(w, 0.3);  // pushed since t = 0.2
+  const float cap =
+      sc.solids[0].wetting.k_ca * sc.fluid.surface_tension * sc.simulation.particle_spacing;
+  double along_sum = 0, side_sum = 0;
+  int along_n = 0, side_n = 0, flagged = 0;
+  for (int step = 0; step < 400; ++step) {
+    const FluidParticles& f = w.fluid();
+    std::vector<float> vx(f.vx), vy(f.vy), vz(f.vz);
+    std::vector<uint32_t> id(f.id);
+    w.step();
+    const DropMetrics m = w.measure(sc.forces[0].acceleration);
+    // After the step the arrays are in the order of the step's sort: match by id.
+    std::vector<int> before(f.size() + 1000, -1);
+    for (std::size_t k = 0; k < id.size(); ++k)
+      if (id[k] < before.size()) before[id[k]] = static_cast<int>(k);
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const Vec3 fca{f.fca_x[i], f.fca_y[i], f.fca_z[i]};
+      const float mag = length(fca);
+      if (!(f.flags[i] & kReceivesIft)) {
+        EXPECT_EQ(mag, 0.0f) << "kinetic force on a particle without interfacial tension";
+        continue;
+      }
+      ++flagged;
+      EXPECT_LE(mag, cap * 1.0001f);
+      const int k = before[f.id[i]];
+      if (k < 0 || mag == 0) continue;
+      const Vec3 v{vx[k], vy[k], vz[k]};
+      EXPECT_LE(dot(fca, v), 1e-12f) << "the resistance must oppose the particle's velocity";
+      // Where on the contact line: along the motion (front/back) or at the sides.
+      const Vec3 r{f.x[i] - m.centroid.x, 0, f.z[i] - m.centroid.z};
+      const float c = std::fabs(dot(normalized(r), Vec3{-1, 0, 0}));
+      if (c > 0.8f) along_sum += mag, ++along_n;
+      if (c < 0.4f) side_sum += mag, ++side_n;
+    }
+  }
+  ASSERT_GT(flagged, 0);
+  // The red particles of the paper's figure: near the solid, few neighbours, and out at the
+  // rim of the footprint rather than under the middle of the drop.
+  {
+    const FluidParticles& f = w.fluid();
+    const DropMetrics m = w.measure(sc.forces[0].acceleration);
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      if (!(f.flags[i] & kReceivesIft)) continue;
+      EXPECT_TRUE(f.flags[i] & kNearSolid);
+      EXPECT_LT(f.neighbours[i], sc.solids[0].wetting.c);
+      const float r = std::hypot(f.x[i] - m.centroid.x, f.z[i] - m.centroid.z);
+      EXPECT_GT(r, 0.4f * m.footprint_radius) << "IFT particle under the middle of the drop";
+    }
+  }
+  ASSERT_GT(along_n, 0);
+  ASSERT_GT(side_n, 0);
+  std::printf("kinetic force: front/back mean %.3g N (%d), sides %.3g N (%d)\n",
+              along_sum / along_n, along_n, side_sum / side_n, side_n);
+  EXPECT_GT(along_sum / along_n, 1.2 * side_sum / side_n);
+}
+
+TEST(KineticContactAngle, PinsADropUnderAGentlePushThatSlidesWithoutIt) {
+  auto moved = [](float k_ca) {
+    World w(push_left(k_ca, -3.0f));
+    run_until(w, 0.2);
+    const double x0 = centroid_x(w);
+    run_until(w, 0.5);
+    return x0 - centroid_x(w);
+  };
+  const double pinned = moved(0.04f), free = moved(0.0f);
+  std::printf("3 m/s^2 push for 0.3 s: moved %.3g m with k_ca = 0.04, %.3g m without\n", pinned,
+              free);
+  EXPECT_LT(std::fabs(pinned), 2e-4);  // less than a spacing
+  EXPECT_GT(free, 3e-3);
+}
+
+TEST(KineticContactAngle, SlowsTheDropInThePushLeftExperiment) {
+  auto speed = [](float k_ca) {
+    World w(push_left(k_ca));
+    run_until(w, 0.25);
+    const double x0 = centroid_x(w);
+    run_until(w, 0.45);
+    return (x0 - centroid_x(w)) / 0.2;
+  };
+  const double with = speed(0.04f), without = speed(0.0f);
+  std::printf("push-left speed: %.3g m/s with k_ca = 0.04, %.3g m/s without\n", with, without);
+  EXPECT_GT(with, 0.002) << "with k_ca = 0.04 the drop still slides under 6 m/s^2";
+  EXPECT_LT(with, 0.6 * without);
+}
+
+TEST(ContactAngleTable, DegreesMapToKiftAndOutOfRangeIsRefused) {
+  DropOnPlate cfg;
+  SceneConfig sc = cfg.scene();
+  sc.solids[0].wetting.contact_angle_deg = 91.0f;
+  World w(sc);
+  EXPECT_NEAR(w.scene().solids[0].wetting.k_ift, 0.25f, 1e-6f);
+  sc.solids[0].wetting.contact_angle_deg = 150.0f;
+  const std::string msg = validate(sc);
+  EXPECT_NE(msg.find("solids[0].wetting.contact_angle_deg"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("calibrated range"), std::string::npos) << msg;
+}
+
+}  // namespace
+}  // namespace shizuku
