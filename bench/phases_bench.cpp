@@ -3,26 +3,15 @@
 //   cmake --build build --target shizuku_bench && ./build/shizuku_bench
 #include <benchmark/benchmark.h>
 
-#include <cmath>
-#include <numbers>
-
 #include "shizuku/io/scene_reader.hpp"
 #include "shizuku/world.hpp"
 
 namespace {
 
 shizuku::SceneConfig scene_with(int particles) {
-  shizuku::SceneConfig sc =
-      shizuku::io::load_scene(std::string(SHIZUKU_SOURCE_DIR) + "/scenes/bench_drop.json");
-  const float s = sc.simulation.particle_spacing;
-  const float r = s * std::cbrt(3.0f * float(particles) / (4.0f * std::numbers::pi_v<float>));
-  sc.drops.resize(1);
-  sc.drops[0].particles = particles;
-  sc.drops[0].center = {0, r + s, 0};
-  const float half = std::max(3.0f * r, 10.0f * s);
-  sc.solids.at(0).min = {-half, -2 * s, -half};
-  sc.solids.at(0).max = {half, 0, half};
-  return sc;
+  return shizuku::resized_bench_scene(
+      shizuku::io::load_scene(std::string(SHIZUKU_SOURCE_DIR) + "/scenes/bench_drop.json"),
+      particles);
 }
 
 // Whole step, with the phases reported as counters (ms per step).

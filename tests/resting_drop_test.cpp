@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "drop_fixture.hpp"
+#include "shizuku/io/scene_reader.hpp"
 
 namespace shizuku {
 namespace {
@@ -119,6 +120,25 @@ TEST(ThinPlate, DropThrownAtPlateOneSpacingThickDoesNotPassThrough) {
   }
   EXPECT_GE(lowest, 0.0f) << "a particle entered or crossed the plate";
   EXPECT_EQ(w.fluid().size(), 300u);
+}
+
+TEST(MeshSolid, DropLandsOnAnObjCubeAndStaysOnTop) {
+  // tests/data/cube.obj: a 2 mm cube with its top face at y = 2 mm; a 1 mm drop above it.
+  SceneConfig sc = io::load_scene(std::string(SHIZUKU_SOURCE_DIR) + "/tests/data/mesh_scene.json");
+  World w(sc);
+  ASSERT_GT(w.boundary().size(), 1000u);
+  // Outward normals on the top face.
+  int up = 0;
+  for (std::size_t i = 0; i < w.boundary().size(); ++i)
+    if (w.boundary().y[i] > 1.999e-3f && w.boundary().ny[i] > 0.99f) ++up;
+  EXPECT_GT(up, 300);
+  run_until(w, 0.05);
+  float lowest = 1e30f;
+  for (std::size_t i = 0; i < w.fluid().size(); ++i)
+    if (std::fabs(w.fluid().x[i]) < 9e-4f && std::fabs(w.fluid().z[i]) < 9e-4f)
+      lowest = std::min(lowest, w.fluid().y[i]);
+  EXPECT_GE(lowest, 2.0e-3f) << "a particle went into the mesh";
+  EXPECT_GT(w.ift_particle_count(), 0) << "the drop wets the top face";
 }
 
 }  // namespace

@@ -3,11 +3,9 @@
 // interfacial tension + kinetic contact angle. Each row warms up, then times whole steps.
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <numbers>
 
 #include "commands.hpp"
 #include "shizuku/io/scene_reader.hpp"
@@ -18,21 +16,6 @@
 #endif
 
 namespace shizuku::cli {
-
-/// The standard benchmark scene resized to `particles`: the drop sits one spacing above a plate
-/// three drop radii wide, so the boundary grows with the drop as it would in a real scene.
-SceneConfig bench_scene(const SceneConfig& base, int particles) {
-  SceneConfig sc = base;
-  const float s = sc.simulation.particle_spacing;
-  const float r = s * std::cbrt(3.0f * float(particles) / (4.0f * std::numbers::pi_v<float>));
-  sc.drops.resize(1);
-  sc.drops[0].particles = particles;
-  sc.drops[0].center = {0, r + s, 0};
-  const float half = std::max(3.0f * r, 10.0f * s);
-  sc.solids.at(0).min = {-half, -2 * s, -half};
-  sc.solids.at(0).max = {half, 0, half};
-  return sc;
-}
 
 int bench_command(const BenchOptions& opt) {
   using json = nlohmann::json;
@@ -55,7 +38,7 @@ int bench_command(const BenchOptions& opt) {
               "steps", "steps/s", "p-steps/s", "ms/step", "nsearch", "density", "normals", "forces",
               "kinetic", "integr", "B/p");
   for (int n : opt.particles) {
-    World w(bench_scene(base, n));
+    World w(resized_bench_scene(base, n));
     for (int t : opt.threads) {
       w.set_threads(t);
       for (int i = 0; i < 20; ++i) w.step();  // warm-up: caches, first sorts, thread pool

@@ -165,7 +165,7 @@ int run_command(const RunOptions& opt) {
           {"sound_speed", k.sound_speed},
           {"cohesion_pressure", k.cohesion_pressure},
           {"capillary_dt", k.capillary_dt},
-          {"last_dt", w.last_dt()}}},
+          {"mean_dt", w.steps() > 0 ? w.time() / double(w.steps()) : 0.0}}},
         {"profile_ms_per_step", profile_json(w.profile())},
     };
     json targets = json::array();

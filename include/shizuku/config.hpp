@@ -125,6 +125,11 @@ struct SceneConfig {
   OutputConfig output;
 };
 
+/// The benchmark scene resized to `particles`: its first drop gets that many particles and sits
+/// one spacing above its first solid, which becomes a plate three drop radii wide, so the
+/// boundary grows with the drop as in a real scene. Shared by `shizuku bench` and bench/.
+SceneConfig resized_bench_scene(const SceneConfig& base, int particles);
+
 /// Checks physical sanity of a configuration. Returns an empty string when valid, otherwise
 /// one message naming the key path (e.g. "simulation.particle_spacing: must be > 0, got -1").
 std::string validate(const SceneConfig& scene);

@@ -1,5 +1,6 @@
 #include "shizuku/config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -43,6 +44,22 @@ std::string num(float v) {
 }
 
 }  // namespace
+
+SceneConfig resized_bench_scene(const SceneConfig& base, int particles) {
+  SceneConfig sc = base;
+  const float s = sc.simulation.particle_spacing;
+  const float r = s * std::cbrt(3.0f * float(particles) / (4.0f * std::numbers::pi_v<float>));
+  sc.drops.resize(1);
+  sc.drops[0].particles = particles;
+  sc.drops[0].center = {0, r + s, 0};
+  if (!sc.solids.empty()) {
+    const float half = std::max(3.0f * r, 10.0f * s);
+    sc.solids[0].shape = SolidShape::kBox;
+    sc.solids[0].min = {-half, -2 * s, -half};
+    sc.solids[0].max = {half, 0, half};
+  }
+  return sc;
+}
 
 std::string validate(const SceneConfig& sc) {
   const auto& sim = sc.simulation;

@@ -19,6 +19,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "grid.hpp"
 #include "kernel.hpp"
@@ -114,11 +115,16 @@ float adhesion_balance_pressure(const CubicKernel& kernel, float s, float sb, fl
   return press > 0 ? adh / press : 0.0f;
 }
 
-template <class T>
-void permute(std::vector<T>& v, const std::vector<uint32_t>& order, std::vector<T>& scratch) {
-  scratch.resize(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) scratch[k] = v[order[k]];
-  v.swap(scratch);
+/// Applies one sort permutation to every array given (new[k] = old[order[k]]): the one place
+/// through which particles are reordered, so no array can be left unsorted.
+template <class... V>
+void permute_all(const std::vector<uint32_t>& order, V&... arrays) {
+  auto one = [&order](auto& v) {
+    std::remove_reference_t<decltype(v)> sorted(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = v[order[k]];
+    v.swap(sorted);
+  };
+  (one(arrays), ...);
 }
 
 }  // namespace
@@ -137,8 +143,6 @@ struct World::Impl {
   std::vector<int32_t> nearest;
   std::vector<float> ift_scale;  // Abe force scale k_ift gamma s / N_i, 0 if not receiving
   std::vector<uint32_t> order;
-  std::vector<float> scratch_f;
-  std::vector<uint32_t> scratch_u;
 
   double t = 0;
   std::int64_t steps = 0;
@@ -252,14 +256,7 @@ World::Impl::Impl(const SceneConfig& sc) : scene(sc) {
   if (nb > 0) {
     boundary_grid.setup(lo - Vec3{k.h, k.h, k.h}, hi + Vec3{k.h, k.h, k.h}, k.h);
     boundary_grid.sort(b.x.data(), b.y.data(), b.z.data(), nb, order);
-    permute(b.x, order, scratch_f);
-    permute(b.y, order, scratch_f);
-    permute(b.z, order, scratch_f);
-    permute(b.nx, order, scratch_f);
-    permute(b.ny, order, scratch_f);
-    permute(b.nz, order, scratch_f);
-    std::vector<int16_t> tmp;
-    permute(b.solid, order, tmp);
+    permute_all(order, b.x, b.y, b.z, b.nx, b.ny, b.nz, b.solid);
     for (std::size_t i = 0; i < nb; ++i) {
       float sum = 0;
       boundary_grid.for_each_neighbour_range(b.x[i], b.y[i], b.z[i], [&](uint32_t j0, uint32_t j1) {
@@ -360,13 +357,7 @@ void World::Impl::phase_neighbour_search() {
   fluid_grid.setup(lo, hi, k.h);
   fluid_grid.sort(f.x.data(), f.y.data(), f.z.data(), n, order);
   // The state is what a permutation must carry; derived arrays are recomputed below.
-  permute(f.x, order, scratch_f);
-  permute(f.y, order, scratch_f);
-  permute(f.z, order, scratch_f);
-  permute(f.vx, order, scratch_f);
-  permute(f.vy, order, scratch_f);
-  permute(f.vz, order, scratch_f);
-  permute(f.id, order, scratch_u);
+  permute_all(order, f.x, f.y, f.z, f.vx, f.vy, f.vz, f.id);
   if (order.size() != n) f.resize(order.size());
   nearest.resize(order.size());
   ift_scale.resize(order.size());
