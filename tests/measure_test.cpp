@@ -146,7 +146,9 @@ TEST(MeasureCapSweep, AnglesHoldAcrossResolutions) {
         "height %.2f s, footprint %.2f s\n",
         theta, worst_static, worst_dynamic, worst_height, worst_footprint);
     EXPECT_LT(worst_static, 2.0) << theta;
-    EXPECT_LT(worst_dynamic, 4.0) << theta;
+    // Dynamic angles come from the few layers of the symmetry-plane slab near the contact
+    // line, so they carry more lattice noise than the static sphere fit.
+    EXPECT_LT(worst_dynamic, 4.5) << theta;
     EXPECT_LT(worst_height, 0.55) << theta;  // the top particle sits anywhere in its layer
     EXPECT_LT(worst_footprint, 0.5) << theta;
   }

@@ -15,13 +15,14 @@ namespace shizuku {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kLinkRadius = 1.5;        // connectivity radius [spacings]
-constexpr double kSupport = 2.0;           // neighbour radius of the surface test (SPH h = 2 s)
-constexpr double kSurfaceFraction = 0.85;  // surface: filled fraction below this ...
-constexpr double kSurfaceMoment = 0.05;    // ... and normalised first moment above this
-constexpr double kSlabHalfWidth = 1.25;    // symmetry-plane slab for the apex [spacings]
-constexpr double kWedgeHalfAngleDeg = 30;  // azimuthal half-width of a half profile [deg]
-constexpr double kRestSpeed = 1e-4;        // below this in-plane speed use the hint [m/s]
+constexpr double kLinkRadius = 1.5;           // connectivity radius [spacings]
+constexpr double kSupport = 2.0;              // neighbour radius of the surface test (SPH h = 2 s)
+constexpr double kSurfaceFraction = 0.85;     // surface: filled fraction below this ...
+constexpr double kSurfaceMoment = 0.05;       // ... and normalised first moment above this
+constexpr double kSlabHalfWidth = 1.25;       // symmetry-plane slab for the apex [spacings]
+constexpr double kWedgeHalfAngleDeg = 30;     // azimuthal half-width of a half profile [deg]
+constexpr double kLocalHeightFraction = 0.6;  // dynamic angles: profile below this share of H
+constexpr double kRestSpeed = 1e-4;           // below this in-plane speed use the hint [m/s]
 
 /// A point in the plane frame: a along t1, z along the normal (height), b along t2.
 struct Local {
@@ -246,6 +247,29 @@ bool fit_sphere_trimmed(Points<D> pts, double unit, std::size_t min_points,
   return true;
 }
 
+/// Moves a circle's centre (radius fixed) to fit `pts` in least squares (Gauss-Newton);
+/// leaves it unchanged when fewer than 3 points are given or the iteration fails.
+void refit_centre(const Points<2>& pts, double radius, std::array<double, 2>& centre) {
+  if (pts.size() < 3) return;
+  std::array<double, 2> c = centre;
+  for (int it = 0; it < 30; ++it) {
+    double a11 = 0, a12 = 0, a22 = 0, b1 = 0, b2 = 0;
+    for (const auto& p : pts) {
+      const double dx = p[0] - c[0], dy = p[1] - c[1], d = std::hypot(dx, dy);
+      if (d < 1e-12) continue;
+      const double jx = -dx / d, jy = -dy / d, r = d - radius;  // residual and its gradient
+      a11 += jx * jx, a12 += jx * jy, a22 += jy * jy, b1 -= jx * r, b2 -= jy * r;
+    }
+    const double det = a11 * a22 - a12 * a12;
+    if (!(std::fabs(det) > 1e-30)) return;
+    const double sx = (a22 * b1 - a12 * b2) / det, sy = (a11 * b2 - a12 * b1) / det;
+    c[0] += sx, c[1] += sy;
+    if (!std::isfinite(c[0]) || !std::isfinite(c[1])) return;
+    if (std::hypot(sx, sy) < 1e-9 * radius) break;
+  }
+  centre = c;
+}
+
 /// Volume of the part above z = 0 of a sphere of radius R centred at height zc.
 double cap_volume(double zc, double R) {
   const double h = std::clamp(R + zc, 0.0, 2 * R);
@@ -458,7 +482,8 @@ DropMetrics measure_drop(const MeasureInput& in) {
   // a stable fit of a short arc; the wedge holds ~4x more and averages the lattice steps of
   // many azimuths, at the price of averaging the angle over +-30 deg of the contact line.
   const double tan_wedge = std::tan(kWedgeHalfAngleDeg * kPi / 180);
-  auto half_angle = [&](double sign) {
+  auto half_angle = [&](double sign, double& radius) {
+    radius = R_vol;
     Points<2> half;
     for (std::size_t i = 0; i < n; ++i) {
       const double along = sign * (u[i] - u_apex), rho = std::hypot(along, w[i]);
@@ -472,10 +497,42 @@ DropMetrics measure_drop(const MeasureInput& in) {
     // the drop's height is a fit to something else (e.g. a drop only two layers thick).
     if (std::fabs(cc[1] + Rc + bias - z_b - height) > std::max(s, 0.2 * height))
       return theta_static;
+    radius = Rc + bias;
     return angle_deg(cc[1] - z_b, Rc + bias);
   };
-  m.advancing_angle = static_cast<float>(half_angle(+1));
-  m.receding_angle = static_cast<float>(half_angle(-1));
+  // The angle at the contact line, from the profile in the plane of motion: the outermost
+  // particle of each layer of the symmetry-plane slab below kLocalHeightFraction of the height
+  // (at least 3 layers), moved out by s/2 to the liquid surface, fitted with a circle of the
+  // half profile's radius whose centre is free. On a cap this is the cap's own circle; on a
+  // moving drop it follows the front and back near the contact line, where a pushed drop
+  // deforms (a front bulging over its foot, a back trailing one), which a fit of the whole
+  // half profile averages away. Layers describe a surface only where it is steep, so the
+  // half-profile fit is kept where it reads below 45 or above 135 degrees, and where the slab
+  // holds fewer than 3 layers.
+  auto contact_line_angle = [&](double sign) {
+    double radius = R_vol;  // the half profile's surface radius where its fit succeeds
+    const double fallback = half_angle(sign, radius);
+    if (!fit_ok || fallback < 45 || fallback > 135) return fallback;
+    const double top = std::max(kLocalHeightFraction * height, 3.0 * s);
+    const auto layers = static_cast<std::size_t>(std::ceil(top / s));
+    std::vector<double> outer(layers, -std::numeric_limits<double>::infinity()), at(layers, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double zz = q[i].z - z_b;
+      if (!core(i) || std::fabs(w[i]) >= kSlabHalfWidth * s || zz < 0 || zz >= top) continue;
+      const auto k = static_cast<std::size_t>(zz / s);
+      const double along = sign * (u[i] - u_apex);
+      if (k < layers && along > outer[k]) outer[k] = along, at[k] = zz;
+    }
+    Points<2> profile;
+    for (std::size_t k = 0; k < layers; ++k)
+      if (std::isfinite(outer[k])) profile.push_back({outer[k] + 0.5 * s, at[k]});
+    if (profile.size() < 3) return fallback;
+    std::array<double, 2> centre{0, sc[1] - z_b};
+    refit_centre(profile, radius, centre);
+    return angle_deg(centre[1], radius);
+  };
+  m.advancing_angle = static_cast<float>(contact_line_angle(+1));
+  m.receding_angle = static_cast<float>(contact_line_angle(-1));
   return m;
 }
 
