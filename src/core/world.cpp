@@ -205,15 +205,18 @@ World::Impl::Impl(const SceneConfig& sc) : scene(sc) {
     rw.model = w.model;
     rw.k_ift = w.k_ift;
     rw.c = w.c;
-    if (w.contact_angle_deg >= 0) {  // the user's word, in degrees (validated in range)
-      rw.k_ift = contact_angle_table::k_ift_for(w.contact_angle_deg);
-      rw.c = contact_angle_table::kThreshold;
-      scene.solids[si].wetting.k_ift = rw.k_ift;  // reported in summary.json
-    }
     rw.k_ca = w.k_ca;
     rw.band = w.band < 0 ? s : w.band;
     rw.beta = w.model == WettingModel::kNone ? 0.0f : w.beta;
-    if (w.contact_angle_deg >= 0) rw.beta = contact_angle_table::kBeta;
+    if (w.contact_angle_deg >= 0) {  // the user's word, in degrees (validated in range)
+      rw.k_ift = contact_angle_table::k_ift_for(w.contact_angle_deg);
+      rw.c = contact_angle_table::kThreshold;
+      rw.beta = contact_angle_table::kBeta;
+      WettingConfig& used = scene.solids[si].wetting;  // what summary.json reports
+      used.k_ift = rw.k_ift;
+      used.c = rw.c;
+      used.beta = rw.beta;
+    }
   }
   const std::size_t nb = b.x.size();
   b.vx.assign(nb, 0);
