@@ -12,9 +12,10 @@ namespace shizuku {
 namespace {
 
 void expect_matches_brute_force(const std::vector<float>& x0, const std::vector<float>& y0,
-                                const std::vector<float>& z0, Vec3 lo, Vec3 hi, float h) {
+                                const std::vector<float>& z0, Vec3 lo, Vec3 hi, float h,
+                                float cell = 0) {
   Grid g;
-  g.setup(lo, hi, h);
+  g.setup(lo, hi, cell > 0 ? cell : h, h);
   std::vector<uint32_t> order;
   g.sort(x0.data(), y0.data(), z0.data(), x0.size(), order);
   ASSERT_EQ(order.size(), x0.size());
@@ -55,6 +56,19 @@ TEST(Grid, MatchesBruteForceOnRandomPoints) {
   expect_matches_brute_force(x, y, z, {0, 0, 0}, {1, 0.5f, 1}, 0.07f);
 }
 
+TEST(Grid, MatchesBruteForceWithCellsOfHalfTheRadius) {
+  // The simulator's grids use cells of h / 2 and search two cells on each side.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  std::vector<float> x, y, z;
+  for (int i = 0; i < 3000; ++i) {
+    x.push_back(u(rng));
+    y.push_back(0.5f * u(rng));
+    z.push_back(u(rng));
+  }
+  expect_matches_brute_force(x, y, z, {0, 0, 0}, {1, 0.5f, 1}, 0.07f, 0.035f);
+}
+
 TEST(Grid, MatchesBruteForceOnCellBordersAndGridEdges) {
   // Points exactly on cell faces and on the grid's bounding faces.
   const float h = 0.25f;
@@ -67,11 +81,12 @@ TEST(Grid, MatchesBruteForceOnCellBordersAndGridEdges) {
         z.push_back(0.125f * float(k));
       }
   expect_matches_brute_force(x, y, z, {0, 0, 0}, {1, 1, 1}, h);
+  expect_matches_brute_force(x, y, z, {0, 0, 0}, {1, 1, 1}, h, 0.5f * h);
 }
 
 TEST(Grid, SortIsStableAndDropsOutsidePoints) {
   Grid g;
-  g.setup({0, 0, 0}, {1, 1, 1}, 0.5f);
+  g.setup({0, 0, 0}, {1, 1, 1}, 0.5f, 0.5f);
   const std::vector<float> x{0.1f, 0.9f, 0.2f, 5.0f, 0.15f};
   const std::vector<float> y{0.1f, 0.1f, 0.1f, 0.1f, 0.1f};
   const std::vector<float> z{0.1f, 0.1f, 0.1f, 0.1f, 0.1f};

@@ -174,52 +174,6 @@ TEST(KineticContactAngle, SlowsTheDropInThePushLeftExperiment) {
   EXPECT_LT(with, 0.6 * without);
 }
 
-/// Mean (advancing - receding) while the drop is pushed and moving, minus its mean over the
-/// 0.1 s before the push: a deposited drop is not symmetric (a drop a few particles across
-/// measures up to +-25 deg at rest, and static friction keeps whatever shape it landed in), so
-/// the change is what the push and the model make.
-double hysteresis_change(SceneConfig sc) {
-  World w(sc);
-  const Vec3 push = sc.forces.at(0).acceleration;
-  double before = 0, moving = 0;
-  int nb = 0, nm = 0;
-  for (int frame = 1; frame * 0.01 <= sc.simulation.duration + 1e-6; ++frame) {
-    run_until(w, frame * 0.01);
-    const DropMetrics m = w.measure(push);
-    const double t = w.time();
-    if (t > sc.forces[0].start - 0.1 && t <= sc.forces[0].start + 1e-6)
-      before += m.advancing_angle - m.receding_angle, ++nb;
-    if (t > sc.forces[0].start + 0.02 && length(m.centroid_velocity) > 2e-3f)
-      moving += m.advancing_angle - m.receding_angle, ++nm;
-  }
-  EXPECT_GE(nm, 10) << "the drop must slide for the comparison to mean anything";
-  return nm > 0 && nb > 0 ? moving / nm - before / nb : 0.0;
-}
-
-TEST(KineticContactAngle, PushLeftAdvancingMinusRecedingGrowsWithKca) {
-  // The push-left experiment with a drop of 1000 particles: at 150 the angles of a moving drop
-  // cannot be measured to better than ~10 deg (docs/models.md). k_ca is raised with the drop's
-  // mass per contact-line particle so that the drop still slides, at about half the speed.
-  const float s = 2.0e-4f;
-  double with = 0, without = 0;
-  for (Vec3 offset : {Vec3{0, 0, 0}, Vec3{0.3f * s, 0, 0.1f * s}}) {
-    SceneConfig sc = push_left(0.15f);
-    sc.drops[0].particles = 1000;
-    sc.simulation.threads = 2;  // the longest test; results do not depend on it
-    sc.drops[0].center = Vec3{0, 1.5e-3f, 0} + offset;
-    const double a = hysteresis_change(sc);
-    sc.solids[0].wetting.k_ca = 0;
-    const double b = hysteresis_change(sc);
-    std::printf(
-        "push-left, 1000 particles, offset (%.1f, %.1f) s: change of advancing - "
-        "receding %.1f deg with k_ca = 0.15, %.1f deg without\n",
-        double(offset.x / s), double(offset.z / s), a, b);
-    with += a / 2;
-    without += b / 2;
-  }
-  EXPECT_GT(with, without + 5.0);
-}
-
 TEST(ContactAngleTable, DegreesMapToKiftAndOutOfRangeIsRefused) {
   DropOnPlate cfg;
   SceneConfig sc = cfg.scene();

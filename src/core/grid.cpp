@@ -5,10 +5,11 @@
 
 namespace shizuku {
 
-void Grid::setup(Vec3 lo, Vec3 hi, float cell) {
+void Grid::setup(Vec3 lo, Vec3 hi, float cell, float radius) {
   lo_ = lo;
   cell_ = cell;
   inv_cell_ = 1.0f / cell;
+  reach_ = std::max(1, static_cast<int>(std::ceil(radius / cell - 1e-4f)));
   const float ext[3] = {hi.x - lo.x, hi.y - lo.y, hi.z - lo.z};
   std::size_t total = 1;
   for (int a = 0; a < 3; ++a) {

@@ -15,8 +15,9 @@ namespace shizuku {
 
 class Grid {
  public:
-  /// Covers [lo, hi] with cells of size `cell`. Cheap; call before sort().
-  void setup(Vec3 lo, Vec3 hi, float cell);
+  /// Covers [lo, hi] with cells of size `cell`; queries find every point within `radius`
+  /// (cell = radius / k for an integer k >= 1). Cheap; call before sort().
+  void setup(Vec3 lo, Vec3 hi, float cell, float radius);
 
   /// Computes the stable permutation that sorts the points by cell: after it, point k of the
   /// sorted order is old point order[k]. Points outside the grid are dropped (they do not
@@ -24,15 +25,15 @@ class Grid {
   void sort(const float* x, const float* y, const float* z, std::size_t n,
             std::vector<uint32_t>& order);
 
-  /// Calls f(begin, end) for each contiguous range of sorted indices of the 27 cells around p
-  /// (9 rows of 3 cells), in a fixed order.
+  /// Calls f(begin, end) for each contiguous range of sorted indices of the cells within the
+  /// search radius of p's cell (rows along x are contiguous), in a fixed order.
   template <class F>
   void for_each_neighbour_range(float px, float py, float pz, F&& f) const {
-    const int cx = coord(px, 0), cy = coord(py, 1), cz = coord(pz, 2);
-    const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, dims_[0] - 1);
+    const int cx = coord(px, 0), cy = coord(py, 1), cz = coord(pz, 2), k = reach_;
+    const int x0 = std::max(cx - k, 0), x1 = std::min(cx + k, dims_[0] - 1);
     if (x0 > x1) return;
-    const int y0 = std::max(cy - 1, 0), y1 = std::min(cy + 1, dims_[1] - 1);
-    const int z0 = std::max(cz - 1, 0), z1 = std::min(cz + 1, dims_[2] - 1);
+    const int y0 = std::max(cy - k, 0), y1 = std::min(cy + k, dims_[1] - 1);
+    const int z0 = std::max(cz - k, 0), z1 = std::min(cz + k, dims_[2] - 1);
     for (int iz = z0; iz <= z1; ++iz) {
       for (int iy = y0; iy <= y1; ++iy) {
         const std::size_t row = (static_cast<std::size_t>(iz) * dims_[1] + iy) * dims_[0];
@@ -61,6 +62,7 @@ class Grid {
 
   Vec3 lo_;
   float cell_ = 1, inv_cell_ = 1;
+  int reach_ = 1;  // cells searched on each side
   int dims_[3] = {0, 0, 0};
   std::vector<uint32_t> start_;  // cells() + 1 entries: first sorted index of each cell
   std::vector<uint32_t> keys_;   // scratch: cell of each input point

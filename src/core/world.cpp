@@ -46,6 +46,10 @@ double seconds_since(Clock::time_point t0) {
 /// smooth enough that pinning comes from the wetting models, where it belongs.
 constexpr float kBoundarySpacing = 0.5f;
 
+/// Grid cells of h / 2: a query scans 5^3 cells (~125 s^3 of candidates) instead of 3^3 cells
+/// of h (~216 s^3) for the ~33 s^3 inside the support (docs/performance.md).
+constexpr float kCellFraction = 0.5f;
+
 /// Wetting parameters of one solid, resolved to SI.
 struct SolidWetting {
   WettingModel model = WettingModel::kNone;
@@ -257,7 +261,8 @@ World::Impl::Impl(const SceneConfig& sc) : scene(sc) {
 
   // --- boundary grid and volumes: Psi_b = rho0 / sum_k W_bk (Akinci 2012, Eq. 4) ---
   if (nb > 0) {
-    boundary_grid.setup(lo - Vec3{k.h, k.h, k.h}, hi + Vec3{k.h, k.h, k.h}, k.h);
+    boundary_grid.setup(lo - Vec3{k.h, k.h, k.h}, hi + Vec3{k.h, k.h, k.h}, kCellFraction * k.h,
+                        k.h);
     boundary_grid.sort(b.x.data(), b.y.data(), b.z.data(), nb, order);
     permute_all(order, b.x, b.y, b.z, b.nx, b.ny, b.nz, b.solid);
     for (std::size_t i = 0; i < nb; ++i) {
@@ -357,7 +362,7 @@ void World::Impl::phase_neighbour_search() {
   }
   lo = {std::max(lo.x, domain_lo.x), std::max(lo.y, domain_lo.y), std::max(lo.z, domain_lo.z)};
   hi = {std::min(hi.x, domain_hi.x), std::min(hi.y, domain_hi.y), std::min(hi.z, domain_hi.z)};
-  fluid_grid.setup(lo, hi, k.h);
+  fluid_grid.setup(lo, hi, kCellFraction * k.h, k.h);
   fluid_grid.sort(f.x.data(), f.y.data(), f.z.data(), n, order);
   // The state is what a permutation must carry; derived arrays are recomputed below.
   permute_all(order, f.x, f.y, f.z, f.vx, f.vy, f.vz, f.id);
