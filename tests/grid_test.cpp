@@ -44,28 +44,28 @@ void expect_matches_brute_force(const std::vector<float>& x0, const std::vector<
   }
 }
 
-TEST(Grid, MatchesBruteForceOnRandomPoints) {
-  std::mt19937 rng(7);
+/// 3000 random points in [0,1] x [0,0.5] x [0,1].
+void random_points(unsigned seed, std::vector<float>& x, std::vector<float>& y,
+                   std::vector<float>& z) {
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
-  std::vector<float> x, y, z;
   for (int i = 0; i < 3000; ++i) {
     x.push_back(u(rng));
     y.push_back(0.5f * u(rng));
     z.push_back(u(rng));
   }
+}
+
+TEST(Grid, MatchesBruteForceOnRandomPoints) {
+  std::vector<float> x, y, z;
+  random_points(7, x, y, z);
   expect_matches_brute_force(x, y, z, {0, 0, 0}, {1, 0.5f, 1}, 0.07f);
 }
 
 TEST(Grid, MatchesBruteForceWithCellsOfHalfTheRadius) {
   // The simulator's grids use cells of h / 2 and search two cells on each side.
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<float> u(0.0f, 1.0f);
   std::vector<float> x, y, z;
-  for (int i = 0; i < 3000; ++i) {
-    x.push_back(u(rng));
-    y.push_back(0.5f * u(rng));
-    z.push_back(u(rng));
-  }
+  random_points(11, x, y, z);
   expect_matches_brute_force(x, y, z, {0, 0, 0}, {1, 0.5f, 1}, 0.07f, 0.035f);
 }
 

@@ -524,7 +524,7 @@ void World::Impl::phase_forces(float dt) {
         // cohesion (attraction > 0 pulls i towards j) and curvature, symmetrised by K_ij
         const float coh = -kij * gs_over_m * akinci2013::cohesion_force(r * inv_h) * inv_r;
         const float s_pair = pterm + vterm + coh;
-        const float xw = xsph * kij * (m / rho0) * kernel.W(r);
+        const float xw = xsph > 0 ? xsph * kij * (m / rho0) * kernel.W(r) : 0.0f;
         ax += s_pair * dx - kij * curv * (nxi - f.nx[j]) + xw * (f.vx[j] - vxi);
         ay += s_pair * dy - kij * curv * (nyi - f.ny[j]) + xw * (f.vy[j] - vyi);
         az += s_pair * dz - kij * curv * (nzi - f.nz[j]) + xw * (f.vz[j] - vzi);
