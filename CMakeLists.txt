@@ -78,6 +78,15 @@ if(SHIZUKU_BUILD_TESTS)
   add_dependencies(shizuku_tests shizuku)
   include(GoogleTest)
   gtest_discover_tests(shizuku_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+  # Long validation runs (minutes each): label `validation`, run by scripts/validate.sh and
+  # left out of the CI command (scripts/test.sh runs `ctest -LE validation`).
+  add_executable(shizuku_validation tests/validation/kinetic_hysteresis_test.cpp)
+  target_include_directories(shizuku_validation PRIVATE src/core tests)
+  target_link_libraries(shizuku_validation PRIVATE shizuku_io GTest::gtest_main)
+  target_compile_definitions(shizuku_validation PRIVATE SHIZUKU_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(shizuku_validation DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 3600 LABELS validation)
 endif()
 
 if(SHIZUKU_BUILD_BENCH)

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# Installs, builds and runs the whole test suite (CTest). About 5 minutes on 2 cores.
+# Installs, builds and runs the test suite (CTest) except the long validation runs. About 3
+# minutes on 2 cores including the build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install_deps.sh
 mkdir -p build
 bash scripts/build.sh
 # Tests run two at a time; each world then uses one thread (the determinism test sets its own).
+# The long validation runs (label `validation`) are scripts/validate.sh.
 cd build
-OMP_NUM_THREADS=1 ctest -j"$(nproc)" --output-on-failure
+OMP_NUM_THREADS=1 ctest -j"$(nproc)" -LE validation --output-on-failure

@@ -1,0 +1,81 @@
+// Long validation (not in CI; `bash scripts/validate.sh`, about 8 minutes on 2 cores):
+// the paper's claim that the kinetic contact-angle term makes the advancing angle of a pushed
+// drop exceed its receding one, tested on an ensemble.
+//
+// Why an ensemble: the push-left runs are chaotic. A deposited drop is frozen by static
+// friction into an asymmetric shape, and two runs that differ only in the order of float sums
+// (or in a start offset of a fraction of a spacing) differ by tens of degrees; a two-run
+// comparison passed in one build and failed in the next (docs/models.md). Six starting
+// positions at 1000 particles average that scatter down.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "drop_fixture.hpp"
+#include "shizuku/io/scene_reader.hpp"
+
+namespace shizuku {
+namespace {
+
+struct Hysteresis {
+  double before = 0;  ///< mean adv - rec over the 0.1 s before the push
+  double moving = 0;  ///< mean adv - rec while the drop is pushed and slides
+  int moving_frames = 0;
+};
+
+Hysteresis run(SceneConfig sc) {
+  World w(sc);
+  const Vec3 push = sc.forces.at(0).acceleration;
+  Hysteresis h;
+  int nb = 0;
+  for (int frame = 1; frame * 0.01 <= sc.simulation.duration + 1e-6; ++frame) {
+    testing::run_until(w, frame * 0.01);
+    const DropMetrics m = w.measure(push);
+    const double t = w.time();
+    if (t > sc.forces[0].start - 0.1 && t <= sc.forces[0].start + 1e-6)
+      h.before += m.advancing_angle - m.receding_angle, ++nb;
+    if (t > sc.forces[0].start + 0.02 && length(m.centroid_velocity) > 2e-3f)
+      h.moving += m.advancing_angle - m.receding_angle, ++h.moving_frames;
+  }
+  if (nb > 0) h.before /= nb;
+  if (h.moving_frames > 0) h.moving /= h.moving_frames;
+  return h;
+}
+
+TEST(KineticHysteresisValidation, PushLeftEnsembleAdvancingExceedsRecedingWithKca) {
+  const float s = 2.0e-4f;
+  const float offsets[6][2] = {{0, 0},       {0.3f, 0.1f},  {0.15f, 0.35f},
+                               {0.4f, 0.2f}, {0.1f, 0.45f}, {0.45f, 0.3f}};
+  double with_change = 0, without_change = 0, with_moving = 0, without_moving = 0;
+  for (const auto& o : offsets) {
+    SceneConfig sc = io::load_scene(std::string(SHIZUKU_SOURCE_DIR) + "/scenes/push_left.json");
+    // 1000 particles; k_ca raised with the mass per contact-line particle so that the drop
+    // still slides under 6 m/s^2, at about half the speed.
+    sc.drops[0].particles = 1000;
+    sc.drops[0].center = {o[0] * s, 1.5e-3f, o[1] * s};
+    sc.solids[0].wetting.k_ca = 0.15f;
+    sc.simulation.threads = 2;  // results do not depend on it
+    const Hysteresis a = run(sc);
+    sc.solids[0].wetting.k_ca = 0;
+    const Hysteresis b = run(sc);
+    ASSERT_GE(a.moving_frames, 10);
+    ASSERT_GE(b.moving_frames, 10);
+    std::printf(
+        "offset (%.2f, %.2f) s: adv - rec while sliding %.1f (change %.1f) with k_ca, "
+        "%.1f (change %.1f) without\n",
+        double(o[0]), double(o[1]), a.moving, a.moving - a.before, b.moving, b.moving - b.before);
+    with_change += (a.moving - a.before) / 6;
+    without_change += (b.moving - b.before) / 6;
+    with_moving += a.moving / 6;
+    without_moving += b.moving / 6;
+  }
+  std::printf(
+      "ensemble of 6: adv - rec while sliding %.1f with k_ca, %.1f without; change from "
+      "before the push %.1f with, %.1f without\n",
+      with_moving, without_moving, with_change, without_change);
+  EXPECT_GT(with_moving, without_moving + 5.0);
+  EXPECT_GT(with_change, without_change + 5.0);
+}
+
+}  // namespace
+}  // namespace shizuku
