@@ -22,6 +22,7 @@ for scene in ["push_left", "push_left_no_kinetic"]:
     b = sum(float(r["receding_angle"]) for r in rows) / len(rows)
     print(f"{scene:24} {a:10.1f} {b:9.1f} {a - b:8.1f}   ({len(rows)} frames)")
 print("A 150-particle drop is a few particles across: single runs scatter by +-10-25 deg,")
-print("so one pair of runs is not evidence either way (docs/models.md, kinetic contact angle).")
+print("so one pair of runs is not evidence either way; bash scripts/validate.sh runs the ensemble")
+print("at 1000 particles (docs/models.md, kinetic contact angle).")
 print("results: out/push_left/ and out/push_left_no_kinetic/ (summary.json, metrics.csv, frames/)")
 PY
