@@ -3,9 +3,7 @@
 # the left, with and without the kinetic contact-angle model — and print the angles of both.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install_deps.sh
-mkdir -p build
-bash scripts/build.sh
+bash scripts/setup.sh
 for scene in push_left push_left_no_kinetic; do
   ./build/shizuku run "scenes/$scene.json" --out "out/$scene"
 done

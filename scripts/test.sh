@@ -3,9 +3,7 @@
 # minutes on 2 cores including the build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install_deps.sh
-mkdir -p build
-bash scripts/build.sh
+bash scripts/setup.sh
 # Tests run two at a time; each world then uses one thread (the determinism test sets its own).
 # The long validation runs (label `validation`) are scripts/validate.sh.
 cd build

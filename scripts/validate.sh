@@ -3,8 +3,6 @@
 # kinetic contact-angle hysteresis ensemble (12 runs of a 1000-particle drop, ~8 min on 2 cores).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install_deps.sh
-mkdir -p build
-bash scripts/build.sh
+bash scripts/setup.sh
 cd build
 ctest -L validation --output-on-failure -V | grep -E "offset|ensemble|Passed|Failed|tests passed"
