@@ -92,6 +92,7 @@ if(SHIZUKU_BUILD_VIEWER)
     apps/viewer/controls.cpp
     apps/viewer/session.cpp
     apps/viewer/solid_mesh.cpp
+    apps/viewer/visibility.cpp
     apps/viewer/png.cpp
   )
   target_include_directories(shizuku_viewer_logic PUBLIC apps/viewer)

@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -197,6 +198,42 @@ TEST_F(ViewerHeadless, WaterModeRendersADropNotParticles) {
     }
   EXPECT_EQ(red, 0);
   EXPECT_GT(water, 500);
+}
+
+TEST_F(ViewerHeadless, SkippingBuriedParticlesChangesAlmostNoPixel) {
+  // A 10,000-particle drop, settled enough for its interior to pack at rest density: the
+  // particles with a full kernel sphere are not drawn, and the picture is the same but for
+  // what the gaps between surface sprites show (3.6 % of the drop's pixels when measured;
+  // skipping from 27 neighbours instead of 31 loses whole surface sprites, 15 %).
+  const std::string scene = std::string(SHIZUKU_SOURCE_DIR) + "/scenes/bench_drop.json";
+  Image im[2];
+  std::size_t drawn[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    const fs::path shot = dir_ / (k == 0 ? "culled.png" : "all.png");
+    const Result r = run(std::string(SHIZUKU_BINARY) + " view " + scene +
+                         " --particles 10000 --threads 1 --frames 150 --sim-per-frame 2e-5"
+                         " --no-ui --size 640x360 --camera 30,25,0.012 --screenshot " +
+                         shot.string() + (k == 0 ? "" : " --no-cull"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    const std::size_t at = r.output.find(" drawn)");
+    ASSERT_NE(at, std::string::npos) << r.output;
+    drawn[k] = std::stoul(r.output.substr(r.output.rfind('(', at) + 1));
+    ASSERT_TRUE(im[k].load(shot.string()));
+  }
+  EXPECT_EQ(drawn[1], 10000u);
+  EXPECT_LT(drawn[0], 5000u) << "the interior should be skipped";
+  int fluid = 0, differ = 0;
+  for (int y = 0; y < kH; ++y)
+    for (int x = 0; x < kW; ++x) {
+      if (!im[1].blue(x, y)) continue;
+      ++fluid;
+      const unsigned char *a = im[0].at(x, y), *b = im[1].at(x, y);
+      int d = 0;
+      for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a[c]) - int(b[c])));
+      differ += d > 48;
+    }
+  EXPECT_GT(fluid, 2000);
+  EXPECT_LT(differ, fluid * 6 / 100) << differ << " of " << fluid << " fluid pixels differ";
 }
 
 TEST_F(ViewerHeadless, WindowUnderXvfb) {

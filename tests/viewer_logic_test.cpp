@@ -9,6 +9,7 @@
 #include "session.hpp"
 #include "shizuku/io/scene_reader.hpp"
 #include "solid_mesh.hpp"
+#include "visibility.hpp"
 
 namespace shizuku::viewer {
 namespace {
@@ -275,6 +276,29 @@ TEST(ViewerSession, TiltPushWettingDropAndReset) {
   EXPECT_EQ(s.world().fluid().size(), n0);
   EXPECT_EQ(s.world().time(), 0.0);
   EXPECT_FLOAT_EQ(s.world().scene().solids[0].wetting.k_ift, 0.8f);  // kept across reset
+}
+
+TEST(ViewerVisibility, BuriedParticlesGoLastAndFlaggedOnesAlwaysShow) {
+  FluidParticles f;
+  f.resize(4);
+  for (std::size_t i = 0; i < 4; ++i) {
+    f.x[i] = float(i);
+    f.y[i] = f.z[i] = 0;
+    f.flags[i] = 0;
+  }
+  f.neighbours = {33, 24, uint16_t(kBuriedNeighbours), 35};
+  f.flags[3] = kNearSolid;  // its kernel sphere is cut by the solid: it may show
+  std::vector<float> out;
+  ASSERT_EQ(pack_visible_first(f, true, &out), 2u);
+  ASSERT_EQ(out.size(), 16u);
+  EXPECT_EQ(out[0], 1.0f);  // the surface particle, then the one beside the solid
+  EXPECT_EQ(out[4], 3.0f);
+  EXPECT_EQ(out[7], float(kNearSolid));
+  EXPECT_EQ(out[8] + out[12], 2.0f);  // the buried ones (0 and 2) fill the rest
+  EXPECT_EQ(pack_visible_first(f, false, &out), 4u);
+  EXPECT_EQ(out[0], 0.0f);    // unculled: in particle order
+  f.neighbours.assign(4, 0);  // before the first step: nothing is buried
+  EXPECT_EQ(pack_visible_first(f, true, &out), 4u);
 }
 
 }  // namespace

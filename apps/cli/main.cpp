@@ -71,6 +71,8 @@ int main(int argc, char** argv) {
   view_cmd->add_option("--size", view_size, "Framebuffer size WIDTHxHEIGHT (1280x720)");
   view_cmd->add_option("--mode", view.mode, "particles | water");
   view_cmd->add_flag("--no-ui", view.no_ui, "Hide the control panel");
+  view_cmd->add_flag("--no-cull", view.no_cull,
+                     "Draw every particle, also those buried under two layers of others");
   view_cmd->add_flag("--window", view.window, "With --frames: a window (X, e.g. xvfb-run)");
   view_cmd->add_flag("--paused", view.paused, "Start paused");
   view_cmd->add_option("--sim-per-frame", view.sim_per_frame,

@@ -23,8 +23,8 @@
 #include "gl/renderer.hpp"
 #include "png.hpp"
 #include "session.hpp"
-#include "shizuku/io/scene_reader.hpp"
 #include "shizuku/calibration.hpp"
+#include "shizuku/io/scene_reader.hpp"
 
 namespace shizuku::viewer {
 
@@ -117,6 +117,7 @@ class App {
     if (opt.tilt.size() == 2) session_.tilt = {opt.tilt[0], opt.tilt[1]};
     settings_.mode = opt.mode == "water" ? DrawMode::kWater : DrawMode::kParticles;
     show_ui_ = !opt.no_ui;
+    settings_.cull_buried = !opt.no_cull;
     camera_ = default_camera(session_.world(), session_.tilt);
     if (opt.camera.size() == 3) {
       camera_.yaw = opt.camera[0] * kDeg;
@@ -229,10 +230,11 @@ class App {
   void print_summary() const {
     const double n = double(std::max<long long>(stats_.frames, 1));
     std::printf(
-        "frames %lld, %zu particles, %.1f fps (%.2f ms draw + UI, %.2f ms simulation per "
+        "frames %lld, %zu particles (%zu drawn), %.1f fps (%.2f ms draw + UI, %.2f ms simulation "
+        "per "
         "frame), %.1f steps/frame, %.3g particle-steps/s, real-time factor %.3g, "
         "%.2f ms CPU per frame (all threads)\n",
-        stats_.frames, session_.world().fluid().size(),
+        stats_.frames, session_.world().fluid().size(), renderer_->drawn_particles(),
         stats_.total_wall > 0 ? n / stats_.total_wall : 0.0, 1e3 * stats_.total_draw / n,
         1e3 * stats_.total_sim_wall / n, double(stats_.total_steps) / n,
         stats_.total_sim_wall > 0 ? double(stats_.total_particle_steps) / stats_.total_sim_wall
@@ -400,6 +402,10 @@ class App {
     ImGui::RadioButton("water (W)", &mode, 1);
     ImGui::SameLine();
     ImGui::Checkbox("boundary (B)", &settings_.show_boundary);
+    ImGui::SameLine();
+    ImGui::Checkbox("skip buried", &settings_.cull_buried);
+    ImGui::SameLine();
+    ImGui::TextDisabled("%zu drawn", renderer_->drawn_particles());
     settings_.mode = mode == 1 ? DrawMode::kWater : DrawMode::kParticles;
     if (ImGui::CollapsingHeader("Speed")) {
       float target_fps = float(1.0 / session_.controller.target_frame_seconds);

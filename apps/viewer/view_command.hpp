@@ -18,6 +18,7 @@ struct ViewOptions {
   int width = 1280, height = 720;
   std::string mode = "particles";  ///< particles | water
   bool no_ui = false;              ///< hide the control panel
+  bool no_cull = false;            ///< draw buried particles too (visibility.hpp)
   bool window = false;             ///< with --frames: use a window (X) instead of EGL
   bool paused = false;             ///< start paused
   /// Simulated seconds per frame; < 0 = automatic (1/60 with --frames, the substep

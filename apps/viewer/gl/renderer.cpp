@@ -7,6 +7,7 @@
 #include <string>
 
 #include "../solid_mesh.hpp"
+#include "../visibility.hpp"
 #include "shaders.hpp"
 
 namespace shizuku::viewer {
@@ -187,16 +188,8 @@ void Renderer::resize(int width, int height) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-void Renderer::upload_particles(const World& world) {
-  const FluidParticles& f = world.fluid();
-  const std::size_t n = f.size();
-  staging_.resize(4 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    staging_[4 * i + 0] = f.x[i];
-    staging_[4 * i + 1] = f.y[i];
-    staging_[4 * i + 2] = f.z[i];
-    staging_[4 * i + 3] = i < f.flags.size() ? float(f.flags[i]) : 0.0f;
-  }
+void Renderer::upload_particles(const World& world, bool cull) {
+  visible_ = pack_visible_first(world.fluid(), cull, &staging_);
   glBindBuffer(GL_ARRAY_BUFFER, fluid_vbo_);
   // Orphan, then fill: no stall on the previous frame's buffer.
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(staging_.size() * sizeof(float)), nullptr,
@@ -275,7 +268,7 @@ void Renderer::draw_spheres(GLuint program, GLuint vao, GLsizei count, float rad
 
 void Renderer::draw(const World& world, const OrbitCamera& camera, const Tilt& tilt,
                     const DrawSettings& st) {
-  upload_particles(world);
+  upload_particles(world, st.cull_buried);
   const float aspect = float(width_) / float(height_);
   const Mat4 model = mat4_from(plate_rotation(tilt));
   const Mat4 view = camera.view();
@@ -291,6 +284,7 @@ void Renderer::draw(const World& world, const OrbitCamera& camera, const Tilt& t
 
   const float s = world.constants().spacing;
   const GLsizei n = GLsizei(world.fluid().size());
+  const GLsizei visible = GLsizei(visible_);  // sprites that can show; thickness needs all n
   const Vec3 blue{0.22f, 0.50f, 0.92f};
 
   glViewport(0, 0, width_, height_);
@@ -305,8 +299,8 @@ void Renderer::draw(const World& world, const OrbitCamera& camera, const Tilt& t
                  0.35f * world.constants().boundary_spacing, {0.55f, 0.55f, 0.52f}, false, model,
                  view, proj, point_scale_);
   if (st.mode == DrawMode::kParticles) {
-    draw_spheres(sphere_lit_prog_, fluid_vao_, n, st.particle_scale * s, blue, st.show_ift, model,
-                 view, proj, point_scale_);
+    draw_spheres(sphere_lit_prog_, fluid_vao_, visible, st.particle_scale * s, blue, st.show_ift,
+                 model, view, proj, point_scale_);
     draw_sky(camera);
     return;
   }
@@ -368,7 +362,7 @@ void Renderer::draw(const World& world, const OrbitCamera& camera, const Tilt& t
   // Nearest surface depth, into the solids' depth buffer (no longer needed afterwards).
   glBindFramebuffer(GL_FRAMEBUFFER, depth_fbo_[0]);
   glClear(GL_COLOR_BUFFER_BIT);
-  draw_spheres(sphere_depth_prog_, fluid_vao_, n, radius, blue, false, model, view, proj,
+  draw_spheres(sphere_depth_prog_, fluid_vao_, visible, radius, blue, false, model, view, proj,
                half_scale);
   // Bilateral smoothing, separable, ping-pong 0 -> 1 -> 0.
   glDisable(GL_DEPTH_TEST);

@@ -25,6 +25,7 @@ struct DrawSettings {
   float water_scale = 1.2f;     ///< sprite radius in spacings (water mode)
   float smoothing = 2.0f;       ///< water depth-smoothing width in spacings
   int smoothing_iterations = 2;
+  bool cull_buried = true;  ///< skip particles buried under two layers (visibility.hpp)
 };
 
 class Renderer {
@@ -48,9 +49,11 @@ class Renderer {
   void blit_to_window(int window_width, int window_height);
   /// Reads the final target as RGBA8, top row first.
   void read_rgba(std::vector<std::uint8_t>* pixels);
+  /// Fluid particles drawn as sprites in the last frame (the ones not buried).
+  std::size_t drawn_particles() const { return visible_; }
 
  private:
-  void upload_particles(const World& world);
+  void upload_particles(const World& world, bool cull);
   void draw_spheres(GLuint program, GLuint vao, GLsizei count, float radius, Vec3 color,
                     bool use_flags, const Mat4& model, const Mat4& view, const Mat4& proj,
                     float point_scale);
@@ -76,6 +79,7 @@ class Renderer {
   std::size_t boundary_count_ = 0;
   const void* boundary_owner_ = nullptr;
   std::vector<float> staging_;
+  std::size_t visible_ = 0;  ///< the first visible_ particles of the buffer can be seen
 
   // Targets: final colour + depth; background colour + depth texture; fluid depth ping-pong;
   // thickness.
