@@ -261,13 +261,35 @@ TEST(ContactAngleTable, InterpolatesBetweenResolutionsInLogSpace) {
   EXPECT_THROW(calibration::parse_csv("nonsense\n"), std::invalid_argument);
 }
 
-TEST(ContactAngleTable, HysteresisMapsToKcaByFurmidge) {
+TEST(ContactAngleTable, HysteresisMapsToKcaByTheSlidingOnsetTable) {
   EXPECT_FLOAT_EQ(calibration::k_ca_for(100, 0), 0.0f);
-  const float k20 = calibration::k_ca_for(100, 20), k40 = calibration::k_ca_for(100, 40);
-  EXPECT_GT(k20, 0.0f);
-  EXPECT_NEAR(k40 / k20, 2.0f, 0.05f);  // nearly linear in the hysteresis at small angles
-  // (cos 90 - cos 110) / (2 n)
-  EXPECT_NEAR(k20, (0.0f + 0.34202f) / (2 * calibration::kRimRows), 1e-4f);
+  // (cos 80 - cos 100) = 0.347 lies between the table's 0.254 (k_ca 0.145) and 0.390 (0.285).
+  EXPECT_NEAR(calibration::hysteresis_retention(90, 20), 0.34730f, 1e-4f);
+  EXPECT_NEAR(calibration::k_ca_for(90, 20), 0.145f + (0.3473f - 0.254f) / 0.136f * 0.14f, 1e-3f);
+  float last = 0;
+  for (float h = 2; h <= 30; h += 2) {  // more hysteresis, more k_ca
+    const float k = calibration::k_ca_for(110, h);
+    EXPECT_GT(k, last) << h;
+    last = k;
+  }
+  // 0.555 is the most the kinetic term holds: about 32 deg around 90 deg.
+  EXPECT_NEAR(calibration::max_hysteresis_deg(90), 2 * std::asin(0.555f / 2) * 57.29578f, 0.01f);
+  EXPECT_TRUE(std::isnan(calibration::k_ca_for(90, 40)));
+  WettingConfig w;
+  w.contact_angle_deg = 90;
+  w.hysteresis_deg = 40;
+  const std::string e = calibration::resolve_degrees(w, 4.924f, "solids[0].wetting");
+  EXPECT_NE(e.find("solids[0].wetting.hysteresis_deg: 40 deg around 90 deg is more than the "
+                   "kinetic model holds; at most 32.2 deg"),
+            std::string::npos)
+      << e;
+  // The published materials the angle table reaches are within it too.
+  for (const char* m : {"ptfe", "car_paint_wax"}) {
+    WettingConfig mw;
+    mw.material = m;
+    EXPECT_EQ(calibration::resolve_degrees(mw, 4.924f, "w"), "") << m;
+    EXPECT_GT(mw.k_ca, 0.2f) << m;
+  }
 }
 
 }  // namespace

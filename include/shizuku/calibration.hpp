@@ -46,14 +46,28 @@ std::pair<float, float> angle_range(const Table& table, float resolution);
 /// angle_range are clamped (validate() refuses them first).
 float k_ift_for(const Table& table, float angle_deg, float resolution);
 
-/// Hysteresis -> Sato et al. k_ca. The kinetic force acts like friction at the contact line:
-/// summed over the IFT particles of a moving drop's rim, k_ca gamma s |v^.f^| gives
-/// F = 2 n k_ca gamma w (w the footprint diameter, n the effective rows of IFT particles,
-/// <|cos|> = 2/pi around the rim), and Furmidge's relation F = gamma w (cos th_R - cos th_A)
-/// gives k_ca = (cos th_R - cos th_A) / (2 n). n is measured (docs/calibration.md).
-inline constexpr float kRimRows = 1.2f;
-/// k_ca for advancing/receding angles (th_A = static + H/2, th_R = static - H/2).
+/// Hysteresis -> Sato et al. k_ca, by the sliding onset. Furmidge's relation says what a
+/// hysteresis holds on an incline: m g sin(alpha_c) = gamma w (cos th_R - cos th_A). The
+/// kinetic term is what holds a drop in this model (without it a drop slides at 5 deg), so
+/// k_ca is calibrated on what it holds: for each k_ca, the critical tilt alpha_c of a 2 mm
+/// water drop (500 particles, 90 deg) gives the retention m g sin(alpha_c) / (gamma w) that a
+/// hysteresis with that cos th_R - cos th_A would give (docs/calibration.md, measured with the
+/// bisection of tests/validation/sliding_test.cpp).
+struct RetentionPoint {
+  float k_ca;     ///< [gamma s]
+  float retains;  ///< m g sin(alpha_c) / (gamma w): the cos th_R - cos th_A it stands for
+};
+/// Measured 2026-12-13. Past k_ca = 0.5 the retention falls (k_ca 0.8 held 0.45): the table
+/// stops at its maximum.
+inline constexpr RetentionPoint kRetention[] = {
+    {0.0f, 0.0f}, {0.145f, 0.254f}, {0.285f, 0.390f}, {0.5f, 0.555f}};
+/// cos th_R - cos th_A for a static angle and hysteresis (th_A,R = static +- H/2, in 0-180).
+float hysteresis_retention(float static_deg, float hysteresis_deg);
+/// k_ca for advancing/receding angles th_A = static + H/2, th_R = static - H/2: the inverse of
+/// kRetention, piecewise linear; NaN where the hysteresis asks for more than it holds.
 float k_ca_for(float static_deg, float hysteresis_deg);
+/// The largest hysteresis [deg] around `static_deg` that k_ca can hold (kRetention's maximum).
+float max_hysteresis_deg(float static_deg);
 
 /// Resolves the angles a user gives (material, contact_angle_deg, hysteresis_deg) into model
 /// constants for a drop of `resolution`: fills k_ift, c, beta and k_ca, and the angles from

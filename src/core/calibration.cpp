@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -142,11 +144,31 @@ float k_ift_for(const Table& t, float angle_deg, float resolution) {
   return k_lo + b.w * (k_hi - k_lo);
 }
 
-float k_ca_for(float static_deg, float hysteresis_deg) {
+float hysteresis_retention(float static_deg, float hysteresis_deg) {
   const float rad = std::numbers::pi_v<float> / 180.0f;
   const float adv = std::min(180.0f, static_deg + 0.5f * hysteresis_deg);
   const float rec = std::max(0.0f, static_deg - 0.5f * hysteresis_deg);
-  return (std::cos(rec * rad) - std::cos(adv * rad)) / (2.0f * kRimRows);
+  return std::cos(rec * rad) - std::cos(adv * rad);
+}
+
+float k_ca_for(float static_deg, float hysteresis_deg) {
+  const float want = hysteresis_retention(static_deg, hysteresis_deg);
+  for (std::size_t i = 1; i < std::size(kRetention); ++i) {
+    const RetentionPoint a = kRetention[i - 1], b = kRetention[i];
+    if (want <= b.retains)
+      return a.k_ca + (want - a.retains) / (b.retains - a.retains) * (b.k_ca - a.k_ca);
+  }
+  return std::numeric_limits<float>::quiet_NaN();
+}
+
+float max_hysteresis_deg(float static_deg) {
+  const float most = kRetention[std::size(kRetention) - 1].retains;
+  float lo = 0, hi = 180;
+  for (int i = 0; i < 40; ++i) {
+    const float mid = 0.5f * (lo + hi);
+    (hysteresis_retention(static_deg, mid) <= most ? lo : hi) = mid;
+  }
+  return lo;
 }
 
 std::string resolve_degrees(WettingConfig& w, float resolution, const std::string& key) {
@@ -186,6 +208,12 @@ std::string resolve_degrees(WettingConfig& w, float resolution, const std::strin
     if (w.hysteresis_deg > 90)
       return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg; expected 0 to 90";
     w.k_ca = k_ca_for(w.contact_angle_deg, w.hysteresis_deg);
+    if (!(w.k_ca >= 0))
+      return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg around " +
+             num(w.contact_angle_deg) + " deg is more than the kinetic model holds; at most " +
+             num(std::round(10 * max_hysteresis_deg(w.contact_angle_deg)) / 10) +
+             " deg (docs/calibration.md, sliding onset)" +
+             (w.material.empty() ? "" : " (material '" + w.material + "')");
   }
   return {};
 }
