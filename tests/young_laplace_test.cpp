@@ -65,6 +65,14 @@ TEST(YoungLaplace, ProfileEndsAtTheContactLineWithTheGivenSlope) {
   EXPECT_NEAR(slope * 180 / std::numbers::pi, 70.0, 1.0);
 }
 
+TEST(YoungLaplace, AngleForFootprintInvertsTheProfile) {
+  const double lc = 2.72e-3, v = 8.2e-8;  // Bond number ~1
+  for (double theta : {45.0, 90.0, 150.0}) {
+    const SessileDrop d = young_laplace(v, theta, lc);
+    EXPECT_NEAR(angle_for_footprint(v, d.footprint_radius, lc), theta, 1e-3) << theta;
+  }
+}
+
 TEST(YoungLaplace, RefusesImpossibleInput) {
   EXPECT_THROW(young_laplace(-1, 90, kLc), std::invalid_argument);
   EXPECT_THROW(young_laplace(1e-9, 0, kLc), std::invalid_argument);
