@@ -161,12 +161,17 @@ if(SHIZUKU_BUILD_TESTS)
   # Long validation runs (minutes each): label `validation`, run by scripts/validate.sh and
   # left out of the CI command (scripts/test.sh runs `ctest -LE validation`).
   add_executable(shizuku_validation tests/validation/kinetic_hysteresis_test.cpp
-                                    tests/validation/wetting_physics_test.cpp)
+                                    tests/validation/wetting_physics_test.cpp
+                                    tests/validation/sliding_test.cpp)
   target_include_directories(shizuku_validation PRIVATE src/core tests)
   target_link_libraries(shizuku_validation PRIVATE shizuku_io GTest::gtest_main)
   target_compile_definitions(shizuku_validation PRIVATE SHIZUKU_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(shizuku_validation DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 3600 LABELS validation)
+  # The fast validation cases (seconds each) run in CI too: no `validation` label.
+  add_test(NAME validation_fast
+           COMMAND shizuku_validation --gtest_filter=*.Fast*)
+  set_tests_properties(validation_fast PROPERTIES TIMEOUT 600 LABELS quick)
 endif()
 
 if(SHIZUKU_BUILD_BENCH)

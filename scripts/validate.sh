@@ -1,26 +1,111 @@
 #!/usr/bin/env bash
-# Installs, builds and runs the long validation tests (CTest label `validation`, about 30 min
-# on 2 cores): the kinetic contact-angle hysteresis ensemble and the wetting-physics cases
-# (angles at two resolutions, shapes against Young-Laplace, puddle height). The wetting rows
-# are written to docs/validation.md as a table of measured against reference.
+# Installs, builds and runs the long validation tests (CTest label `validation`, about 40 min
+# on 2 cores): the kinetic contact-angle ensemble, the wetting-physics cases (angles at two
+# resolutions, shapes against Young-Laplace, puddle height) and the incline cases (sliding
+# onset against Furmidge, the kinetic model's advancing - receding against speed). Writes
+# docs/validation.md: the table of measured against reference, and the plots (gnuplot) in
+# docs/images/validation_*.png. Exit status 1 if any case is outside its tolerance.
+# Extra arguments go to ctest (e.g. -R Sliding to run only those cases).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-report="$PWD/docs/validation.md"
+root="$PWD"
+report="$root/docs/validation.md"
+rows="$root/build/validation-rows.md"
+data="$root/build/validation-data"
+rm -rf "$data" "$rows"
+mkdir -p "$data"
+start=$(date +%s)
+status=0
+(cd build && SHIZUKU_VALIDATION_REPORT="$rows" SHIZUKU_VALIDATION_DATA="$data" \
+  ctest -L validation --output-on-failure -V "$@" |
+  grep -E "measured|offset|ensemble|critical tilt|  tilt|Passed|Failed|tests passed") || status=$?
+seconds=$(($(date +%s) - start))
+touch "$rows"
+
+# Plots, where their data were written.
+if [[ -s "$data/kinetic_sweep.dat" ]]; then
+  # One line per k_ca (titled from the data's "# k_ca K (hysteresis H deg)" lines): sliding
+  # runs as filled symbols, pinned ones (speed ~0) open.
+  f="$data/kinetic_sweep.dat"
+  clauses=""
+  i=0
+  while read -r k h; do
+    t=$(printf "k_{ca} = %.2f (hysteresis %s deg)" "$k" "$h")
+    clauses+="\"$f\" index $i using 2:(\$4 > 0 ? \$3 : 1/0) with linespoints pt 7 lc $((i + 1)) title \"$t\", "
+    clauses+="\"$f\" index $i using 2:(\$4 > 0 ? 1/0 : \$3) with points pt 6 ps 1.5 lc $((i + 1)) notitle, "
+    i=$((i + 1))
+  done < <(awk '/^# k_ca/ {gsub(/[()]/, ""); print $3, $5}' "$f")
+  { gnuplot <<GP
+set terminal pngcairo size 800,500 font ",11"
+set output "$root/docs/images/validation_kinetic.png"
+set title "Sliding 2 mm drop, 90 deg, tilts 15-45 deg: advancing - receding (open: pinned)"
+set xlabel "downhill speed [mm/s]"; set ylabel "advancing - receding [deg]"
+set key top right; set grid; set yrange [0:*]; set xrange [-5:*]
+plot ${clauses%, }
+GP
+} || echo "validate: a plot failed (see above); the table is still written"
+fi
+if [[ -s "$data/sliding_onset.dat" ]]; then
+  crit=$(awk '/^# critical/ {print $3}' "$data/sliding_onset.dat")
+  furm=$(awk '/^# critical/ {print $5}' "$data/sliding_onset.dat")
+  { gnuplot <<GP
+set terminal pngcairo size 800,500 font ",11"
+set output "$root/docs/images/validation_sliding.png"
+set title "Sliding onset: 2 mm drop, 90 deg, 20 deg hysteresis"
+set xlabel "plate tilt [deg]"; set ylabel "downhill speed [mm/s]"
+set key top left; set grid
+set arrow from $crit, graph 0 to $crit, graph 1 nohead lw 2 lc rgb "black"
+set label "measured onset" at $crit, graph 0.92 offset 0.5,0
+set arrow from $furm, graph 0 to $furm, graph 1 nohead dt 2 lw 2 lc rgb "red"
+set label "Furmidge, k = 1, asked angles" at $furm, graph 0.84 offset 0.5,0 tc rgb "red"
+plot "$data/sliding_onset.dat" index 0 using 1:2 with linespoints pt 7 title "with hysteresis", \
+     "" index 1 using 1:2 with points pt 5 ps 1.5 title "without hysteresis"
+GP
+} || echo "validate: a plot failed (see above); the table is still written"
+fi
+
+if ls "$data"/profile_*.dat >/dev/null 2>&1; then
+  { gnuplot <<GP
+set terminal pngcairo size 1200,1300 font ",10"
+set output "$root/docs/images/validation_shapes.png"
+set multiplot layout 4,3 title "Settled drops (top particle of each radial bin + s) against Young-Laplace"
+set xlabel "r [mm]"; set ylabel "height [mm]"; set grid; set key top right font ",8"
+do for [t in "45 75 100 125"] {
+  do for [r in "10 27 61"] {
+    f = sprintf("$data/profile_%s_%s.dat", t, r)
+    set title sprintf("target %s deg, R = %.1f mm", t, r / 10.0)
+    set size ratio -1
+    plot f index 0 using 1:2 with points pt 7 ps 0.5 title "particles", \
+         f index 1 using 1:2 with lines lw 2 title "YL, target angle", \
+         f index 2 using 1:2 with lines dt 2 lw 2 title "YL, same footprint"
+  }
+}
+unset multiplot
+GP
+} || echo "validate: a plot failed (see above); the table is still written"
+fi
+
+pass=$(grep -c '| pass |' "$rows" || true)
+total=$(grep -c '^| ' "$rows" || true)
 tmp="$report.tmp"
 {
   echo "# Validation: measured against reference"
   echo
-  echo "Written by \`bash scripts/validate.sh\` on $(date -u +%Y-%m-%d) ($(nproc) cores). Cases:"
-  echo "[calibration.md](calibration.md#validation). Angles: absolute error; lengths: relative."
+  echo "Written by \`bash scripts/validate.sh\` on $(date -u +%Y-%m-%d) ($(nproc) cores, ${seconds} s,"
+  echo "commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown)). What each case is, how it is measured and what"
+  echo "the results mean: [calibration.md](calibration.md#validation). Angles: absolute error;"
+  echo "lengths: relative error."
   echo
   echo "| group | case | quantity | measured | reference | error | tolerance | result |"
   echo "|---|---|---|---|---|---|---|---|"
+  cat "$rows"
+  echo
+  echo "$pass of $total rows pass."
+  for img in validation_shapes validation_sliding validation_kinetic; do
+    [[ -s "docs/images/$img.png" ]] && { echo; echo "![$img](images/$img.png)"; }
+  done
 } > "$tmp"
-cd build
-status=0
-SHIZUKU_VALIDATION_REPORT="$tmp" ctest -L validation --output-on-failure -V |
-  grep -E "offset|ensemble|measured|Passed|Failed|tests passed" || status=$?
 mv "$tmp" "$report"
-echo "validate: wrote $report"
+echo "validate: wrote $report ($pass of $total rows pass, ${seconds} s)"
 exit $status

@@ -7,48 +7,29 @@
 // SHIZUKU_VALIDATION_REPORT set, the rows are also written there as a Markdown table.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "drop_fixture.hpp"
+#include "report.hpp"
 #include "shizuku/calibration.hpp"
 #include "shizuku/young_laplace.hpp"
 
 namespace shizuku {
 namespace {
 
-struct Row {
-  std::string group, case_name, quantity;
-  double measured, reference, tolerance;  // tolerance: absolute for angles, relative otherwise
-  bool relative;
-  bool pass() const {
-    const double err =
-        relative ? std::fabs(measured / reference - 1) : std::fabs(measured - reference);
-    return err <= tolerance;
-  }
-};
-
-std::vector<Row>& rows() {
-  static std::vector<Row> r;
-  return r;
-}
-
-void record(const Row& r) {
-  rows().push_back(r);
-  const double err = r.relative ? 100 * (r.measured / r.reference - 1) : r.measured - r.reference;
-  std::printf("%-12s %-34s %-10s measured %9.4g  reference %9.4g  error %+7.2f%s (tol %g%s) %s\n",
-              r.group.c_str(), r.case_name.c_str(), r.quantity.c_str(), r.measured, r.reference,
-              err, r.relative ? " %" : " deg", r.relative ? 100 * r.tolerance : r.tolerance,
-              r.relative ? " %" : " deg", r.pass() ? "ok" : "FAIL");
-  EXPECT_TRUE(r.pass()) << r.group << " " << r.case_name << " " << r.quantity;
-}
+using validation::record;
 
 /// A water drop of radius R at resolution R/s with a target static angle, settled on a plate.
-DropMetrics settle(float radius, float resolution, float angle_deg, float duration) {
+/// With `profile`, also its outline: (distance from the axis, height of the top particle + s)
+/// in bins one spacing wide.
+DropMetrics settle(float radius, float resolution, float angle_deg, float duration,
+                   std::vector<std::pair<double, double>>* profile = nullptr) {
   SceneConfig sc = calibration::experiment(resolution, 0.0f, 0.9f, 15.0f);
   const float s = radius / resolution;
   sc.simulation.particle_spacing = s;
@@ -60,10 +41,30 @@ DropMetrics settle(float radius, float resolution, float angle_deg, float durati
   sc.drops[0].center = {0, r + s, 0};
   World w(sc);
   testing::run_until(w, duration);
-  return w.measure();
+  const DropMetrics m = w.measure();
+  if (profile) {
+    const FluidParticles& f = w.fluid();
+    const float y0 = *std::min_element(f.y.begin(), f.y.end());
+    std::vector<double> top(std::size_t(8 * radius / s) + 1, -1);
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const double d = std::hypot(f.x[i] - m.centroid.x, f.z[i] - m.centroid.z);
+      const std::size_t bin = std::size_t(d / s);
+      if (bin < top.size()) top[bin] = std::max(top[bin], double(f.y[i] - y0 + s));
+    }
+    for (std::size_t b = 0; b < top.size(); ++b)
+      if (top[b] > 0) profile->push_back({(double(b) + 0.5) * s, top[b]});
+  }
+  return m;
 }
 
 const double kLc = std::sqrt(0.0728 / (1000 * 9.81));  // capillary length of water [m]
+
+// The fast case CI runs (ctest test `validation_fast`): 90 deg at 150 particles.
+TEST(WettingValidation, FastAngleOfASmallDrop) {
+  const DropMetrics m = settle(1.0e-3f, 3.3f, 90.0f, 0.3f);
+  record({"resolution", "target 90 deg, R/s 3.3 (fast, CI)", "angle", m.contact_angle, 90, 5.0,
+          false});
+}
 
 TEST(WettingValidation, SameAngleAtTwoResolutions) {
   for (float target : {75.0f, 90.0f}) {
@@ -78,51 +79,53 @@ TEST(WettingValidation, SameAngleAtTwoResolutions) {
 }
 
 TEST(WettingValidation, ShapesMatchYoungLaplace) {
-  // Bond numbers 0.14, 1 and 4.3 (R = 1, 2.7, 5.6 mm) at two angles: height and footprint
-  // against the Young–Laplace drop of the same volume, the target angle and the capillary
-  // length. The sphere-fit angle is compared with the target only for small drops, where the
-  // drop is a spherical cap; a flattened drop is not, and its cap-fit angle means nothing.
-  for (float target : {75.0f, 100.0f}) {
-    for (float radius : {1.0e-3f, 2.7e-3f, 5.6e-3f}) {
+  // Bond numbers 0.14, 1 and 5 (R = 1, 2.7, 6.1 mm) at four angles (45-125 deg, within the
+  // range the table reaches at 4000 particles), at R/s 9.85 (4000 particles). Two comparisons with
+  // the Young–Laplace drop of the same volume and capillary length:
+  //  - at the target angle (young-laplace rows): the shape the user asked for;
+  //  - at the angle whose footprint is the measured one (shape rows): whether the height that
+  //    gravity and surface tension give a drop of that footprint is right, whatever its angle.
+  // The sphere-fit angle is compared with the target only for small drops, where the drop is
+  // a spherical cap; a flattened drop is not, and its cap-fit angle means nothing.
+  for (float target : {45.0f, 75.0f, 100.0f, 125.0f}) {
+    for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f}) {
       const float duration = radius < 2e-3f ? 0.3f : 0.5f;
-      const DropMetrics m = settle(radius, 4.924f, target, duration);
+      std::vector<std::pair<double, double>> outline;
+      const DropMetrics m = settle(radius, 9.85f, target, duration, &outline);
       const double v = m.volume;
       const double bond = reference::bond_number(v, kLc);
       const reference::SessileDrop yl = reference::young_laplace(v, target, kLc);
-      char name[64];
-      std::snprintf(name, sizeof name, "Bo %.2f, target %.0f deg", bond, double(target));
+      const double theta_a = reference::angle_for_footprint(v, m.footprint_radius, kLc);
+      const reference::SessileDrop same_footprint = reference::young_laplace(v, theta_a, kLc);
+      char name[80];
+      std::snprintf(name, sizeof name, "Bo %.2f, target %.0f deg (%d p)", bond, double(target),
+                    m.particles);
       record({"young-laplace", name, "height", m.height, yl.height, 0.10, true});
       record({"young-laplace", name, "footprint", m.footprint_radius, yl.footprint_radius, 0.10,
               true});
+      char q[64];
+      std::snprintf(q, sizeof q, "height at %.0f deg", theta_a);
+      record({"shape", name, q, m.height, same_footprint.height, 0.10, true});
       if (bond < 0.5) record({"spherical-cap", name, "angle", m.contact_angle, target, 5.0, false});
       if (radius > 5e-3f)  // R > 2 l_c: on the way to a puddle
         record({"puddle", name, "height", m.height, reference::puddle_height(target, kLc), 0.15,
                 true});
+      const std::string path =
+          validation::data_path("profile_" + std::to_string(std::lround(target)) + "_" +
+                                std::to_string(std::lround(radius * 1e4)) + ".dat");
+      if (!path.empty()) {  // the drop's outline, then the Young–Laplace profiles [mm]
+        std::ofstream out(path);
+        out << "# " << name << ": measured outline (r, height)\n";
+        for (const auto& [rr, hh] : outline) out << 1e3 * rr << " " << 1e3 * hh << "\n";
+        for (const reference::SessileDrop* d : {&yl, &same_footprint}) {
+          out << "\n\n# Young-Laplace (r, height)\n";
+          for (std::size_t i = 0; i < d->r.size(); ++i)
+            out << 1e3 * d->r[i] << " " << 1e3 * (d->height - d->z[i]) << "\n";
+        }
+      }
     }
   }
 }
-
-/// Writes the rows as Markdown where asked (scripts/validate.sh writes docs/validation.md).
-class ReportWriter : public ::testing::Environment {
- public:
-  void TearDown() override {
-    const char* path = std::getenv("SHIZUKU_VALIDATION_REPORT");
-    if (!path || rows().empty()) return;
-    std::ofstream out(path, std::ios::app);
-    for (const Row& r : rows()) {
-      const double err =
-          r.relative ? 100 * (r.measured / r.reference - 1) : r.measured - r.reference;
-      char line[256];
-      std::snprintf(line, sizeof line, "| %s | %s | %s | %.4g | %.4g | %+.2f%s | %g%s | %s |\n",
-                    r.group.c_str(), r.case_name.c_str(), r.quantity.c_str(), r.measured,
-                    r.reference, err, r.relative ? " %" : "°",
-                    r.relative ? 100 * r.tolerance : r.tolerance, r.relative ? " %" : "°",
-                    r.pass() ? "pass" : "**fail**");
-      out << line;
-    }
-  }
-};
-const auto* const kReport = ::testing::AddGlobalTestEnvironment(new ReportWriter);
 
 }  // namespace
 }  // namespace shizuku

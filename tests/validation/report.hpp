@@ -1,0 +1,69 @@
+// Rows of the validation report: measured against reference with a tolerance, printed as they
+// come and, with SHIZUKU_VALIDATION_REPORT set, appended to that file as a Markdown table
+// (scripts/validate.sh writes docs/validation.md). SHIZUKU_VALIDATION_DATA names a directory
+// for the data behind the plots (scripts/validate.sh draws them with gnuplot).
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace shizuku::validation {
+
+struct Row {
+  std::string group, case_name, quantity;
+  double measured, reference, tolerance;  // tolerance: absolute, or relative when `relative`
+  bool relative;
+  std::string unit = "°";  ///< unit of an absolute error
+  double error() const { return relative ? measured / reference - 1 : measured - reference; }
+  bool pass() const { return std::fabs(error()) <= tolerance; }
+};
+
+inline std::vector<Row>& rows() {
+  static std::vector<Row> r;
+  return r;
+}
+
+inline void record(const Row& r) {
+  rows().push_back(r);
+  const double scale = r.relative ? 100 : 1;
+  const char* unit = r.relative ? " %" : r.unit.c_str();
+  std::printf("%-13s %-38s %-12s measured %9.4g  reference %9.4g  error %+7.2f%s (tol %g%s) %s\n",
+              r.group.c_str(), r.case_name.c_str(), r.quantity.c_str(), r.measured, r.reference,
+              scale * r.error(), unit, scale * r.tolerance, unit, r.pass() ? "ok" : "FAIL");
+  EXPECT_TRUE(r.pass()) << r.group << " " << r.case_name << " " << r.quantity;
+}
+
+/// Path of a plot-data file in $SHIZUKU_VALIDATION_DATA, or "" when that is not set.
+inline std::string data_path(const std::string& name) {
+  const char* dir = std::getenv("SHIZUKU_VALIDATION_DATA");
+  return dir ? std::string(dir) + "/" + name : std::string();
+}
+
+/// Writes the rows as Markdown where asked.
+class ReportWriter : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    const char* path = std::getenv("SHIZUKU_VALIDATION_REPORT");
+    if (!path || rows().empty()) return;
+    std::ofstream out(path, std::ios::app);
+    for (const Row& r : rows()) {
+      const double scale = r.relative ? 100 : 1;
+      const char* unit = r.relative ? " %" : r.unit.c_str();
+      char line[320];
+      std::snprintf(line, sizeof line, "| %s | %s | %s | %.4g | %.4g | %+.2f%s | %g%s | %s |\n",
+                    r.group.c_str(), r.case_name.c_str(), r.quantity.c_str(), r.measured,
+                    r.reference, scale * r.error(), unit, scale * r.tolerance, unit,
+                    r.pass() ? "pass" : "**fail**");
+      out << line;
+    }
+  }
+};
+inline const auto* const kReportWriter = ::testing::AddGlobalTestEnvironment(new ReportWriter);
+
+}  // namespace shizuku::validation
