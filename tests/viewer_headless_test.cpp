@@ -26,8 +26,13 @@ namespace fs = std::filesystem;
 
 using shizuku::testing::Result;
 
+/// Runs a viewer command. Under scripts/sanitize.sh the viewer's process is not leak-checked:
+/// EGL unloads Mesa's driver at exit, and what the sanitizer runtimes keep for it is then
+/// reported from an "<unknown module>" that no suppression can name (it came and went between
+/// runs of the same test). Addresses and undefined behaviour are still checked, and the
+/// viewer's GL-free logic is leak-checked in-process by viewer_logic_test.cpp.
 Result run(const std::string& cmd) {
-  return shizuku::testing::shell(cmd);
+  return shizuku::testing::shell("ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\" " + cmd);
 }
 
 struct Image {

@@ -59,10 +59,13 @@ DropMetrics settle(float radius, float resolution, float angle_deg, float durati
 
 const double kLc = std::sqrt(0.0728 / (1000 * 9.81));  // capillary length of water [m]
 
-// The fast case CI runs (ctest test `validation_fast`): 90 deg at 150 particles.
-TEST(WettingValidation, FastAngleOfASmallDrop) {
-  const DropMetrics m = settle(1.0e-3f, 3.3f, 90.0f, 0.3f);
-  record({"resolution", "target 90 deg, R/s 3.3 (fast, CI)", "angle", m.contact_angle, 90, 5.0,
+// The fast case CI runs (ctest test `validation_fast`): 75 deg at 1200 particles (75.3 deg
+// in the native build, 74.8 in the ASan one; 90 deg gave 88.4 and 93.9). (Not 150:
+// single 150-particle runs are chaotic, and a build with another summation order, the ASan
+// one, settled the same drop at 75.8 deg instead of 88.8.)
+TEST(WettingValidation, FastAngleAt1200Particles) {
+  const DropMetrics m = settle(1.0e-3f, 6.6f, 75.0f, 0.3f);
+  record({"resolution", "target 75 deg, R/s 6.6 (fast, CI)", "angle", m.contact_angle, 75, 5.0,
           false});
 }
 
