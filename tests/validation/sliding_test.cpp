@@ -119,9 +119,10 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
     sc.solids[0].wetting.contact_angle_deg = -1;
     sc.solids[0].wetting.hysteresis_deg = -1;
     sc.solids[0].wetting.material = material;
-    World probe(sc);  // resolves the material's published angles
-    theta = probe.scene().solids[0].wetting.contact_angle_deg;
-    hysteresis = probe.scene().solids[0].wetting.hysteresis_deg;
+    WettingConfig w = sc.solids[0].wetting;  // the material's published angles
+    ASSERT_EQ(calibration::resolve_degrees(w, calibration::scene_resolution(sc), "w"), "");
+    theta = w.contact_angle_deg;
+    hysteresis = w.hysteresis_deg;
   }
   Slide lo = tilt_run(sc, 5), hi = tilt_run(sc, 50);
   ASSERT_FALSE(lo.slid) << "pinned at 5 deg";
