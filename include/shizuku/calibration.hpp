@@ -51,8 +51,8 @@ float k_ift_for(const Table& table, float angle_deg, float resolution);
 /// kinetic term is what holds a drop in this model (without it a drop slides at 5 deg), so
 /// k_ca is calibrated on what it holds: for each k_ca, the critical tilt alpha_c of a 2 mm
 /// water drop (500 particles, 90 deg) gives the retention m g sin(alpha_c) / (gamma w) that a
-/// hysteresis with that cos th_R - cos th_A would give (docs/calibration.md, measured with the
-/// bisection of tests/validation/sliding_test.cpp).
+/// hysteresis with that cos th_R - cos th_A would give (docs/calibration.md; remeasured by
+/// SlidingValidation.RetentionTableReproduces in tests/validation/sliding_test.cpp).
 struct RetentionPoint {
   float k_ca;     ///< [gamma s]
   float retains;  ///< m g sin(alpha_c) / (gamma w): the cos th_R - cos th_A it stands for

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -109,6 +110,23 @@ TEST(SlidingValidation, FastHysteresisHoldsWhatSlidesWithoutIt) {
   EXPECT_LT(std::fabs(held.speed), 1e-3);
 }
 
+/// Bisects the critical tilt between 5 and 50 deg until the bracket is under 2.5 deg: `lo` is
+/// the steepest run that held, `hi` the gentlest that slid. False if 5 deg slides or 50 holds.
+bool bisect_onset(const SceneConfig& sc, Slide* lo, Slide* hi, std::vector<Slide>* runs) {
+  *lo = tilt_run(sc, 5);
+  *hi = tilt_run(sc, 50);
+  runs->assign({*lo, *hi});
+  EXPECT_FALSE(lo->slid) << "pinned at 5 deg";
+  EXPECT_TRUE(hi->slid) << "slides at 50 deg";
+  if (lo->slid || !hi->slid) return false;
+  while (hi->tilt - lo->tilt > 2.5f) {
+    const Slide mid = tilt_run(sc, 0.5f * (lo->tilt + hi->tilt));
+    *(mid.slid ? hi : lo) = mid;
+    runs->push_back(mid);
+  }
+  return true;
+}
+
 /// Finds the critical tilt of a drop by bisection between 5 and 50 deg (to 2.5 deg) and
 /// records it against Furmidge's relation. `material` overrides the angles when given.
 void onset_case(float theta, float hysteresis, const std::string& material, float radius,
@@ -124,15 +142,9 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
     theta = w.contact_angle_deg;
     hysteresis = w.hysteresis_deg;
   }
-  Slide lo = tilt_run(sc, 5), hi = tilt_run(sc, 50);
-  ASSERT_FALSE(lo.slid) << "pinned at 5 deg";
-  ASSERT_TRUE(hi.slid) << "slides at 50 deg";
-  std::vector<Slide> runs{lo, hi};
-  while (hi.tilt - lo.tilt > 2.5f) {
-    const Slide mid = tilt_run(sc, 0.5f * (lo.tilt + hi.tilt));
-    (mid.slid ? hi : lo) = mid;
-    runs.push_back(mid);
-  }
+  std::vector<Slide> runs;
+  Slide lo, hi;
+  ASSERT_TRUE(bisect_onset(sc, &lo, &hi, &runs));
   const double alpha_c = 0.5 * (lo.tilt + hi.tilt);
   const double weight = lo.mass * 9.81;
   // Furmidge with the drop's own angles and width as it starts to slide: the gentlest tilt
@@ -182,6 +194,28 @@ TEST(SlidingValidation, OnsetOfTheCalibrationCase) {
     std::ofstream(path, std::ios::app) << "\n\n"
                                        << free.tilt << " " << 1e3 * free.speed << " " << free.slid
                                        << " " << free.adv << " " << free.rec << "\n";
+}
+
+TEST(SlidingValidation, RetentionTableReproduces) {
+  // Remeasures calibration::kRetention: for each k_ca of the table (given directly), the
+  // critical tilt of the 90 deg, 2 mm drop gives the retention m g sin(alpha_c) / (gamma w).
+  for (std::size_t i = 1; i < std::size(calibration::kRetention); ++i) {
+    const calibration::RetentionPoint p = calibration::kRetention[i];
+    SceneConfig sc = incline_scene(90, 0);
+    WettingConfig w = sc.solids[0].wetting;
+    ASSERT_EQ(calibration::resolve_degrees(w, calibration::scene_resolution(sc), "w"), "");
+    w.contact_angle_deg = w.hysteresis_deg = -1;  // keep the resolved k_ift, set k_ca itself
+    w.k_ca = p.k_ca;
+    sc.solids[0].wetting = w;
+    std::vector<Slide> runs;
+    Slide lo, hi;
+    ASSERT_TRUE(bisect_onset(sc, &lo, &hi, &runs));
+    const double alpha_c = 0.5 * (lo.tilt + hi.tilt);
+    const double retains = lo.mass * 9.81 * std::sin(alpha_c * kDeg) / (0.0728 * lo.width);
+    char name[64];
+    std::snprintf(name, sizeof name, "k_ca %.3f, onset %.1f deg", double(p.k_ca), alpha_c);
+    record({"k_ca table", name, "retention", retains, p.retains, 0.15, true});
+  }
 }
 
 TEST(SlidingValidation, OnsetOfALargerDropWithMoreHysteresis) {
