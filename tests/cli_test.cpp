@@ -111,6 +111,17 @@ TEST_F(Cli, UsageErrorExitsTwo) {
   EXPECT_EQ(run_shizuku("frobnicate").status, 2);
 }
 
+TEST_F(Cli, BadCalibrationValuesAreNamed) {
+  Result r = run_shizuku("calibrate --k-ca 0.2,-1");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--k-ca: must be from 0 to 10 gamma s, got -1"), std::string::npos)
+      << r.output;
+  r = run_shizuku("calibrate --resolutions 1");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--resolutions: R/s must be from 2 to 40, got 1"), std::string::npos)
+      << r.output;
+}
+
 TEST_F(Cli, GoodRunWritesTheResultFiles) {
   const std::string scene = write_scene(
       std::string("{ \"simulation\": { \"duration\": 0.004 }, \"output\": { \"every\": 0.002, "

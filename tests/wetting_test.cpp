@@ -261,28 +261,46 @@ TEST(ContactAngleTable, InterpolatesBetweenResolutionsInLogSpace) {
   EXPECT_THROW(calibration::parse_csv("nonsense\n"), std::invalid_argument);
 }
 
-TEST(ContactAngleTable, HysteresisMapsToKcaByTheSlidingOnsetTable) {
+TEST(ContactAngleTable, HysteresisMapsToKcaByTheSlidingOnsetCurve) {
   EXPECT_FLOAT_EQ(calibration::k_ca_for(100, 0), 0.0f);
-  // (cos 80 - cos 100) = 0.347 lies between the table's 0.254 (k_ca 0.145) and 0.390 (0.285).
+  // (cos 80 - cos 100) = 0.347; the curve 0.516 (1 - exp(-k / 0.249)) retains it at k = 0.278.
   EXPECT_NEAR(calibration::hysteresis_retention(90, 20), 0.34730f, 1e-4f);
-  EXPECT_NEAR(calibration::k_ca_for(90, 20), 0.145f + (0.3473f - 0.254f) / 0.136f * 0.14f, 1e-3f);
+  EXPECT_NEAR(calibration::k_ca_for(90, 20), -0.249f * std::log(1 - 0.3473f / 0.516f), 1e-3f);
+  EXPECT_NEAR(calibration::kRetention.at(calibration::k_ca_for(90, 20)), 0.3473f, 1e-4f);
   float last = 0;
-  for (float h = 2; h <= 30; h += 2) {  // more hysteresis, more k_ca
+  for (float h = 2; h <= 26; h += 2) {  // more hysteresis, more k_ca
     const float k = calibration::k_ca_for(110, h);
     EXPECT_GT(k, last) << h;
     last = k;
   }
-  // 0.555 is the most the kinetic term holds: about 32 deg around 90 deg.
-  EXPECT_NEAR(calibration::max_hysteresis_deg(90), 2 * std::asin(0.555f / 2) * 57.29578f, 0.01f);
-  EXPECT_TRUE(std::isnan(calibration::k_ca_for(90, 40)));
+  // The curve at its largest measured k_ca (0.8) is the most it holds: about 28.7 deg at 90.
+  const float most = calibration::kRetention.at(0.8f);
+  EXPECT_NEAR(most, 0.495f, 1e-3f);
+  EXPECT_NEAR(calibration::max_hysteresis_deg(90), 2 * std::asin(most / 2) * 57.29578f, 0.01f);
+  EXPECT_TRUE(std::isnan(calibration::k_ca_for(90, 30)));
   WettingConfig w;
   w.contact_angle_deg = 90;
   w.hysteresis_deg = 40;
   const std::string e = calibration::resolve_degrees(w, 4.924f, "solids[0].wetting");
   EXPECT_NE(e.find("solids[0].wetting.hysteresis_deg: 40 deg around 90 deg is more than the "
-                   "kinetic model holds; at most 32.2 deg"),
+                   "kinetic model holds; at most 28.7 deg"),
             std::string::npos)
       << e;
+}
+
+TEST(ContactAngleTable, RetentionFitRecoversItsCurve) {
+  const calibration::RetentionCurve c{0.5f, 0.3f, 0.9f};
+  std::vector<std::pair<float, float>> pts;
+  for (float k : {0.1f, 0.3f, 0.5f, 0.9f}) pts.push_back({k, c.at(k)});
+  const calibration::RetentionCurve f = calibration::RetentionCurve::fit(pts);
+  EXPECT_NEAR(f.max, 0.5f, 1e-3f);
+  EXPECT_NEAR(f.scale, 0.3f, 1e-3f);
+  EXPECT_FLOAT_EQ(f.k_ca_max, 0.9f);
+  EXPECT_NEAR(f.inverse(f.at(0.4f)), 0.4f, 1e-4f);
+  EXPECT_TRUE(std::isnan(f.inverse(0.49f)));  // beyond at(0.9) = 0.475
+}
+
+TEST(ContactAngleTable, PublishedMaterialsResolveWithinTheCurve) {
   // The published materials the angle table reaches are within it too.
   for (const char* m : {"ptfe", "car_paint_wax"}) {
     WettingConfig mw;

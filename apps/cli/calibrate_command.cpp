@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "commands.hpp"
 #include "shizuku/calibration.hpp"
@@ -39,9 +41,72 @@ void report(int done, int total, double elapsed, const char* what) {
                done, total, what, elapsed, left);
 }
 
+/// The k_ca table (calibration::kRetention): for each k_ca, the critical tilt of the incline
+/// experiment (a 2 mm, 90 deg, 500-particle drop) by bisection, and the retention
+/// m g sin(alpha_c) / (gamma w) it stands for. Prints the table and the fitted curve.
+int calibrate_kinetic(const CalibrateOptions& opt) {
+  for (float k : opt.k_ca)
+    if (!(k >= 0.0f && k <= 10.0f)) {
+      std::fprintf(stderr, "shizuku: --k-ca: must be from 0 to 10 gamma s, got %g\n", double(k));
+      return kExitBadInput;
+    }
+  const int total = int(opt.k_ca.size());
+  std::vector<calibration::Onset> onsets(opt.k_ca.size());
+  const auto t0 = Clock::now();
+  int done = 0;
+  const int threads = opt.threads > 0 ? opt.threads : omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int i = 0; i < total; ++i) {
+    SceneConfig sc = calibration::incline_experiment(90.0f, -1.0f);
+    WettingConfig w = sc.solids[0].wetting;
+    calibration::resolve_degrees(w, calibration::scene_resolution(sc), "wetting");
+    w.contact_angle_deg = -1;  // keep the resolved k_ift, give k_ca directly
+    w.k_ca = opt.k_ca[std::size_t(i)];
+    sc.solids[0].wetting = w;
+    onsets[std::size_t(i)] = calibration::sliding_onset(sc, 2.5f, 1);
+#pragma omp critical
+    {
+      const calibration::Onset& o = onsets[std::size_t(i)];
+      char what[96];
+      std::snprintf(what, sizeof what, "k_ca %.3f -> %s %.1f deg", double(w.k_ca),
+                    o.bracketed ? "onset" : "no onset in 5-50, last", double(o.critical()));
+      report(++done, total, std::chrono::duration<double>(Clock::now() - t0).count(), what);
+    }
+  }
+  std::printf("%8s %10s %10s %10s %10s\n", "k_ca", "held_deg", "slid_deg", "width_mm", "retention");
+  const float gamma = calibration::incline_experiment(90.0f, -1.0f).fluid.surface_tension;
+  std::vector<std::pair<float, float>> points;
+  for (std::size_t i = 0; i < onsets.size(); ++i) {
+    const calibration::Onset& o = onsets[i];
+    if (!o.bracketed) {
+      std::printf("%8.3f  no onset between 5 and 50 deg (%s)\n", double(opt.k_ca[i]),
+                  o.runs[0].slid ? "slid at 5" : "held at 50");
+      continue;
+    }
+    const double ret = o.retention(gamma);
+    std::printf("%8.3f %10.2f %10.2f %10.3f %10.3f\n", double(opt.k_ca[i]), double(o.held.tilt),
+                double(o.slid.tilt), 1e3 * o.held.width, ret);
+    points.push_back({opt.k_ca[i], float(ret)});
+  }
+  if (points.empty()) {
+    std::fprintf(stderr, "shizuku: calibrate --k-ca: no onset measured; nothing to fit\n");
+    return 1;
+  }
+  const calibration::RetentionCurve fit = calibration::RetentionCurve::fit(points);
+  double sse = 0;
+  for (const auto& [k, r] : points) sse += (fit.at(k) - r) * (fit.at(k) - r);
+  std::printf(
+      "\nfit: retention = %.3f (1 - exp(-k_ca / %.3f)), rms residual %.3f, up to k_ca %.3g\n"
+      "calibration::kRetention{%.3ff, %.3ff, %.3gf}  (include/shizuku/calibration.hpp)\n",
+      double(fit.max), double(fit.scale), std::sqrt(sse / double(points.size())),
+      double(fit.k_ca_max), double(fit.max), double(fit.scale), double(fit.k_ca_max));
+  return 0;
+}
+
 }  // namespace
 
 int calibrate_command(const CalibrateOptions& opt) {
+  if (!opt.k_ca.empty()) return calibrate_kinetic(opt);
   for (float r : opt.resolutions)
     if (!(r >= 2.0f && r <= 40.0f)) {
       std::fprintf(stderr, "shizuku: --resolutions: R/s must be from 2 to 40, got %g\n", double(r));

@@ -36,6 +36,9 @@ struct CalibrateOptions {
   double duration = 0.3;  ///< settling time per run [s]
   std::string out;        ///< CSV to write (e.g. data/contact_angle_calibration.csv)
   int threads = 0;        ///< runs in parallel (each single-threaded); 0 = all cores
+  /// Given: calibrate the kinetic term instead (calibration::kRetention): the sliding onset
+  /// of the incline experiment for each k_ca [gamma s].
+  std::vector<float> k_ca;
 };
 int calibrate_command(const CalibrateOptions& options);
 

@@ -55,6 +55,10 @@ int main(int argc, char** argv) {
   cal_cmd->add_option("--out", cal.out,
                       "Write the table (CSV), e.g. data/contact_angle_calibration.csv");
   cal_cmd->add_option("--threads", cal.threads, "Runs in parallel (0 = all cores)");
+  cal_cmd
+      ->add_option("--k-ca", cal.k_ca,
+                   "Calibrate hysteresis instead: sliding onset for each k_ca [gamma s]")
+      ->delimiter(',');
 
 #ifdef SHIZUKU_HAVE_VIEWER
   shizuku::viewer::ViewOptions view;

@@ -28,71 +28,34 @@ namespace {
 using validation::record;
 
 constexpr float kDeg = std::numbers::pi_v<float> / 180.0f;
-constexpr float kRadius = 2.0e-3f;     // Bond number 0.54: the drop of a tilt experiment
-constexpr float kResolution = 4.924f;  // R/s: 500 particles
-constexpr double kSettle = 0.2, kTransient = 0.15, kWindow = 0.3;  // [s]
+constexpr float kRadius = 2.0e-3f;  // Bond number 0.54: the drop of a tilt experiment
 
-/// A 2 mm water drop on a long plate (downhill is +x) with a static angle and hysteresis.
+using calibration::TiltRun;
+
+/// The calibration's incline (calibration::incline_experiment): a 2 mm drop, 500 particles.
 SceneConfig incline_scene(float angle_deg, float hysteresis_deg, float radius = kRadius) {
-  SceneConfig sc = calibration::experiment(kResolution, 0.0f, 0.9f, 15.0f);
-  const float s = radius / kResolution;
-  sc.name = "incline-validation";
-  sc.simulation.particle_spacing = s;
-  sc.simulation.threads = 0;  // results do not depend on it
-  sc.solids[0].min = {-3 * radius, -3 * s, -3 * radius};
-  sc.solids[0].max = {30 * radius, 0, 3 * radius};  // room to slide at 0.2 m/s for 0.3 s
-  sc.solids[0].wetting.contact_angle_deg = angle_deg;
-  sc.solids[0].wetting.hysteresis_deg = hysteresis_deg;
-  const float r = s * std::cbrt(3.0f * float(sc.drops[0].particles) / (4.0f * 3.14159265f));
-  sc.drops[0].center = {0, r + s, 0};
-  return sc;
+  return calibration::incline_experiment(angle_deg, hysteresis_deg, radius);
 }
 
-struct Slide {
-  float tilt = 0;
-  bool slid = false;
-  double speed = 0;                    ///< mean downhill centroid speed over the window [m/s]
-  double adv = 0, rec = 0, width = 0;  ///< window means: angles [deg], 2 x footprint radius [m]
-  double mass = 0;                     ///< [kg]
-  double k_ca = 0;
-};
-
-/// Settles the drop on the level plate, tilts it by `tilt_deg`, lets the transient pass and
-/// measures over a window (shortened if the drop nears the plate's end).
-Slide tilt_run(const SceneConfig& sc, float tilt_deg) {
-  World w(sc);
-  testing::run_until(w, kSettle);
-  const float g = 9.81f;
-  w.set_gravity({g * std::sin(tilt_deg * kDeg), -g * std::cos(tilt_deg * kDeg), 0});
-  testing::run_until(w, kSettle + kTransient);
-  const Vec3 downhill{1, 0, 0};
-  DropMetrics m = w.measure(downhill);
-  const double x0 = m.centroid.x, t0 = w.time();
-  Slide out;
-  out.tilt = tilt_deg;
-  out.k_ca = w.scene().solids[0].wetting.k_ca;
-  int frames = 0;
-  const float x_stop = sc.solids[0].max.x - 2.5f * sc.solids[0].max.z / 3;  // 2.5 radii
-  for (int f = 1; f <= 30; ++f) {
-    testing::run_until(w, t0 + f * kWindow / 30);
-    m = w.measure(downhill);
-    out.adv += m.advancing_angle;
-    out.rec += m.receding_angle;
-    out.width += 2 * m.footprint_radius;
-    ++frames;
-    if (m.centroid.x > x_stop) break;
-  }
-  out.adv /= frames;
-  out.rec /= frames;
-  out.width /= frames;
-  const double moved = m.centroid.x - x0;
-  out.speed = moved / (w.time() - t0);
-  out.slid = moved > 0.5 * sc.simulation.particle_spacing;
-  out.mass = double(m.particles) * w.constants().mass;
+void print(const TiltRun& r) {
   std::printf("  tilt %5.2f deg, k_ca %.3f: %s, %6.2f mm/s, adv %5.1f rec %5.1f, w %.2f mm\n",
-              double(tilt_deg), out.k_ca, out.slid ? "slides" : "pinned", 1e3 * out.speed, out.adv,
-              out.rec, 1e3 * out.width);
-  return out;
+              double(r.tilt), r.k_ca, r.slid ? "slides" : "pinned", 1e3 * r.speed, r.adv, r.rec,
+              1e3 * r.width);
+}
+
+TiltRun tilt_run(const SceneConfig& sc, float tilt_deg) {
+  const TiltRun r = calibration::tilt_run(sc, tilt_deg);
+  print(r);
+  return r;
+}
+
+/// The calibration's bisection (calibration::sliding_onset, 5-50 deg to 2.5 deg), printed.
+calibration::Onset onset(const SceneConfig& sc) {
+  calibration::Onset o = calibration::sliding_onset(sc);
+  for (const TiltRun& r : o.runs) print(r);
+  EXPECT_FALSE(o.runs[0].slid) << "pinned at 5 deg";
+  EXPECT_TRUE(o.runs[1].slid) << "slides at 50 deg";
+  return o;
 }
 
 double cosd(double deg) {
@@ -101,30 +64,13 @@ double cosd(double deg) {
 
 // The fast case CI runs (ctest test `validation_fast`): at 10 deg the drop with 20 deg of
 // hysteresis holds, the same drop without it slides.
-TEST(SlidingValidation, FastHysteresisHoldsWhatSlidesWithoutIt) {
-  const Slide free = tilt_run(incline_scene(90, 0), 10);
-  const Slide held = tilt_run(incline_scene(90, 20), 10);
+TEST(SlidingValidation, FastHysteresisHoldsWhatTiltRunsWithoutIt) {
+  const TiltRun free = tilt_run(incline_scene(90, 0), 10);
+  const TiltRun held = tilt_run(incline_scene(90, 20), 10);
   EXPECT_TRUE(free.slid);
   EXPECT_GT(free.speed, 5e-3) << "a free drop at 10 deg slides at centimetres per second";
   EXPECT_FALSE(held.slid);
   EXPECT_LT(std::fabs(held.speed), 1e-3);
-}
-
-/// Bisects the critical tilt between 5 and 50 deg until the bracket is under 2.5 deg: `lo` is
-/// the steepest run that held, `hi` the gentlest that slid. False if 5 deg slides or 50 holds.
-bool bisect_onset(const SceneConfig& sc, Slide* lo, Slide* hi, std::vector<Slide>* runs) {
-  *lo = tilt_run(sc, 5);
-  *hi = tilt_run(sc, 50);
-  runs->assign({*lo, *hi});
-  EXPECT_FALSE(lo->slid) << "pinned at 5 deg";
-  EXPECT_TRUE(hi->slid) << "slides at 50 deg";
-  if (lo->slid || !hi->slid) return false;
-  while (hi->tilt - lo->tilt > 2.5f) {
-    const Slide mid = tilt_run(sc, 0.5f * (lo->tilt + hi->tilt));
-    *(mid.slid ? hi : lo) = mid;
-    runs->push_back(mid);
-  }
-  return true;
 }
 
 /// Finds the critical tilt of a drop by bisection between 5 and 50 deg (to 2.5 deg) and
@@ -142,10 +88,11 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
     theta = w.contact_angle_deg;
     hysteresis = w.hysteresis_deg;
   }
-  std::vector<Slide> runs;
-  Slide lo, hi;
-  ASSERT_TRUE(bisect_onset(sc, &lo, &hi, &runs));
-  const double alpha_c = 0.5 * (lo.tilt + hi.tilt);
+  calibration::Onset o = onset(sc);
+  ASSERT_TRUE(o.bracketed);
+  const TiltRun &lo = o.held, &hi = o.slid;
+  std::vector<TiltRun> runs = o.runs;
+  const double alpha_c = o.critical();
   const double weight = lo.mass * 9.81;
   // Furmidge with the drop's own angles and width as it starts to slide: the gentlest tilt
   // that moved it, where it creeps at a few mm/s. (The pinned drop's angles are no guide: it
@@ -175,8 +122,8 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
     std::ofstream out(path);
     out << "# tilt_deg speed_mm_s slid adv_deg rec_deg (" << name << ")\n";
     std::sort(runs.begin(), runs.end(),
-              [](const Slide& a, const Slide& b) { return a.tilt < b.tilt; });
-    for (const Slide& r : runs)
+              [](const TiltRun& a, const TiltRun& b) { return a.tilt < b.tilt; });
+    for (const TiltRun& r : runs)
       out << r.tilt << " " << 1e3 * r.speed << " " << r.slid << " " << r.adv << " " << r.rec
           << "\n";
     out << "# critical " << alpha_c << " furmidge_k1 " << alpha_f << "\n";
@@ -184,10 +131,10 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
 }
 
 TEST(SlidingValidation, OnsetOfTheCalibrationCase) {
-  // The drop calibration::kRetention was measured on, with a k_ca between two of its points.
+  // The drop calibration::kRetention was measured on, with the k_ca the curve gives 20 deg.
   onset_case(90, 20, "", kRadius, "", "sliding_onset.dat");
   // Without hysteresis nothing holds the drop: it slides at the gentlest tilt.
-  const Slide free = tilt_run(incline_scene(90, 0), 5);
+  const TiltRun free = tilt_run(incline_scene(90, 0), 5);
   EXPECT_TRUE(free.slid) << "without hysteresis the drop should slide at 5 deg";
   const std::string path = validation::data_path("sliding_onset.dat");
   if (!path.empty())
@@ -196,30 +143,29 @@ TEST(SlidingValidation, OnsetOfTheCalibrationCase) {
                                        << " " << free.adv << " " << free.rec << "\n";
 }
 
-TEST(SlidingValidation, RetentionTableReproduces) {
-  // Remeasures calibration::kRetention: for each k_ca of the table (given directly), the
-  // critical tilt of the 90 deg, 2 mm drop gives the retention m g sin(alpha_c) / (gamma w).
-  for (std::size_t i = 1; i < std::size(calibration::kRetention); ++i) {
-    const calibration::RetentionPoint p = calibration::kRetention[i];
-    SceneConfig sc = incline_scene(90, 0);
+TEST(SlidingValidation, RetentionCurveReproduces) {
+  // Remeasures calibration::kRetention: at three k_ca (given directly), the critical tilt of
+  // the 90 deg, 2 mm drop gives the retention m g sin(alpha_c) / (gamma w), against the fitted
+  // curve. Single onsets scatter by up to 14 % about it (docs/calibration.md).
+  for (float k_ca : {0.145f, 0.35f, 0.65f}) {
+    SceneConfig sc = incline_scene(90, -1);
     WettingConfig w = sc.solids[0].wetting;
     ASSERT_EQ(calibration::resolve_degrees(w, calibration::scene_resolution(sc), "w"), "");
-    w.contact_angle_deg = w.hysteresis_deg = -1;  // keep the resolved k_ift, set k_ca itself
-    w.k_ca = p.k_ca;
+    w.contact_angle_deg = -1;  // keep the resolved k_ift, set k_ca itself
+    w.k_ca = k_ca;
     sc.solids[0].wetting = w;
-    std::vector<Slide> runs;
-    Slide lo, hi;
-    ASSERT_TRUE(bisect_onset(sc, &lo, &hi, &runs));
-    const double alpha_c = 0.5 * (lo.tilt + hi.tilt);
-    const double retains = lo.mass * 9.81 * std::sin(alpha_c * kDeg) / (0.0728 * lo.width);
+    const calibration::Onset o = onset(sc);
+    ASSERT_TRUE(o.bracketed);
     char name[64];
-    std::snprintf(name, sizeof name, "k_ca %.3f, onset %.1f deg", double(p.k_ca), alpha_c);
-    record({"k_ca table", name, "retention", retains, p.retains, 0.15, true});
+    std::snprintf(name, sizeof name, "k_ca %.3f, onset %.1f deg", double(k_ca),
+                  double(o.critical()));
+    record({"k_ca curve", name, "retention", o.retention(sc.fluid.surface_tension),
+            calibration::kRetention.at(k_ca), 0.20, true});
   }
 }
 
 TEST(SlidingValidation, OnsetOfALargerDropWithMoreHysteresis) {
-  onset_case(90, 30, "", 2.5e-3f, "", "sliding_large.dat");
+  onset_case(90, 25, "", 2.5e-3f, "", "sliding_large.dat");
 }
 
 TEST(SlidingValidation, OnsetOnPtfeByItsPublishedAngles) {
@@ -227,12 +173,12 @@ TEST(SlidingValidation, OnsetOnPtfeByItsPublishedAngles) {
 }
 
 TEST(SlidingValidation, KineticModelRaisesAdvancingMinusRecedingAtEverySpeed) {
-  // Three k_ca (hysteresis 0, 20 and 30 deg around 90 deg), each at seven tilts: the sliding
+  // Three k_ca (hysteresis 0, 20 and 25 deg around 90 deg), each at seven tilts: the sliding
   // drop's advancing - receding against its speed.
   const std::vector<float> tilts{15, 20, 25, 30, 35, 40, 45};
-  const float hysteresis[] = {0, 20, 30};
+  const float hysteresis[] = {0, 20, 25};
   const std::size_t nt = tilts.size();
-  std::vector<Slide> runs;
+  std::vector<TiltRun> runs;
   for (float h : hysteresis)
     for (float t : tilts) runs.push_back(tilt_run(incline_scene(90, h), t));
   const std::string path = validation::data_path("kinetic_sweep.dat");
@@ -242,7 +188,7 @@ TEST(SlidingValidation, KineticModelRaisesAdvancingMinusRecedingAtEverySpeed) {
       out << "# k_ca " << runs[nt * hi].k_ca << " (hysteresis " << hysteresis[hi]
           << " deg): tilt_deg speed_mm_s adv_minus_rec_deg slid\n";
       for (std::size_t ti = 0; ti < nt; ++ti) {
-        const Slide& r = runs[nt * hi + ti];
+        const TiltRun& r = runs[nt * hi + ti];
         out << r.tilt << " " << 1e3 * r.speed << " " << r.adv - r.rec << " " << r.slid << "\n";
       }
       out << "\n\n";
@@ -252,10 +198,10 @@ TEST(SlidingValidation, KineticModelRaisesAdvancingMinusRecedingAtEverySpeed) {
   // drop without the kinetic term, and more k_ca slows the drop.
   int compared = 0;
   for (std::size_t ti = 0; ti < nt; ++ti) {
-    const Slide& none = runs[ti];
+    const TiltRun& none = runs[ti];
     ASSERT_TRUE(none.slid) << "k_ca = 0 slides at " << tilts[ti];
     for (std::size_t hi = 1; hi < 3; ++hi) {
-      const Slide& r = runs[nt * hi + ti];
+      const TiltRun& r = runs[nt * hi + ti];
       if (!r.slid) continue;
       ++compared;
       EXPECT_GT(r.adv - r.rec, none.adv - none.rec + 5.0) << "k_ca " << r.k_ca << " at " << r.tilt;
