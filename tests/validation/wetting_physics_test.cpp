@@ -81,6 +81,66 @@ TEST(WettingValidation, SameAngleAtTwoResolutions) {
   }
 }
 
+// Is the particle liquid a liquid? Two cases that need no wetting model to interpret:
+//  - a free hemisphere (no gravity, no solid near) must round up into a sphere: its second
+//    moments <x^2> / <y^2> go from 3.3 to 1 within a few capillary times (t_c = 3.7 ms for a
+//    1 mm drop; it is run for 0.1 s);
+//  - a drop's settled shape must not depend on how it was put down: the same drop at the same
+//    target angle, deposited as spherical caps of 45 and 110 deg, must settle to the same angle.
+// A liquid with a yield stress (a "soft solid") fails both: it keeps whatever shape its
+// momentum ran out in. These are the cases behind the shape rows (docs/calibration.md).
+TEST(WettingValidation, FreeHemisphereRoundsUpIntoASphere) {
+  SceneConfig sc = calibration::experiment(6.6f, 0.0f, 0.9f, 15.0f);  // 1204 particles, 1 mm
+  sc.simulation.gravity = {0, 0, 0};
+  sc.solids[0].min = {-4e-3f, -20e-3f, -4e-3f};  // far away: no particle comes near it
+  sc.solids[0].max = {4e-3f, -19e-3f, 4e-3f};
+  sc.drops[0].cap_angle_deg = 90;
+  sc.drops[0].center = {0, 0, 0};
+  World w(sc);
+  testing::run_until(w, 0.1);
+  const FluidParticles& f = w.fluid();
+  double cx = 0, cy = 0, cz = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    cx += f.x[i];
+    cy += f.y[i];
+    cz += f.z[i];
+  }
+  const double n = double(f.size());
+  cx /= n;
+  cy /= n;
+  cz /= n;
+  double xx = 0, yy = 0, zz = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    xx += (f.x[i] - cx) * (f.x[i] - cx);
+    yy += (f.y[i] - cy) * (f.y[i] - cy);
+    zz += (f.z[i] - cz) * (f.z[i] - cz);
+  }
+  const double aspect = 0.5 * (xx + zz) / yy;  // 3.3 for the hemisphere, 1 for a sphere
+  std::printf("hemisphere after 0.1 s: <x^2>/<y^2> %.3f, <z^2>/<y^2> %.3f\n", xx / yy, zz / yy);
+  record(
+      {"liquid", "free hemisphere, 0.1 s (1204 p)", "<r_h^2>/<y^2>", aspect, 1.0, 0.1, false, ""});
+}
+
+TEST(WettingValidation, SettledAngleDoesNotDependOnTheDeposit) {
+  // 75 deg at R/s 6.6 (1204 particles, 1 mm): put down as caps of 45 and 110 deg instead of a
+  // sphere one spacing above the plate.
+  float angle[2];
+  const float caps[2] = {45, 110};
+  for (int i = 0; i < 2; ++i) {
+    SceneConfig sc = calibration::experiment(6.6f, 0.0f, 0.9f, 15.0f);
+    sc.solids[0].wetting.contact_angle_deg = 75;
+    sc.drops[0].cap_angle_deg = caps[i];
+    sc.drops[0].center = {0, sc.simulation.particle_spacing, 0};  // base one spacing up
+    World w(sc);
+    testing::run_until(w, 0.3);
+    angle[i] = w.measure().contact_angle;
+    std::printf("deposited as a %.0f deg cap: settled at %.1f deg\n", double(caps[i]),
+                double(angle[i]));
+  }
+  record({"liquid", "75 deg, deposited at 110 vs 45 deg (1204 p)", "angle difference",
+          angle[1] - angle[0], 0.0, 5.0, false});
+}
+
 TEST(WettingValidation, ShapesMatchYoungLaplace) {
   // Bond numbers 0.14, 1 and 5 (R = 1, 2.7, 6.1 mm) at four angles (45-125 deg, within the
   // range the table reaches at 4000 particles), at R/s 9.85 (4000 particles). Two comparisons with
