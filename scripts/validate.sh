@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs, builds and runs the long validation tests (CTest label `validation`, about 40 min
+# Installs, builds and runs the long validation tests (CTest label `validation`, about 19 min
 # on 2 cores): the kinetic contact-angle ensemble, the wetting-physics cases (angles at two
 # resolutions, shapes against Young-Laplace, puddle height) and the incline cases (sliding
 # onset against Furmidge, the kinetic model's advancing - receding against speed). Writes
