@@ -60,6 +60,7 @@ add_library(shizuku_core STATIC
   src/core/measure/drop_metrics.cpp
   src/core/reference/young_laplace.cpp
   src/core/calibration.cpp
+  src/core/calibration_incline.cpp
 )
 target_include_directories(shizuku_core PUBLIC include PRIVATE src/core ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(shizuku_core PUBLIC shizuku_flags OpenMP::OpenMP_CXX)

@@ -1,0 +1,90 @@
+// The sliding experiment behind calibration::kRetention (declared in calibration.hpp): the
+// incline scene, one tilt run and the bisection for the critical tilt. Apart from
+// calibration.cpp because it runs a World (the scene-reader fuzz targets link the rest of the
+// calibration without the simulator).
+#include <cmath>
+#include <numbers>
+
+#include "shizuku/calibration.hpp"
+#include "shizuku/world.hpp"
+
+namespace shizuku::calibration {
+
+SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radius) {
+  constexpr float kResolution = 4.924f;  // 500 particles
+  SceneConfig sc = experiment(kResolution, 0.0f, 0.9f, 15.0f);
+  const float s = radius / kResolution;
+  sc.name = "incline-calibration";
+  sc.simulation.particle_spacing = s;
+  sc.solids[0].min = {-3 * radius, -3 * s, -3 * radius};
+  sc.solids[0].max = {30 * radius, 0, 3 * radius};  // room to slide at 0.2 m/s for 0.3 s
+  sc.solids[0].wetting.contact_angle_deg = angle_deg;
+  sc.solids[0].wetting.hysteresis_deg = hysteresis_deg;
+  const float r =
+      s * std::cbrt(3.0f * float(sc.drops[0].particles) / (4.0f * std::numbers::pi_v<float>));
+  sc.drops[0].center = {0, r + s, 0};
+  return sc;
+}
+
+TiltRun tilt_run(const SceneConfig& sc, float tilt_deg, int threads) {
+  constexpr double kSettle = 0.2, kTransient = 0.15, kWindow = 0.3;  // [s]
+  constexpr int kFrames = 30;
+  constexpr float kDeg = std::numbers::pi_v<float> / 180.0f;
+  World w(sc);
+  w.set_threads(threads);
+  auto run_until = [&w](double t) {
+    while (w.time() < t) w.step(t - w.time());
+  };
+  run_until(kSettle);
+  const float g = length(sc.simulation.gravity);
+  w.set_gravity({g * std::sin(tilt_deg * kDeg), -g * std::cos(tilt_deg * kDeg), 0});
+  run_until(kSettle + kTransient);
+  const Vec3 downhill{1, 0, 0};
+  DropMetrics m = w.measure(downhill);
+  const double x0 = m.centroid.x, t0 = w.time();
+  TiltRun out;
+  out.tilt = tilt_deg;
+  out.k_ca = w.scene().solids[0].wetting.k_ca;
+  int frames = 0;
+  // stop 2.5 drop radii before the plate's end (the plate is 3 radii wide on each side)
+  const float x_stop = sc.solids[0].max.x - 2.5f * sc.solids[0].max.z / 3;
+  for (int f = 1; f <= kFrames; ++f) {
+    run_until(t0 + f * kWindow / kFrames);
+    m = w.measure(downhill);
+    out.adv += m.advancing_angle;
+    out.rec += m.receding_angle;
+    out.width += 2 * m.footprint_radius;
+    ++frames;
+    if (m.centroid.x > x_stop) break;
+  }
+  out.adv /= frames;
+  out.rec /= frames;
+  out.width /= frames;
+  const double moved = m.centroid.x - x0;
+  out.speed = moved / (w.time() - t0);
+  out.slid = moved > 0.5 * sc.simulation.particle_spacing;
+  out.mass = double(m.particles) * w.constants().mass;
+  return out;
+}
+
+double Onset::retention(float gamma) const {
+  const double g = 9.81, rad = std::numbers::pi / 180.0;
+  return held.mass * g * std::sin(double(critical()) * rad) / (double(gamma) * held.width);
+}
+
+Onset sliding_onset(const SceneConfig& sc, float precision_deg, int threads) {
+  Onset o;
+  o.held = tilt_run(sc, 5, threads);
+  o.slid = tilt_run(sc, 50, threads);
+  o.runs = {o.held, o.slid};
+  o.bracketed = !o.held.slid && o.slid.slid;
+  if (!o.bracketed) return o;
+  while (o.slid.tilt - o.held.tilt > precision_deg) {
+    const TiltRun mid = tilt_run(sc, 0.5f * (o.held.tilt + o.slid.tilt), threads);
+    (mid.slid ? o.slid : o.held) = mid;
+    o.runs.push_back(mid);
+  }
+  return o;
+}
+
+}  // namespace shizuku::calibration
