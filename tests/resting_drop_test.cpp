@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "drop_fixture.hpp"
+#include "shizuku/calibration.hpp"
 #include "shizuku/io/scene_reader.hpp"
 
 namespace shizuku {
@@ -95,15 +96,50 @@ TEST(FreeDrop, TwoDropsMergeConservingMomentum) {
   EXPECT_LT(after, 1.75f) << "the drops did not merge";
 }
 
-TEST(FreeDrop, CurvatureTermRoundsTheMergedDropUp) {
-  // Akinci's curvature term minimises the surface; with XSPH damping the particle-scale
-  // jitter it otherwise sustains, the merged pair becomes round (measured aspect 1.08-1.1).
+TEST(FreeDrop, RelaxingLiquidRoundsTheMergedDropUp) {
+  // Half the cohesion and the (central) curvature term: a liquid without the yield stress of
+  // cohesion alone (docs/models.md), so the merged pair becomes round (aspect 1.12). At 150
+  // particles per drop it needs XSPH 0.1: without it the merge throws out 8 of 300 particles.
   FluidConfig fluid;
-  fluid.curvature = 0.05f;
-  fluid.xsph = 0.3f;
+  fluid.cohesion = 0.5f;
+  fluid.curvature = 0.1f;
+  fluid.xsph = 0.1f;
   const auto [before, after] = merge_two_drops(fluid, 0.15);
   EXPECT_GT(before, 1.8f);
   EXPECT_LT(after, 1.2f) << "merged drop rounds up";
+}
+
+TEST(FreeDrop, RelaxingLiquidRoundsAHemisphereIntoASphere) {
+  // A free 1 mm hemisphere (1204 particles, no gravity): <r_h^2>/<y^2> is 3.3; a sphere's is
+  // 1. With cohesion alone it stops at 2.2 (the validation's `liquid` rows); the relaxing
+  // liquid gets there in a quarter period of its l = 2 oscillation (~2-4 ms; Rayleigh's period
+  // for water is 8.2 ms) and stays.
+  SceneConfig sc = calibration::experiment(6.6f, 0.0f, 0.9f, 15.0f);
+  sc.fluid.cohesion = 0.5f;
+  sc.fluid.curvature = 0.1f;
+  sc.simulation.gravity = {0, 0, 0};
+  sc.solids[0].min = {-4e-3f, -20e-3f, -4e-3f};
+  sc.solids[0].max = {4e-3f, -19e-3f, 4e-3f};
+  sc.drops[0].cap_angle_deg = 90;
+  sc.drops[0].center = {0, 0, 0};
+  World w(sc);
+  auto aspect = [&w] {
+    const FluidParticles& f = w.fluid();
+    double c[3] = {0, 0, 0}, m2[3] = {0, 0, 0};
+    const std::vector<float>* xyz[3] = {&f.x, &f.y, &f.z};
+    for (int d = 0; d < 3; ++d) {
+      for (float v : *xyz[d]) c[d] += v;
+      c[d] /= double(f.size());
+      for (float v : *xyz[d]) m2[d] += (v - c[d]) * (v - c[d]);
+    }
+    return 0.5 * (m2[0] + m2[2]) / m2[1];
+  };
+  EXPECT_NEAR(aspect(), 3.3, 0.1);
+  testing::run_until(w, 0.005);
+  EXPECT_LT(aspect(), 1.15) << "rounds up within a few ms";
+  testing::run_until(w, 0.05);
+  EXPECT_NEAR(aspect(), 1.0, 0.05) << "and stays round";
+  EXPECT_LT(std::sqrt(2 * w.kinetic_energy() / w.total_mass()), 0.01) << "rms speed [m/s]";
 }
 
 TEST(ThinPlate, DropThrownAtPlateOneSpacingThickDoesNotPassThrough) {

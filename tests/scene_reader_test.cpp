@@ -148,8 +148,12 @@ TEST(SceneReader, NumbersOrAuto) {
 
 TEST(SceneReader, FluidSection) {
   const SceneConfig s = parse(with_drop(R"("fluid": {"density": 998, "surface_tension": 0.07,
-      "viscosity": 0.002, "artificial_viscosity": 0.1, "curvature": 0.5})"));
+      "viscosity": 0.002, "artificial_viscosity": 0.1, "cohesion": 0.5, "curvature": 0.5})"));
   EXPECT_FLOAT_EQ(s.fluid.density, 998.0f);
+  EXPECT_FLOAT_EQ(s.fluid.cohesion, 0.5f);
+  EXPECT_FLOAT_EQ(FluidConfig{}.cohesion, 1.0f) << "the default";
+  const std::string e = parse_error(with_drop(R"("fluid": {"cohesion": -1})"));
+  EXPECT_NE(e.find("fluid.cohesion: must be in [0, 10], got -1"), std::string::npos) << e;
   EXPECT_FLOAT_EQ(s.fluid.surface_tension, 0.07f);
   EXPECT_FLOAT_EQ(s.fluid.viscosity, 0.002f);
   EXPECT_FLOAT_EQ(s.fluid.artificial_viscosity, 0.1f);

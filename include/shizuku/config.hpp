@@ -96,9 +96,13 @@ struct FluidConfig {
   float artificial_viscosity = 0.05f;
   /// Speed of sound [m/s]; <= 0 chooses it from the scene (see docs/models.md).
   float sound_speed = 0.0f;
-  /// Weight of the Akinci 2013 curvature term relative to gamma s [-]. Off by default: the
-  /// term is not derived from a potential and, at drop sizes of a few spacings, sustains a
-  /// particle-scale jitter (docs/models.md); cohesion alone carries the surface tension.
+  /// Weight of the Akinci 2013 cohesion relative to gamma [-]. 1 (the default) makes gamma the
+  /// cohesion's Kirkwood-Buff tension; the cohesion alone gives the liquid a yield stress
+  /// (docs/calibration.md), and cohesion 0.5 with curvature 0.1 is a liquid that relaxes
+  /// (docs/models.md), not calibrated in degrees yet.
+  float cohesion = 1.0f;
+  /// Weight of the Akinci 2013 curvature term relative to gamma s [-], projected on the pair
+  /// direction (central). Off by default (docs/models.md).
   float curvature = 0.0f;
   /// XSPH velocity averaging epsilon [-] (Monaghan 1989), applied as a viscosity; 0 = off.
   float xsph = 0.0f;

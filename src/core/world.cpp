@@ -27,8 +27,8 @@
 
 #include "grid.hpp"
 #include "kernel.hpp"
-#include "shizuku/calibration.hpp"
 #include "neighbour_mask.hpp"
+#include "shizuku/calibration.hpp"
 #include "solids.hpp"
 #include "sph/wcsph.hpp"
 #include "surface_tension/akinci2013.hpp"
@@ -382,7 +382,7 @@ World::Impl::Impl(const SceneConfig& sc) : scene(sc) {
           ? sc.fluid.sound_speed
           : std::max({10.0f * v_cap, 10.0f * v_grav, std::sqrt(laplace / (k.rho0 * 0.005f)), 0.5f});
   k.stiffness = k.rho0 * k.sound_speed * k.sound_speed / 7.0f;
-  k.cohesion_pressure = akinci2013::cohesive_pressure(gamma, s);
+  k.cohesion_pressure = scene.fluid.cohesion * akinci2013::cohesive_pressure(gamma, s);
   k.adhesion_pressure =
       adhesion_balance_pressure(kernel, s, k.boundary_spacing, k.rho0, k.mass, gamma);
   k.capillary_dt = gamma > 0
@@ -624,6 +624,7 @@ void World::Impl::phase_forces(float dt) {
   const float gs_over_m = gamma * s * inv_m;  // a force of gamma s as an acceleration
   const float inv_s3 = 1.0f / (s * s * s);
   const float curv = gs_over_m * scene.fluid.curvature;
+  const float coh_scale = gs_over_m * scene.fluid.cohesion;  // the cohesion pair force per gamma s
   // XSPH (Monaghan 1989) as a velocity-averaging viscosity, a_i += (eps/dt) sum_j V_ij
   // (v_j - v_i) W_ij: it damps particle-scale relative motion and leaves bulk flow alone.
   const float xsph = dt > 0 ? scene.fluid.xsph / dt : 0.0f;
@@ -688,14 +689,17 @@ void World::Impl::phase_forces(float dt) {
             // volume m / rho_ij with the mean density: symmetric, so momentum is conserved
             const float vterm = visc * vol * kij * vdotx / (r2 + eps) * gf;
             // cohesion (attraction > 0 pulls i towards j), symmetrised by K_ij
-            const float coh = -kij * gs_over_m * akinci2013::cohesion_force_in(r * inv_h) * inv_r;
+            const float coh = -kij * coh_scale * akinci2013::cohesion_force_in(r * inv_h) * inv_r;
             const float s_pair = other ? pterm + vterm + coh : 0.0f;
             float ex = s_pair * dx, ey = s_pair * dy, ez = s_pair * dz;
-            if constexpr (decltype(curv_on)::value) {  // Akinci 2013 curvature, by K_ij
+            if constexpr (decltype(curv_on)::value) {  // Akinci 2013 curvature, by K_ij,
+              // projected on x_ij (central: conserves angular momentum; docs/models.md)
               const float kc = other ? kij * curv : 0.0f;
-              ex -= kc * (nxi - pnx[j]);
-              ey -= kc * (nyi - pny[j]);
-              ez -= kc * (nzi - pnz[j]);
+              const float dn =
+                  ((nxi - pnx[j]) * dx + (nyi - pny[j]) * dy + (nzi - pnz[j]) * dz) * inv_r * inv_r;
+              ex -= kc * dn * dx;
+              ey -= kc * dn * dy;
+              ez -= kc * dn * dz;
             }
             if constexpr (decltype(xsph_on)::value) {
               const float xw = other ? xsph * kij * vol * kern.W_in(r) : 0.0f;

@@ -476,13 +476,14 @@ SimulationConfig read_simulation(const Node& n) {
 
 FluidConfig read_fluid(const Node& n) {
   check_keys(n, {"density", "surface_tension", "viscosity", "artificial_viscosity", "sound_speed",
-                 "curvature", "xsph"});
+                 "cohesion", "curvature", "xsph"});
   FluidConfig f;
   get(n, "density", f.density);
   get(n, "surface_tension", f.surface_tension);
   get(n, "viscosity", f.viscosity);
   get(n, "artificial_viscosity", f.artificial_viscosity);
   get_or_auto(n, "sound_speed", f.sound_speed);
+  get(n, "cohesion", f.cohesion);
   get(n, "curvature", f.curvature);
   get(n, "xsph", f.xsph);
   return f;
@@ -713,9 +714,8 @@ std::vector<Triangle> parse_obj_triangles(std::istream& raw, const std::string& 
   std::string kept, line;
   while (std::getline(raw, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    const bool printable = std::all_of(line.begin(), line.end(), [](char ch) {
-      return ch == '\t' || (ch >= 0x20 && ch <= 0x7e);
-    });
+    const bool printable = std::all_of(
+        line.begin(), line.end(), [](char ch) { return ch == '\t' || (ch >= 0x20 && ch <= 0x7e); });
     const std::size_t a = line.find_first_not_of(" \t");
     if (!printable || a == std::string::npos) continue;
     const std::size_t b = line.find_first_of(" \t", a);

@@ -89,8 +89,10 @@ TEST(WettingValidation, SameAngleAtTwoResolutions) {
 //    target angle, deposited as spherical caps of 45 and 110 deg, must settle to the same angle.
 // A liquid with a yield stress (a "soft solid") fails both: it keeps whatever shape its
 // momentum ran out in. These are the cases behind the shape rows (docs/calibration.md).
-TEST(WettingValidation, FreeHemisphereRoundsUpIntoASphere) {
+/// <r_h^2>/<y^2> of a free 1 mm hemisphere (1204 particles, no gravity) after 0.1 s.
+double free_hemisphere_aspect(const FluidConfig& fluid) {
   SceneConfig sc = calibration::experiment(6.6f, 0.0f, 0.9f, 15.0f);  // 1204 particles, 1 mm
+  sc.fluid = fluid;
   sc.simulation.gravity = {0, 0, 0};
   sc.solids[0].min = {-4e-3f, -20e-3f, -4e-3f};  // far away: no particle comes near it
   sc.solids[0].max = {4e-3f, -19e-3f, 4e-3f};
@@ -115,30 +117,49 @@ TEST(WettingValidation, FreeHemisphereRoundsUpIntoASphere) {
     yy += (f.y[i] - cy) * (f.y[i] - cy);
     zz += (f.z[i] - cz) * (f.z[i] - cz);
   }
-  const double aspect = 0.5 * (xx + zz) / yy;  // 3.3 for the hemisphere, 1 for a sphere
   std::printf("hemisphere after 0.1 s: <x^2>/<y^2> %.3f, <z^2>/<y^2> %.3f\n", xx / yy, zz / yy);
-  record(
-      {"liquid", "free hemisphere, 0.1 s (1204 p)", "<r_h^2>/<y^2>", aspect, 1.0, 0.1, false, ""});
+  return 0.5 * (xx + zz) / yy;  // 3.3 for the hemisphere, 1 for a sphere
+}
+
+/// The relaxing liquid of docs/models.md: half the cohesion and the central curvature term.
+FluidConfig relaxing_liquid() {
+  FluidConfig f;
+  f.cohesion = 0.5f;
+  f.curvature = 0.1f;
+  return f;
+}
+
+TEST(WettingValidation, FreeHemisphereRoundsUpIntoASphere) {
+  record({"liquid", "free hemisphere, 0.1 s (1204 p)", "<r_h^2>/<y^2>",
+          free_hemisphere_aspect(FluidConfig{}), 1.0, 0.1, false, ""});
+  record({"liquid", "same, relaxing liquid (cohesion 0.5, curvature 0.1)", "<r_h^2>/<y^2>",
+          free_hemisphere_aspect(relaxing_liquid()), 1.0, 0.1, false, ""});
+}
+
+/// Settled angle of a 1 mm drop (1204 particles) deposited as a cap of `cap_deg`.
+float settled_from_cap(SceneConfig sc, float cap_deg) {
+  sc.drops[0].cap_angle_deg = cap_deg;
+  sc.drops[0].center = {0, sc.simulation.particle_spacing, 0};  // base one spacing up
+  World w(sc);
+  testing::run_until(w, 0.3);
+  const float a = w.measure().contact_angle;
+  std::printf("deposited as a %.0f deg cap: settled at %.1f deg\n", double(cap_deg), double(a));
+  return a;
 }
 
 TEST(WettingValidation, SettledAngleDoesNotDependOnTheDeposit) {
   // 75 deg at R/s 6.6 (1204 particles, 1 mm): put down as caps of 45 and 110 deg instead of a
   // sphere one spacing above the plate.
-  float angle[2];
-  const float caps[2] = {45, 110};
-  for (int i = 0; i < 2; ++i) {
-    SceneConfig sc = calibration::experiment(6.6f, 0.0f, 0.9f, 15.0f);
-    sc.solids[0].wetting.contact_angle_deg = 75;
-    sc.drops[0].cap_angle_deg = caps[i];
-    sc.drops[0].center = {0, sc.simulation.particle_spacing, 0};  // base one spacing up
-    World w(sc);
-    testing::run_until(w, 0.3);
-    angle[i] = w.measure().contact_angle;
-    std::printf("deposited as a %.0f deg cap: settled at %.1f deg\n", double(caps[i]),
-                double(angle[i]));
-  }
+  SceneConfig sc = calibration::experiment(6.6f, 0.0f, 0.9f, 15.0f);
+  sc.solids[0].wetting.contact_angle_deg = 75;
   record({"liquid", "75 deg, deposited at 110 vs 45 deg (1204 p)", "angle difference",
-          angle[1] - angle[0], 0.0, 5.0, false});
+          settled_from_cap(sc, 110) - settled_from_cap(sc, 45), 0.0, 5.0, false});
+  // The relaxing liquid on a weaker wetting base (beta 0.3, k_ift 0; not calibrated in
+  // degrees): with beta 0.9 its contact line still pins (77.9 vs 99.2 deg, docs/models.md).
+  SceneConfig rl = calibration::experiment(6.6f, 0.0f, 0.3f, 15.0f);
+  rl.fluid = relaxing_liquid();
+  record({"liquid", "relaxing liquid, beta 0.3: at 110 vs 45 deg", "angle difference",
+          settled_from_cap(rl, 110) - settled_from_cap(rl, 45), 0.0, 5.0, false});
 }
 
 TEST(WettingValidation, ShapesMatchYoungLaplace) {
