@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "shizuku/world.hpp"
 
@@ -42,6 +43,40 @@ struct DropOnPlate {
     return sc;
   }
 };
+
+/// A free 1 mm hemisphere (1204 particles, R/s 6.6) of `fluid`, with no gravity and its only
+/// solid 19 mm below (no particle comes near it): a liquid must round it up into a sphere.
+inline SceneConfig free_hemisphere(const FluidConfig& fluid) {
+  SceneConfig sc;
+  sc.name = "free-hemisphere";
+  sc.fluid = fluid;
+  sc.simulation.particle_spacing = 1.0e-3f / 6.6f;
+  sc.simulation.gravity = {0, 0, 0};
+  SolidConfig far;
+  far.name = "far";
+  far.min = {-4e-3f, -20e-3f, -4e-3f};
+  far.max = {4e-3f, -19e-3f, 4e-3f};
+  sc.solids.push_back(far);
+  DropConfig d;
+  d.particles = 1204;
+  d.cap_angle_deg = 90;
+  d.center = {0, 0, 0};
+  sc.drops.push_back(d);
+  return sc;
+}
+
+/// <r_h^2> / <y^2> of the fluid about its centroid (r_h in the xz plane, per axis): 3.3 for a
+/// hemisphere with its axis along y, 1 for a sphere.
+inline double hemisphere_aspect(const FluidParticles& f) {
+  double c[3] = {0, 0, 0}, m2[3] = {0, 0, 0};
+  const std::vector<float>* xyz[3] = {&f.x, &f.y, &f.z};
+  for (int d = 0; d < 3; ++d) {
+    for (float v : *xyz[d]) c[d] += v;
+    c[d] /= double(f.size());
+    for (float v : *xyz[d]) m2[d] += (v - c[d]) * (v - c[d]);
+  }
+  return 0.5 * (m2[0] + m2[2]) / m2[1];
+}
 
 /// Steps `w` until `t` [s].
 inline void run_until(World& w, double t) {

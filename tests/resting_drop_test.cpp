@@ -8,13 +8,14 @@
 #include <utility>
 
 #include "drop_fixture.hpp"
-#include "shizuku/calibration.hpp"
 #include "shizuku/io/scene_reader.hpp"
 
 namespace shizuku {
 namespace {
 
 using testing::DropOnPlate;
+using testing::free_hemisphere;
+using testing::hemisphere_aspect;
 using testing::run_until;
 
 TEST(RestingDrop, SettlesWithSmallDensityErrorAndNoLeak) {
@@ -114,26 +115,11 @@ TEST(FreeDrop, RelaxingLiquidRoundsAHemisphereIntoASphere) {
   // 1. With cohesion alone it stops at 2.2 (the validation's `liquid` rows); the relaxing
   // liquid gets there in a quarter period of its l = 2 oscillation (~2-4 ms; Rayleigh's period
   // for water is 8.2 ms) and stays.
-  SceneConfig sc = calibration::experiment(6.6f, 0.0f, 0.9f, 15.0f);
-  sc.fluid.cohesion = 0.5f;
-  sc.fluid.curvature = 0.1f;
-  sc.simulation.gravity = {0, 0, 0};
-  sc.solids[0].min = {-4e-3f, -20e-3f, -4e-3f};
-  sc.solids[0].max = {4e-3f, -19e-3f, 4e-3f};
-  sc.drops[0].cap_angle_deg = 90;
-  sc.drops[0].center = {0, 0, 0};
-  World w(sc);
-  auto aspect = [&w] {
-    const FluidParticles& f = w.fluid();
-    double c[3] = {0, 0, 0}, m2[3] = {0, 0, 0};
-    const std::vector<float>* xyz[3] = {&f.x, &f.y, &f.z};
-    for (int d = 0; d < 3; ++d) {
-      for (float v : *xyz[d]) c[d] += v;
-      c[d] /= double(f.size());
-      for (float v : *xyz[d]) m2[d] += (v - c[d]) * (v - c[d]);
-    }
-    return 0.5 * (m2[0] + m2[2]) / m2[1];
-  };
+  FluidConfig fluid;
+  fluid.cohesion = 0.5f;
+  fluid.curvature = 0.1f;
+  World w(free_hemisphere(fluid));
+  auto aspect = [&w] { return hemisphere_aspect(w.fluid()); };
   EXPECT_NEAR(aspect(), 3.3, 0.1);
   testing::run_until(w, 0.005);
   EXPECT_LT(aspect(), 1.15) << "rounds up within a few ms";

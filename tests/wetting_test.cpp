@@ -288,6 +288,16 @@ TEST(ContactAngleTable, HysteresisMapsToKcaByTheSlidingOnsetCurve) {
       << e;
 }
 
+TEST(ContactAngleTable, InclineExperimentTakesKcaDirectly) {
+  const SceneConfig sc = calibration::incline_experiment_with_k_ca(0.3f);
+  const WettingConfig& w = sc.solids[0].wetting;
+  EXPECT_FLOAT_EQ(w.k_ca, 0.3f);
+  EXPECT_LT(w.contact_angle_deg, 0.0f) << "the angle is resolved, not resolved again";
+  EXPECT_FLOAT_EQ(w.k_ift, calibration::k_ift_for(calibration::shipped(), 90.0f,
+                                                  calibration::scene_resolution(sc)));
+  EXPECT_EQ(sc.drops[0].particles, 500);
+}
+
 TEST(ContactAngleTable, RetentionFitRecoversItsCurve) {
   const calibration::RetentionCurve c{0.5f, 0.3f, 0.9f};
   std::vector<std::pair<float, float>> pts;

@@ -57,18 +57,14 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
   const int threads = opt.threads > 0 ? opt.threads : omp_get_max_threads();
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int i = 0; i < total; ++i) {
-    SceneConfig sc = calibration::incline_experiment(90.0f, -1.0f);
-    WettingConfig w = sc.solids[0].wetting;
-    calibration::resolve_degrees(w, calibration::scene_resolution(sc), "wetting");
-    w.contact_angle_deg = -1;  // keep the resolved k_ift, give k_ca directly
-    w.k_ca = opt.k_ca[std::size_t(i)];
-    sc.solids[0].wetting = w;
+    const SceneConfig sc = calibration::incline_experiment_with_k_ca(opt.k_ca[std::size_t(i)]);
     onsets[std::size_t(i)] = calibration::sliding_onset(sc, 2.5f, 1);
 #pragma omp critical
     {
       const calibration::Onset& o = onsets[std::size_t(i)];
       char what[96];
-      std::snprintf(what, sizeof what, "k_ca %.3f -> %s %.1f deg", double(w.k_ca),
+      std::snprintf(what, sizeof what, "k_ca %.3f -> %s %.1f deg",
+                    double(sc.solids[0].wetting.k_ca),
                     o.bracketed ? "onset" : "no onset in 5-50, last", double(o.critical()));
       report(++done, total, std::chrono::duration<double>(Clock::now() - t0).count(), what);
     }

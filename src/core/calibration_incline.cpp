@@ -4,6 +4,8 @@
 // calibration without the simulator).
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include "shizuku/calibration.hpp"
 #include "shizuku/world.hpp"
@@ -23,6 +25,16 @@ SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radi
   const float r =
       s * std::cbrt(3.0f * float(sc.drops[0].particles) / (4.0f * std::numbers::pi_v<float>));
   sc.drops[0].center = {0, r + s, 0};
+  return sc;
+}
+
+SceneConfig incline_experiment_with_k_ca(float k_ca) {
+  SceneConfig sc = incline_experiment(90.0f, -1.0f);
+  WettingConfig& w = sc.solids[0].wetting;
+  const std::string error = resolve_degrees(w, scene_resolution(sc), "wetting");
+  if (!error.empty()) throw std::invalid_argument("the incline experiment: " + error);
+  w.contact_angle_deg = -1;  // keep the resolved k_ift, give k_ca itself
+  w.k_ca = k_ca;
   return sc;
 }
 
@@ -63,13 +75,13 @@ TiltRun tilt_run(const SceneConfig& sc, float tilt_deg, int threads) {
   const double moved = m.centroid.x - x0;
   out.speed = moved / (w.time() - t0);
   out.slid = moved > 0.5 * sc.simulation.particle_spacing;
-  out.mass = double(m.particles) * w.constants().mass;
+  out.weight = double(m.particles) * w.constants().mass * g;
   return out;
 }
 
 double Onset::retention(float gamma) const {
-  const double g = 9.81, rad = std::numbers::pi / 180.0;
-  return held.mass * g * std::sin(double(critical()) * rad) / (double(gamma) * held.width);
+  const double rad = std::numbers::pi / 180.0;
+  return held.weight * std::sin(double(critical()) * rad) / (double(gamma) * held.width);
 }
 
 Onset sliding_onset(const SceneConfig& sc, float precision_deg, int threads) {

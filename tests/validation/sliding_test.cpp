@@ -93,7 +93,7 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
   const TiltRun &lo = o.held, &hi = o.slid;
   std::vector<TiltRun> runs = o.runs;
   const double alpha_c = o.critical();
-  const double weight = lo.mass * 9.81;
+  const double weight = lo.weight;
   // Furmidge with the drop's own angles and width as it starts to slide: the gentlest tilt
   // that moved it, where it creeps at a few mm/s. (The pinned drop's angles are no guide: it
   // holds with its contact line frozen in whatever shape it settled to.)
@@ -148,12 +148,7 @@ TEST(SlidingValidation, RetentionCurveReproduces) {
   // the 90 deg, 2 mm drop gives the retention m g sin(alpha_c) / (gamma w), against the fitted
   // curve. Single onsets scatter by up to 14 % about it (docs/calibration.md).
   for (float k_ca : {0.145f, 0.35f, 0.65f}) {
-    SceneConfig sc = incline_scene(90, -1);
-    WettingConfig w = sc.solids[0].wetting;
-    ASSERT_EQ(calibration::resolve_degrees(w, calibration::scene_resolution(sc), "w"), "");
-    w.contact_angle_deg = -1;  // keep the resolved k_ift, set k_ca itself
-    w.k_ca = k_ca;
-    sc.solids[0].wetting = w;
+    const SceneConfig sc = calibration::incline_experiment_with_k_ca(k_ca);
     const calibration::Onset o = onset(sc);
     ASSERT_TRUE(o.bracketed);
     char name[64];

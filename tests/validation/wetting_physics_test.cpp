@@ -91,34 +91,9 @@ TEST(WettingValidation, SameAngleAtTwoResolutions) {
 // momentum ran out in. These are the cases behind the shape rows (docs/calibration.md).
 /// <r_h^2>/<y^2> of a free 1 mm hemisphere (1204 particles, no gravity) after 0.1 s.
 double free_hemisphere_aspect(const FluidConfig& fluid) {
-  SceneConfig sc = calibration::experiment(6.6f, 0.0f, 0.9f, 15.0f);  // 1204 particles, 1 mm
-  sc.fluid = fluid;
-  sc.simulation.gravity = {0, 0, 0};
-  sc.solids[0].min = {-4e-3f, -20e-3f, -4e-3f};  // far away: no particle comes near it
-  sc.solids[0].max = {4e-3f, -19e-3f, 4e-3f};
-  sc.drops[0].cap_angle_deg = 90;
-  sc.drops[0].center = {0, 0, 0};
-  World w(sc);
+  World w(testing::free_hemisphere(fluid));
   testing::run_until(w, 0.1);
-  const FluidParticles& f = w.fluid();
-  double cx = 0, cy = 0, cz = 0;
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    cx += f.x[i];
-    cy += f.y[i];
-    cz += f.z[i];
-  }
-  const double n = double(f.size());
-  cx /= n;
-  cy /= n;
-  cz /= n;
-  double xx = 0, yy = 0, zz = 0;
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    xx += (f.x[i] - cx) * (f.x[i] - cx);
-    yy += (f.y[i] - cy) * (f.y[i] - cy);
-    zz += (f.z[i] - cz) * (f.z[i] - cz);
-  }
-  std::printf("hemisphere after 0.1 s: <x^2>/<y^2> %.3f, <z^2>/<y^2> %.3f\n", xx / yy, zz / yy);
-  return 0.5 * (xx + zz) / yy;  // 3.3 for the hemisphere, 1 for a sphere
+  return testing::hemisphere_aspect(w.fluid());
 }
 
 /// The relaxing liquid of docs/models.md: half the cohesion and the central curvature term.
