@@ -128,6 +128,36 @@ TEST(FreeDrop, RelaxingLiquidRoundsAHemisphereIntoASphere) {
   EXPECT_LT(std::sqrt(2 * w.kinetic_energy() / w.total_mass()), 0.01) << "rms speed [m/s]";
 }
 
+TEST(FreeDrop, CurvatureTermConservesAngularMomentum) {
+  // The curvature term in its central form (docs/models.md): the relaxing hemisphere's angular
+  // momentum about its centroid, relative to sum |r| |v|, stays at round-off (5e-7 over
+  // 0.02 s). Akinci's printed form, -gamma s (n_i - n_j), is not along x_ij and gives 0.4.
+  FluidConfig fluid;
+  fluid.cohesion = 0.5f;
+  fluid.curvature = 0.1f;
+  World w(free_hemisphere(fluid));
+  run_until(w, 0.02);
+  const FluidParticles& f = w.fluid();
+  const double n = double(f.size());
+  double c[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    c[0] += f.x[i] / n;
+    c[1] += f.y[i] / n;
+    c[2] += f.z[i] / n;
+  }
+  double l[3] = {0, 0, 0}, scale = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const double x = f.x[i] - c[0], y = f.y[i] - c[1], z = f.z[i] - c[2];
+    l[0] += y * f.vz[i] - z * f.vy[i];
+    l[1] += z * f.vx[i] - x * f.vz[i];
+    l[2] += x * f.vy[i] - y * f.vx[i];
+    scale += std::sqrt(x * x + y * y + z * z) *
+             std::sqrt(f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i] + f.vz[i] * f.vz[i]);
+  }
+  ASSERT_GT(scale, 0.0);
+  EXPECT_LT(std::sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]) / scale, 1e-4);
+}
+
 TEST(ThinPlate, DropThrownAtPlateOneSpacingThickDoesNotPassThrough) {
   DropOnPlate cfg;
   cfg.particles = 300;
