@@ -36,11 +36,14 @@ if(SHIZUKU_SANITIZE AND NOT SHIZUKU_SANITIZE STREQUAL "OFF")
   message(STATUS "shizuku: sanitizers ${sanitizers}")
 endif()
 
-# The contact-angle calibration ships as data; it is embedded in the library at build time
-# (here, before the fuzz-only early return: the scene reader's validation needs it).
+# The contact-angle calibrations ship as data; they are embedded in the library at build time
+# (here, before the fuzz-only early return: the scene reader's validation needs them).
 set(SHIZUKU_CALIBRATION_FILE ${CMAKE_SOURCE_DIR}/data/contact_angle_calibration.csv)
+set(SHIZUKU_RELAXING_CALIBRATION_FILE ${CMAKE_SOURCE_DIR}/data/relaxing_angle_calibration.csv)
 file(READ ${SHIZUKU_CALIBRATION_FILE} SHIZUKU_CALIBRATION_CSV)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SHIZUKU_CALIBRATION_FILE})
+file(READ ${SHIZUKU_RELAXING_CALIBRATION_FILE} SHIZUKU_RELAXING_CALIBRATION_CSV)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SHIZUKU_CALIBRATION_FILE}
+                                                              ${SHIZUKU_RELAXING_CALIBRATION_FILE})
 configure_file(src/core/contact_angle_calibration_data.hpp.in
                ${CMAKE_BINARY_DIR}/generated/contact_angle_calibration_data.hpp @ONLY)
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Installs, builds and runs the long validation tests (CTest label `validation`, about 19 min
+# Installs, builds and runs the long validation tests (CTest label `validation`, about 25 min
 # on 2 cores): the kinetic contact-angle ensemble, the wetting-physics cases (angles at two
-# resolutions, shapes against Young-Laplace, puddle height) and the incline cases (sliding
+# resolutions, shapes against Young-Laplace, puddle height, for the cohesive and the relaxing
+# liquid) and the incline cases (sliding
 # onset against Furmidge, the kinetic model's advancing - receding against speed). Writes
 # docs/validation.md: the table of measured against reference, and the plots (gnuplot) in
 # docs/images/validation_*.png. Exit status 1 if any case is outside its tolerance.
@@ -65,15 +66,18 @@ GP
 } || echo "validate: a plot failed (see above); the table is still written"
 fi
 
-if ls "$data"/profile_*.dat >/dev/null 2>&1; then
+# Settled outlines against Young-Laplace: plot_shapes PREFIX "TARGETS" ROWS HEIGHT OUT TITLE
+plot_shapes() {
+  local prefix=$1 targets=$2 rows=$3 height=$4 out=$5 title=$6
+  ls "$data/${prefix}"profile_*.dat >/dev/null 2>&1 || return 0
   { gnuplot <<GP
-set terminal pngcairo size 1200,1300 font ",10"
-set output "$root/docs/images/validation_shapes.png"
-set multiplot layout 4,3 title "Settled drops (top particle of each radial bin + s) against Young-Laplace"
+set terminal pngcairo size 1200,$height font ",10"
+set output "$root/docs/images/$out.png"
+set multiplot layout $rows,3 title "$title: settled drops (top particle of each radial bin + s) against Young-Laplace"
 set xlabel "r [mm]"; set ylabel "height [mm]"; set grid; set key top right font ",8"
-do for [t in "45 75 100 125"] {
+do for [t in "$targets"] {
   do for [r in "10 27 61"] {
-    f = sprintf("$data/profile_%s_%s.dat", t, r)
+    f = sprintf("$data/${prefix}profile_%s_%s.dat", t, r)
     set title sprintf("target %s deg, R = %.1f mm", t, r / 10.0)
     set size ratio -1
     plot f index 0 using 1:2 with points pt 7 ps 0.5 title "particles", \
@@ -84,7 +88,9 @@ do for [t in "45 75 100 125"] {
 unset multiplot
 GP
 } || echo "validate: a plot failed (see above); the table is still written"
-fi
+}
+plot_shapes "" "45 75 100 125" 4 1300 validation_shapes "The cohesive liquid"
+plot_shapes relaxing_ "110 125" 2 700 validation_shapes_relaxing "The relaxing liquid"
 
 pass=$(grep -c '| pass |' "$rows" || true)
 total=$(grep -c '^| ' "$rows" || true)
@@ -102,7 +108,7 @@ tmp="$report.tmp"
   cat "$rows"
   echo
   echo "$pass of $total rows pass."
-  for img in validation_shapes validation_sliding validation_kinetic; do
+  for img in validation_shapes validation_shapes_relaxing validation_sliding validation_kinetic; do
     [[ -s "docs/images/$img.png" ]] && { echo; echo "![$img](images/$img.png)"; }
   done
 } > "$tmp"

@@ -120,6 +120,19 @@ TEST_F(Cli, BadCalibrationValuesAreNamed) {
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("--resolutions: R/s must be from 2 to 40, got 1"), std::string::npos)
       << r.output;
+  r = run_shizuku("calibrate --relaxing-betas 0.5,-0.2");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--relaxing-betas: beta must be from 0 to 5, got -0.2"),
+            std::string::npos)
+      << r.output;
+  r = run_shizuku("calibrate --relaxing-betas 0.5,0.9 --duration 0");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--duration: must be > 0 s, got 0"), std::string::npos) << r.output;
+  r = run_shizuku("calibrate --relaxing-betas 0.5,0.9 --k-ift 0,1");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--k-ift: only for the k_ift table, not with --relaxing-betas"),
+            std::string::npos)
+      << r.output;
 }
 
 TEST_F(Cli, GoodRunWritesTheResultFiles) {
@@ -136,8 +149,9 @@ TEST_F(Cli, GoodRunWritesTheResultFiles) {
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(out / "summary.json");
   const auto s = nlohmann::json::parse(in);
-  for (const char* key : {"particles", "boundary_particles", "steps", "sim_time", "wall_seconds",
-                          "particle_steps_per_second", "max_density_error", "ift_particles"})
+  for (const char* key :
+       {"particles", "boundary_particles", "steps", "sim_time", "wall_seconds", "liquid",
+        "particle_steps_per_second", "max_density_error", "ift_particles"})
     EXPECT_TRUE(s.contains(key)) << key;
   for (const char* key : {"height", "footprint_radius", "volume", "contact_angle",
                           "advancing_angle", "receding_angle", "centroid", "centroid_velocity"})

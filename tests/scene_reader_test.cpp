@@ -158,6 +158,20 @@ TEST(SceneReader, FluidSection) {
   EXPECT_FLOAT_EQ(s.fluid.viscosity, 0.002f);
   EXPECT_FLOAT_EQ(s.fluid.artificial_viscosity, 0.1f);
   EXPECT_FLOAT_EQ(s.fluid.curvature, 0.5f);
+  EXPECT_EQ(s.fluid.liquid, LiquidModel::kCohesive) << "the default";
+}
+
+TEST(SceneReader, RelaxingLiquidSetsItsWeightsUnlessGiven) {
+  const SceneConfig r = parse(with_drop(R"("fluid": {"liquid": "relaxing"})"));
+  EXPECT_EQ(r.fluid.liquid, LiquidModel::kRelaxing);
+  EXPECT_FLOAT_EQ(r.fluid.cohesion, kRelaxingCohesion);
+  EXPECT_FLOAT_EQ(r.fluid.curvature, kRelaxingCurvature);
+  const SceneConfig o = parse(with_drop(R"("fluid": {"cohesion": 0.7, "liquid": "relaxing"})"));
+  EXPECT_FLOAT_EQ(o.fluid.cohesion, 0.7f) << "a weight given explicitly wins, in any order";
+  EXPECT_FLOAT_EQ(o.fluid.curvature, kRelaxingCurvature);
+  const std::string e = parse_error(with_drop(R"("fluid": {"liquid": "honey"})"));
+  EXPECT_NE(e.find("fluid.liquid"), std::string::npos) << e;
+  EXPECT_NE(e.find("relaxing"), std::string::npos) << "names what is expected: " << e;
 }
 
 TEST(SceneReader, PlaneAndDropByParticleCount) {

@@ -224,7 +224,7 @@ TEST(ContactAngleTable, DegreesMapToKiftAndOutOfRangeIsRefused) {
   sc.solids[0].wetting.contact_angle_deg = row.angle;
   if (std::fabs(res - row.resolution) < 1e-3f) {
     World w(sc);
-    EXPECT_NEAR(w.scene().solids[0].wetting.k_ift, row.k_ift, 1e-4f);
+    EXPECT_NEAR(w.scene().solids[0].wetting.k_ift, row.value, 1e-4f);
   }
   // Larger angles need a larger k_ift.
   float last = -1e9f;
@@ -246,10 +246,10 @@ TEST(ContactAngleTable, InterpolatesBetweenResolutionsInLogSpace) {
       "2,0,60\n2,1,120\n8,0,80\n8,1,140\n");
   EXPECT_FLOAT_EQ(t.beta, 0.5f);
   EXPECT_FLOAT_EQ(t.c, 12.0f);
-  EXPECT_NEAR(calibration::k_ift_for(t, 90, 2), 0.5f, 1e-6f);
-  EXPECT_NEAR(calibration::k_ift_for(t, 110, 8), 0.5f, 1e-6f);
+  EXPECT_NEAR(calibration::value_for(t, 90, 2), 0.5f, 1e-6f);
+  EXPECT_NEAR(calibration::value_for(t, 110, 8), 0.5f, 1e-6f);
   // R/s = 4 is halfway in log between 2 and 8: k = (0.5 + 1/6) / 2 for 90 deg.
-  EXPECT_NEAR(calibration::k_ift_for(t, 90, 4), 0.5f * (0.5f + 1.0f / 6.0f), 1e-5f);
+  EXPECT_NEAR(calibration::value_for(t, 90, 4), 0.5f * (0.5f + 1.0f / 6.0f), 1e-5f);
   const auto [lo, hi] = calibration::angle_range(t, 4);
   EXPECT_NEAR(lo, 70.0f, 1e-4f);
   EXPECT_NEAR(hi, 130.0f, 1e-4f);
@@ -259,6 +259,146 @@ TEST(ContactAngleTable, InterpolatesBetweenResolutionsInLogSpace) {
   EXPECT_FLOAT_EQ(u.points[3].angle, 140.0f);
   EXPECT_THROW(calibration::parse_csv("resolution,k_ift,angle_deg\n2,0\n"), std::invalid_argument);
   EXPECT_THROW(calibration::parse_csv("nonsense\n"), std::invalid_argument);
+}
+
+TEST(ContactAngleTable, BetaTableInvertsItsFallingCurve) {
+  // A beta table: the angle falls as adhesion grows; noise must not fold the inverse.
+  const calibration::Table t = calibration::parse_csv(
+      "c=15\nresolution,beta,angle_deg\n4,0.2,140\n4,0.6,120\n4,0.8,121\n4,1.0,100\n");
+  EXPECT_EQ(t.parameter, calibration::Parameter::kBeta);
+  const auto [lo, hi] = calibration::angle_range(t, 4);
+  EXPECT_FLOAT_EQ(lo, 100.0f);
+  EXPECT_FLOAT_EQ(hi, 140.0f);
+  // The noisy 0.8 -> 121 deg makes the curve a running maximum along falling beta: (1.0, 100),
+  // (0.8, 121), (0.6, 121), (0.2, 140).
+  EXPECT_NEAR(calibration::value_for(t, 110, 4), 1.0f - 0.2f * 10.0f / 21.0f, 1e-5f);
+  EXPECT_NEAR(calibration::value_for(t, 130, 4), 0.6f - 0.4f * 9.0f / 19.0f, 1e-5f);
+  float last = 10;
+  for (float deg = 100; deg <= 140; deg += 2.5f) {  // more angle, less adhesion, never more
+    const float b = calibration::value_for(t, deg, 4);
+    EXPECT_LE(b, last) << deg;
+    last = b;
+  }
+  const std::string csv = calibration::to_csv(t, "round trip");
+  EXPECT_EQ(csv.find("beta="), std::string::npos) << "no k_ift-table beta line: " << csv;
+  const calibration::Table u = calibration::parse_csv(csv);
+  EXPECT_EQ(u.parameter, calibration::Parameter::kBeta);
+  ASSERT_EQ(u.points.size(), 4u);
+  EXPECT_FLOAT_EQ(u.points[1].value, 0.6f);
+  EXPECT_THROW(calibration::parse_csv("resolution,beta,angle_deg\n4,-0.1,120\n4,1,100\n"),
+               std::invalid_argument);
+  try {  // a beta table whose angle grows with beta is not one
+    calibration::parse_csv("resolution,beta,angle_deg\n4,0.2,100\n4,1,140\n", "x.csv");
+    ADD_FAILURE() << "a rising beta curve was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("x.csv, line"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("must fall as beta grows"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(calibration::parse_csv("beta=0.9\nresolution,beta,angle_deg\n4,0.2,140\n4,1,100\n"),
+               std::invalid_argument);
+}
+
+TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
+  const FluidConfig fluid = relaxing_liquid();
+  const calibration::Table& t = calibration::shipped_relaxing();
+  EXPECT_EQ(t.parameter, calibration::Parameter::kBeta);
+  const auto [lo, hi] = calibration::angle_range(t, 6.6f);
+  EXPECT_LT(lo, 110.0f);
+  EXPECT_GT(hi, 130.0f);
+  WettingConfig w;
+  w.k_ift = 0.4f;
+  w.contact_angle_deg = 120;
+  ASSERT_EQ(calibration::resolve_degrees(w, fluid, 6.6f, "w"), "");
+  EXPECT_FLOAT_EQ(w.beta, calibration::value_for(t, 120, 6.6f));
+  EXPECT_FLOAT_EQ(w.k_ift, 0.0f) << "the relaxing liquid's angle comes from beta alone";
+  // The same angle on the cohesive liquid is a k_ift at the table's beta.
+  WettingConfig c;
+  c.contact_angle_deg = 100;
+  ASSERT_EQ(calibration::resolve_degrees(c, FluidConfig{}, 6.6f, "w"), "");
+  EXPECT_FLOAT_EQ(c.beta, calibration::shipped().beta);
+  auto error = [&](WettingConfig x, const FluidConfig& f) {
+    return calibration::resolve_degrees(x, f, 6.6f, "solids[0].wetting");
+  };
+  WettingConfig low;
+  low.contact_angle_deg = 60;
+  std::string e = error(low, fluid);
+  EXPECT_NE(e.find("solids[0].wetting.contact_angle_deg: 60 deg is outside the calibrated range"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("of the relaxing liquid"), std::string::npos) << e;
+  WettingConfig hyst = w;
+  hyst.hysteresis_deg = 10;
+  e = error(hyst, fluid);
+  EXPECT_NE(e.find("hysteresis_deg: the kinetic model is not calibrated for the relaxing"),
+            std::string::npos)
+      << e;
+  WettingConfig ptfe;
+  ptfe.material = "ptfe";
+  e = error(ptfe, fluid);
+  EXPECT_NE(e.find("solids[0].wetting.material: 'ptfe' has 26 deg of hysteresis, and the "
+                   "kinetic model is not calibrated for the relaxing liquid; remove the material "
+                   "and give its static angle, contact_angle_deg 110"),
+            std::string::npos)
+      << e;
+  FluidConfig other = fluid;
+  other.cohesion = 0.7f;
+  e = error(w, other);
+  EXPECT_NE(e.find("measured at fluid.cohesion 0.5 and fluid.curvature 0.1, got 0.7 and 0.1"),
+            std::string::npos)
+      << e;
+  FluidConfig weighted;  // the cohesive liquid with other weights: the k_ift table does not hold
+  weighted.cohesion = 0.5f;
+  e = error(c, weighted);
+  EXPECT_NE(e.find("the k_ift table is measured at fluid.cohesion 1 and fluid.curvature 0"),
+            std::string::npos)
+      << e;
+  WettingConfig none = w;
+  none.model = WettingModel::kNone;
+  EXPECT_NE(error(none, fluid).find("none model"), std::string::npos);
+}
+
+TEST(RelaxingLiquid, SettlesToItsAngleFromEitherCap) {
+  // 500 particles (R/s 4.924), 120 deg asked: deposited as a 45 deg cap and as a 110 deg cap,
+  // the relaxing liquid settles near the asked angle from both. The cohesive liquid keeps what
+  // its spreading left (46 and 83 deg for 75 asked at R/s 6.6), and so do the relaxing weights
+  // on the cohesive wall (78 and 99 deg on beta 0.9; docs/models.md). Single runs are chaotic
+  // at the +-4 deg level (the table's beta 0.7 gives 120.9 and 121.1, beta 0.72 gives 120.8 and
+  // 113.7), hence the tolerances.
+  float settled[2];
+  for (int i = 0; i < 2; ++i) {
+    SceneConfig sc = calibration::relaxing_experiment(4.924f, 0.0f, calibration::kRelaxingCaps[i]);
+    sc.solids[0].wetting.contact_angle_deg = 120;
+    sc.simulation.threads = 2;
+    World w(sc);
+    testing::run_until(w, sc.simulation.duration);
+    settled[i] = w.measure().contact_angle;
+    std::printf("from a %.0f deg cap: %.1f deg\n", double(calibration::kRelaxingCaps[i]),
+                double(settled[i]));
+  }
+  EXPECT_NEAR(settled[0], 120.0f, 7.5f);
+  EXPECT_NEAR(settled[1], 120.0f, 7.5f);
+  EXPECT_NEAR(settled[0], settled[1], 10.0f) << "the settled angle does not depend on the deposit";
+}
+
+TEST(RelaxingLiquid, WallHoldsTheContactLineAtRestHeight) {
+  // The relaxing liquid's wall balances adhesion on every particle at rest height (about 1.04
+  // spacings above the plate). The cohesive wall lets a surface particle's density deficit eat
+  // that balance, and the contact line sinks into the plate, where it pins (docs/models.md).
+  // The same drop on beta 0.9 from a 45 deg cap, 500 particles, with either wall:
+  auto lowest = [](LiquidModel wall) {
+    SceneConfig sc = calibration::relaxing_experiment(4.924f, 0.9f, 45.0f);
+    sc.fluid.liquid = wall;  // the weights stay the relaxing liquid's
+    sc.simulation.threads = 2;
+    World w(sc);
+    testing::run_until(w, sc.simulation.duration);
+    const std::vector<float>& y = w.fluid().y;
+    return *std::min_element(y.begin(), y.end()) / sc.simulation.particle_spacing;
+  };
+  const float relaxing = lowest(LiquidModel::kRelaxing), cohesive = lowest(LiquidModel::kCohesive);
+  std::printf("lowest particle: %.3f s (relaxing wall), %.3f s (cohesive wall)\n",
+              double(relaxing), double(cohesive));
+  EXPECT_GT(relaxing, 0.88f);
+  EXPECT_LT(cohesive, 0.85f);
 }
 
 TEST(ContactAngleTable, HysteresisMapsToKcaByTheSlidingOnsetCurve) {
@@ -281,7 +421,7 @@ TEST(ContactAngleTable, HysteresisMapsToKcaByTheSlidingOnsetCurve) {
   WettingConfig w;
   w.contact_angle_deg = 90;
   w.hysteresis_deg = 40;
-  const std::string e = calibration::resolve_degrees(w, 4.924f, "solids[0].wetting");
+  const std::string e = calibration::resolve_degrees(w, FluidConfig{}, 4.924f, "solids[0].wetting");
   EXPECT_NE(e.find("solids[0].wetting.hysteresis_deg: 40 deg around 90 deg is more than the "
                    "kinetic model holds; at most 28.7 deg"),
             std::string::npos)
@@ -293,7 +433,7 @@ TEST(ContactAngleTable, InclineExperimentTakesKcaDirectly) {
   const WettingConfig& w = sc.solids[0].wetting;
   EXPECT_FLOAT_EQ(w.k_ca, 0.3f);
   EXPECT_LT(w.contact_angle_deg, 0.0f) << "the angle is resolved, not resolved again";
-  EXPECT_FLOAT_EQ(w.k_ift, calibration::k_ift_for(calibration::shipped(), 90.0f,
+  EXPECT_FLOAT_EQ(w.k_ift, calibration::value_for(calibration::shipped(), 90.0f,
                                                   calibration::scene_resolution(sc)));
   EXPECT_EQ(sc.drops[0].particles, 500);
 }
@@ -315,7 +455,7 @@ TEST(ContactAngleTable, PublishedMaterialsResolveWithinTheCurve) {
   for (const char* m : {"ptfe", "car_paint_wax"}) {
     WettingConfig mw;
     mw.material = m;
-    EXPECT_EQ(calibration::resolve_degrees(mw, 4.924f, "w"), "") << m;
+    EXPECT_EQ(calibration::resolve_degrees(mw, FluidConfig{}, 4.924f, "w"), "") << m;
     EXPECT_GT(mw.k_ca, 0.2f) << m;
   }
 }

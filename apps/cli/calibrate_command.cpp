@@ -1,7 +1,12 @@
-// `shizuku calibrate`: regenerates the contact-angle table (data/contact_angle_calibration.csv)
-// by running the calibration experiment (calibration::experiment) for every resolution and
-// k_ift asked, then optionally checks the new table: for each --check angle it runs the
-// experiment with the interpolated k_ift and prints measured against target.
+// `shizuku calibrate`: regenerates a calibration by running its experiment for every value
+// asked, in parallel (one single-threaded run per core):
+//  - default: the k_ift table (data/contact_angle_calibration.csv, calibration::experiment) for
+//    every resolution and k_ift;
+//  - --relaxing-betas: the relaxing liquid's beta table (data/relaxing_angle_calibration.csv,
+//    calibration::relaxing_experiment from both of its caps);
+//  - --k-ca: the sliding-onset curve calibration::kRetention.
+// With --check, each table is checked: for each angle a fresh experiment at the interpolated
+// constant, measured against target.
 #include <omp.h>
 
 #include <algorithm>
@@ -39,6 +44,28 @@ void report(int done, int total, double elapsed, const char* what) {
   std::fprintf(stderr, "calibrate [%.*s%.*s] %d/%d  %s  (%.0f s, ~%.0f s left)\n", fill,
                "##############################", width - fill, "..............................",
                done, total, what, elapsed, left);
+}
+
+/// --check: for each target angle (clamped to the table's range) at each resolution, a fresh
+/// `measure(resolution, constant)` at the constant the table interpolates, against the target.
+template <typename Measure>
+void check_table(const calibration::Table& table, const std::vector<float>& resolutions,
+                 const std::vector<float>& targets, int threads, Measure measure) {
+  const char* name = table.parameter == calibration::Parameter::kBeta ? "beta" : "k_ift";
+  std::printf("\n%10s %8s %8s %10s %8s\n", "R/s", "target", name, "measured", "error");
+  for (float r : resolutions) {
+    const auto [lo, hi] = calibration::angle_range(table, r);
+    std::vector<float> measured(targets.size(), 0.0f);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (std::size_t i = 0; i < targets.size(); ++i)
+      measured[i] = measure(r, calibration::value_for(table, std::clamp(targets[i], lo, hi), r));
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+      const float deg = std::clamp(targets[i], lo, hi);
+      std::printf("%10.3f %8.1f %8.3f %10.1f %+8.1f\n", double(r), double(deg),
+                  double(calibration::value_for(table, deg, r)), double(measured[i]),
+                  double(measured[i] - deg));
+    }
+  }
 }
 
 /// The k_ca table (calibration::kRetention): for each k_ca, the critical tilt of the incline
@@ -99,15 +126,130 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
   return 0;
 }
 
+/// Settled angle of the relaxing liquid's experiment from one cap, single-threaded.
+float relaxing_angle(float resolution, float beta, float cap_deg, const CalibrateOptions& opt) {
+  SceneConfig sc = calibration::relaxing_experiment(resolution, beta, cap_deg);
+  if (opt.duration_given) sc.simulation.duration = float(opt.duration);
+  World w(sc);
+  w.set_threads(1);
+  const double end = sc.simulation.duration;
+  while (w.time() < end) w.step(end - w.time());
+  return w.measure().contact_angle;
+}
+
+/// The relaxing liquid's table (data/relaxing_angle_calibration.csv): for each resolution and
+/// beta, the angles settled from both caps of calibration::kRelaxingCaps, and their mean.
+int calibrate_relaxing(const CalibrateOptions& opt) {
+  const std::vector<float> resolutions =
+      opt.resolutions_given ? opt.resolutions : std::vector<float>{4.924f, 6.6f, 9.85f};
+  for (float b : opt.relaxing_betas)
+    if (!(b >= 0.0f && b <= 5.0f)) {
+      std::fprintf(stderr, "shizuku: --relaxing-betas: beta must be from 0 to 5, got %g\n",
+                   double(b));
+      return kExitBadInput;
+    }
+  if (opt.relaxing_betas.size() < 2) {
+    std::fprintf(stderr, "shizuku: --relaxing-betas: give at least two values\n");
+    return kExitBadInput;
+  }
+  struct Job {
+    std::size_t point;
+    int cap;
+  };
+  calibration::Table table;
+  table.parameter = calibration::Parameter::kBeta;
+  std::vector<Job> jobs;
+  for (float r : resolutions)
+    for (float b : opt.relaxing_betas) {
+      for (int c = 0; c < 2; ++c) jobs.push_back({table.points.size(), c});
+      table.points.push_back({r, b, 0});
+    }
+  std::vector<float> angle(jobs.size(), 0.0f);
+  const int total = int(jobs.size());
+  const int threads = opt.threads > 0 ? opt.threads : omp_get_max_threads();
+  const auto t0 = Clock::now();
+  int done = 0;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (int i = 0; i < total; ++i) {
+    const Job& j = jobs[std::size_t(i)];
+    const calibration::Point& p = table.points[j.point];
+    const float cap = calibration::kRelaxingCaps[j.cap];
+    angle[std::size_t(i)] = relaxing_angle(p.resolution, p.value, cap, opt);
+#pragma omp critical
+    {
+      char what[96];
+      std::snprintf(what, sizeof what, "R/s %.2f  beta %.3f  cap %.0f -> %.1f deg",
+                    double(p.resolution), double(p.value), double(cap),
+                    double(angle[std::size_t(i)]));
+      report(++done, total, std::chrono::duration<double>(Clock::now() - t0).count(), what);
+    }
+  }
+  std::printf("%10s %8s %10s %10s %10s %8s\n", "R/s", "beta", "from_45", "from_110", "angle_deg",
+              "spread");
+  int spread = 0;  // points whose two deposits differ by more than 5 deg
+  for (std::size_t i = 0; i < table.points.size(); ++i) {
+    calibration::Point& p = table.points[i];
+    const float a45 = angle[2 * i], a110 = angle[2 * i + 1];
+    p.angle = 0.5f * (a45 + a110);
+    spread += std::fabs(a110 - a45) > 5.0f;
+    std::printf("%10.3f %8.3f %10.2f %10.2f %10.2f %+8.2f\n", double(p.resolution), double(p.value),
+                double(a45), double(a110), double(p.angle), double(a110 - a45));
+  }
+  if (spread > 0)
+    std::printf("note: at %d point(s) the two deposits differ by more than 5 deg\n", spread);
+  if (!opt.out.empty()) {
+    std::string command = "--relaxing-betas ", res;
+    for (float b : opt.relaxing_betas) command += std::to_string(b).substr(0, 5) + ",";
+    for (float r : resolutions) res += std::to_string(r).substr(0, 5) + ",";
+    const std::string comment =
+        "Static contact angle of the relaxing liquid (calibration::relaxing_experiment)\n"
+        "against the adhesion beta (k_ift 0), for drops of resolution R/s: the mean of the\n"
+        "angles settled from caps of 45 and 110 deg. Written by `shizuku calibrate " +
+        command.substr(0, command.size() - 1) + " --resolutions " + res.substr(0, res.size() - 1) +
+        "`\n(" + (opt.duration_given ? std::to_string(opt.duration) + " s" : "0.2 s") +
+        " per run); rebuild to embed it.";
+    const std::string csv = calibration::to_csv(table, comment);
+    try {
+      calibration::parse_csv(csv, opt.out);  // a table the library will take
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "shizuku: not written: %s\n", e.what());
+      return 1;
+    }
+    io::write_file_atomic(opt.out, csv);
+    std::printf("shizuku: wrote %s (rebuild to use it)\n", opt.out.c_str());
+  }
+  if (!opt.check.empty())
+    check_table(table, resolutions, opt.check, threads, [&opt](float r, float beta) {
+      return 0.5f * (relaxing_angle(r, beta, calibration::kRelaxingCaps[0], opt) +
+                     relaxing_angle(r, beta, calibration::kRelaxingCaps[1], opt));
+    });
+  return 0;
+}
+
 }  // namespace
 
 int calibrate_command(const CalibrateOptions& opt) {
+  if (!opt.k_ca.empty() && !opt.relaxing_betas.empty()) {
+    std::fprintf(stderr, "shizuku: --k-ca and --relaxing-betas: give one calibration at a time\n");
+    return kExitBadInput;
+  }
+  if ((!opt.k_ca.empty() || !opt.relaxing_betas.empty()) && !opt.k_ift_table_options.empty()) {
+    std::fprintf(stderr, "shizuku: %s: only for the k_ift table, not with %s\n",
+                 opt.k_ift_table_options.front().c_str(),
+                 opt.k_ca.empty() ? "--relaxing-betas" : "--k-ca");
+    return kExitBadInput;
+  }
+  if (opt.duration_given && !(opt.duration > 0)) {
+    std::fprintf(stderr, "shizuku: --duration: must be > 0 s, got %g\n", opt.duration);
+    return kExitBadInput;
+  }
   if (!opt.k_ca.empty()) return calibrate_kinetic(opt);
   for (float r : opt.resolutions)
     if (!(r >= 2.0f && r <= 40.0f)) {
       std::fprintf(stderr, "shizuku: --resolutions: R/s must be from 2 to 40, got %g\n", double(r));
       return kExitBadInput;
     }
+  if (!opt.relaxing_betas.empty()) return calibrate_relaxing(opt);
   if (opt.k_ift.size() < 2) {
     std::fprintf(stderr, "shizuku: --k-ift: give at least two values\n");
     return kExitBadInput;
@@ -129,18 +271,18 @@ int calibrate_command(const CalibrateOptions& opt) {
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int i = 0; i < total; ++i) {
     calibration::Point& p = table.points[std::size_t(i)];
-    p.angle = settled_angle(p.resolution, p.k_ift, opt);
+    p.angle = settled_angle(p.resolution, p.value, opt);
 #pragma omp critical
     {
       char what[96];
       std::snprintf(what, sizeof what, "R/s %.2f  k_ift %+.3f -> %.1f deg", double(p.resolution),
-                    double(p.k_ift), double(p.angle));
+                    double(p.value), double(p.angle));
       report(++done, total, std::chrono::duration<double>(Clock::now() - t0).count(), what);
     }
   }
   std::printf("%10s %8s %10s\n", "R/s", "k_ift", "angle_deg");
   for (const auto& p : table.points)
-    std::printf("%10.3f %8.3f %10.2f\n", double(p.resolution), double(p.k_ift), double(p.angle));
+    std::printf("%10.3f %8.3f %10.2f\n", double(p.resolution), double(p.value), double(p.angle));
   if (!opt.out.empty()) {
     const std::string comment =
         "Static contact angle of the calibration experiment (include/shizuku/calibration.hpp)\n"
@@ -151,24 +293,9 @@ int calibrate_command(const CalibrateOptions& opt) {
     std::printf("shizuku: wrote %s (rebuild to use it)\n", opt.out.c_str());
   }
   // Check: the interpolated table against fresh runs.
-  if (!opt.check.empty()) {
-    std::printf("\n%10s %8s %8s %10s %8s\n", "R/s", "target", "k_ift", "measured", "error");
-    for (float r : opt.resolutions) {
-      const auto [lo, hi] = calibration::angle_range(table, r);
-      std::vector<float> measured(opt.check.size(), 0.0f);
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-      for (std::size_t i = 0; i < opt.check.size(); ++i) {
-        const float deg = std::clamp(opt.check[i], lo, hi);
-        measured[i] = settled_angle(r, calibration::k_ift_for(table, deg, r), opt);
-      }
-      for (std::size_t i = 0; i < opt.check.size(); ++i) {
-        const float deg = std::clamp(opt.check[i], lo, hi);
-        std::printf("%10.3f %8.1f %8.3f %10.1f %+8.1f\n", double(r), double(deg),
-                    double(calibration::k_ift_for(table, deg, r)), double(measured[i]),
-                    double(measured[i] - deg));
-      }
-    }
-  }
+  if (!opt.check.empty())
+    check_table(table, opt.resolutions, opt.check, threads,
+                [&opt](float r, float k) { return settled_angle(r, k, opt); });
   return 0;
 }
 

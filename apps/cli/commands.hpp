@@ -39,6 +39,13 @@ struct CalibrateOptions {
   /// Given: calibrate the kinetic term instead (calibration::kRetention): the sliding onset
   /// of the incline experiment for each k_ca [gamma s].
   std::vector<float> k_ca;
+  /// Given: calibrate the relaxing liquid instead (data/relaxing_angle_calibration.csv): the
+  /// angle of calibration::relaxing_experiment for each beta, the mean over its two caps.
+  std::vector<float> relaxing_betas;
+  bool duration_given = false;     ///< --duration was given (else each experiment's own)
+  bool resolutions_given = false;  ///< --resolutions was given (else each table's own)
+  /// Options of the k_ift table given beside --relaxing-betas or --k-ca (refused there).
+  std::vector<std::string> k_ift_table_options;
 };
 int calibrate_command(const CalibrateOptions& options);
 

@@ -43,7 +43,9 @@ int main(int argc, char** argv) {
 
   CalibrateOptions cal;
   auto* cal_cmd = app.add_subcommand(
-      "calibrate", "Regenerate the contact-angle table: angle against k_ift per resolution");
+      "calibrate",
+      "Regenerate a calibration: angle against k_ift per resolution (default), against beta "
+      "for the relaxing liquid (--relaxing-betas), or the sliding onset per k_ca (--k-ca)");
   cal_cmd->add_option("--resolutions", cal.resolutions, "Drop radius / spacing values")
       ->delimiter(',');
   cal_cmd->add_option("--k-ift", cal.k_ift, "k_ift values [gamma s]")->delimiter(',');
@@ -58,6 +60,11 @@ int main(int argc, char** argv) {
   cal_cmd
       ->add_option("--k-ca", cal.k_ca,
                    "Calibrate hysteresis instead: sliding onset for each k_ca [gamma s]")
+      ->delimiter(',');
+  cal_cmd
+      ->add_option("--relaxing-betas", cal.relaxing_betas,
+                   "Calibrate the relaxing liquid instead: angle for each beta (table "
+                   "data/relaxing_angle_calibration.csv; resolutions 4.924,6.6,9.85 unless given)")
       ->delimiter(',');
 
 #ifdef SHIZUKU_HAVE_VIEWER
@@ -147,7 +154,13 @@ int main(int argc, char** argv) {
   }
   if (*run_cmd) return run_command(run);
   if (*bench_cmd) return bench_command(bench);
-  if (*cal_cmd) return calibrate_command(cal);
+  if (*cal_cmd) {
+    cal.duration_given = cal_cmd->count("--duration") > 0;
+    cal.resolutions_given = cal_cmd->count("--resolutions") > 0;
+    for (const char* o : {"--k-ift", "--beta", "--c"})
+      if (cal_cmd->count(o) > 0) cal.k_ift_table_options.push_back(o);
+    return calibrate_command(cal);
+  }
 #ifdef SHIZUKU_HAVE_VIEWER
   if (*view_cmd) {
     if (!view_size.empty() &&

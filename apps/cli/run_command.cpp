@@ -396,6 +396,7 @@ int run_command(const RunOptions& opt) {
           {"state_hash", io::hex64(io::state_hash(w))},
           {"dt_retries", loop.retries},
           {"sessions", loop.sessions},
+          {"liquid", w.scene().fluid.liquid == LiquidModel::kRelaxing ? "relaxing" : "cohesive"},
           {"constants",
            {{"spacing", k.spacing},
             {"support_radius", k.h},

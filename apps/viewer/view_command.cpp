@@ -433,14 +433,19 @@ class App {
       changed |= ImGui::Combo("model", &wet_ui_.model, models, 4);
       changed |= ImGui::Checkbox("by contact angle", &wet_ui_.by_angle);
       if (wet_ui_.by_angle) {
-        // The calibrated range and k_ift for this scene's drop resolution (calibration.md).
-        const calibration::Table& table = calibration::shipped();
-        const float res = calibration::scene_resolution(session_.world().scene());
+        // The calibrated range and constant for this scene's liquid and drop resolution
+        // (calibration.md).
+        const SceneConfig& scene = session_.world().scene();
+        const calibration::Table& table = calibration::shipped_for(scene.fluid.liquid);
+        const float res = calibration::scene_resolution(scene);
         const auto [lo, hi] = calibration::angle_range(table, res);
         changed |= ImGui::SliderFloat("angle [deg]", &wet_ui_.angle, lo, hi, "%.0f");
-        ImGui::Text("-> k_ift %.3f (table at R/s %.1f, beta %.2f, c %.0f)",
-                    double(calibration::k_ift_for(table, wet_ui_.angle, res)), double(res),
-                    double(table.beta), double(table.c));
+        const double value = calibration::value_for(table, wet_ui_.angle, res);
+        if (table.parameter == calibration::Parameter::kBeta)
+          ImGui::Text("-> beta %.3f (relaxing liquid, table at R/s %.1f)", value, double(res));
+        else
+          ImGui::Text("-> k_ift %.3f (table at R/s %.1f, beta %.2f, c %.0f)", value, double(res),
+                      double(table.beta), double(table.c));
       } else {
         changed |= ImGui::SliderFloat("k_ift [gamma s]", &w.k_ift, -0.5f, 1.5f, "%.3f");
         changed |= ImGui::SliderFloat("c", &w.c, 0.0f, 40.0f, "%.1f");

@@ -1,10 +1,14 @@
-// Contact angle in degrees -> Abe k_ift: the calibration table and the experiment behind it.
+// Contact angle in degrees -> wetting constants: the calibration tables and the experiments
+// behind them.
 //
-// The table holds, for drops of a few resolutions R/s (drop radius over particle spacing), the
-// angle measured for each k_ift in the calibration experiment (docs/calibration.md): a water
-// drop of radius 1 mm deposited one spacing above a flat plate, settled for 0.3 s, angle from
-// the sphere fit of measure_drop. It ships as data/contact_angle_calibration.csv, embedded in
-// the library at build time, and `shizuku calibrate` regenerates it.
+// A table holds, for drops of a few resolutions R/s (drop radius over particle spacing), the
+// angle measured for each value of one constant in a calibration experiment
+// (docs/calibration.md): a water drop of radius 1 mm on a flat plate, angle from the sphere
+// fit of measure_drop. For the cohesive (default) liquid the constant is Abe k_ift (the drop
+// deposited one spacing above the plate, settled for 0.3 s: data/contact_angle_calibration.csv);
+// for the relaxing liquid it is the adhesion beta (deposited as caps of 45 and 110 deg, 0.2 s:
+// data/relaxing_angle_calibration.csv). Both are embedded in the library at build time, and
+// `shizuku calibrate` regenerates them.
 #pragma once
 
 #include <string>
@@ -15,36 +19,48 @@
 
 namespace shizuku::calibration {
 
+/// The wetting constant a table sweeps: Abe k_ift (the cohesive liquid, at a fixed beta) or the
+/// adhesion beta (the relaxing liquid, k_ift = 0).
+enum class Parameter { kKift, kBeta };
+
 struct Point {
   float resolution = 0;  ///< R / s of the calibration drop
-  float k_ift = 0;       ///< [gamma s]
+  float value = 0;       ///< the swept constant: k_ift [gamma s] or beta [-]
   float angle = 0;       ///< measured static angle [deg]
 };
 
 struct Table {
-  float beta = 0.9f;  ///< Akinci adhesion the table was measured with
+  Parameter parameter = Parameter::kKift;
+  float beta = 0.9f;  ///< Akinci adhesion a k_ift table was measured with
   float c = 15.0f;    ///< Abe threshold
   std::vector<Point> points;
   /// The resolutions present, increasing.
   std::vector<float> resolutions() const;
 };
 
-/// The table shipped in data/contact_angle_calibration.csv.
+/// The tables shipped in data/: contact_angle_calibration.csv (the cohesive liquid, angle
+/// against k_ift) and relaxing_angle_calibration.csv (the relaxing liquid, angle against beta).
 const Table& shipped();
+const Table& shipped_relaxing();
+/// The table for a liquid.
+const Table& shipped_for(LiquidModel liquid);
 
-/// Parses the CSV form (comment lines '#', "beta=..", "c=..", header, rows
-/// resolution,k_ift,angle). Throws std::invalid_argument naming the line on bad input.
-Table parse_csv(const std::string& text);
+/// Parses the CSV form (comment lines '#', "beta=..", "c=..", the header
+/// resolution,k_ift,angle_deg or resolution,beta,angle_deg, rows; each resolution's angle
+/// must grow with k_ift or fall as beta grows). Throws std::invalid_argument naming `source`
+/// and the line on bad input.
+Table parse_csv(const std::string& text, const std::string& source = "calibration table");
 std::string to_csv(const Table& table, const std::string& comment);
 
 /// Angles reachable at `resolution`: each table resolution's range, interpolated in log(R/s).
 std::pair<float, float> angle_range(const Table& table, float resolution);
 
-/// k_ift that gives `angle_deg` for a drop of `resolution` R/s: the angle(k_ift) curve of each
-/// table resolution is inverted (piecewise linear, monotone), then interpolated linearly in
-/// log(resolution); resolutions outside the table use the nearest one. Angles outside
-/// angle_range are clamped (validate() refuses them first).
-float k_ift_for(const Table& table, float angle_deg, float resolution);
+/// The constant (k_ift or beta) that gives `angle_deg` for a drop of `resolution` R/s: the
+/// angle curve of each table resolution is inverted (piecewise linear, made monotone: a running
+/// maximum along growing k_ift or falling beta), then interpolated linearly in log(resolution);
+/// resolutions outside the table use the nearest one. Angles outside angle_range are clamped
+/// (validate() refuses them first).
+float value_for(const Table& table, float angle_deg, float resolution);
 
 /// Hysteresis -> Sato et al. k_ca, by the sliding onset. Furmidge's relation says what a
 /// hysteresis holds on an incline: m g sin(alpha_c) = gamma w (cos th_R - cos th_A). The
@@ -82,10 +98,12 @@ float k_ca_for(float static_deg, float hysteresis_deg);
 float max_hysteresis_deg(float static_deg);
 
 /// Resolves the angles a user gives (material, contact_angle_deg, hysteresis_deg) into model
-/// constants for a drop of `resolution`: fills k_ift, c, beta and k_ca, and the angles from
-/// the material when they were not given. Returns an error message (naming the key under
-/// `key`) or an empty string.
-std::string resolve_degrees(WettingConfig& w, float resolution, const std::string& key);
+/// constants for a drop of `resolution` of `fluid`: fills k_ift, c, beta and k_ca (the cohesive
+/// liquid) or beta with k_ift = 0 (the relaxing liquid, which has no hysteresis calibration),
+/// and the angles from the material when they were not given. Returns an error message
+/// (naming the key under `key`) or an empty string.
+std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float resolution,
+                            const std::string& key);
 
 /// R / s of the largest drop of a scene: the resolution its wetting is calibrated for.
 float scene_resolution(const SceneConfig& scene);
@@ -131,5 +149,12 @@ Onset sliding_onset(const SceneConfig& scene, float precision_deg = 2.5f, int th
 /// The calibration experiment as a scene: a 1 mm water drop at `resolution` R/s on a plate,
 /// wetting abe with the table's beta and c and the given k_ift.
 SceneConfig experiment(float resolution, float k_ift, float beta, float c);
+
+/// The relaxing liquid's calibration experiment: the same drop and plate, the relaxing liquid,
+/// adhesion `beta` with k_ift = 0, deposited as a spherical cap of `cap_deg` one spacing above
+/// the plate and settled for 0.2 s. The table holds the mean over caps of 45 and 110 deg (a
+/// liquid without history settles to the same angle from both; docs/calibration.md).
+SceneConfig relaxing_experiment(float resolution, float beta, float cap_deg);
+inline constexpr float kRelaxingCaps[2] = {45.0f, 110.0f};
 
 }  // namespace shizuku::calibration

@@ -88,7 +88,21 @@ struct ForceConfig {
   float end = 1e30f;
 };
 
+/// Which particle liquid the fluid is (docs/models.md, "A liquid that relaxes").
+enum class LiquidModel {
+  /// Akinci 2013 pair cohesion at full weight: the default, with the Abe k_ift table. It has a
+  /// yield stress: drops keep what their spreading left (docs/calibration.md).
+  kCohesive,
+  /// Half the cohesion with the central curvature term (cohesion 0.5, curvature 0.1), and a
+  /// wall that balances adhesion on every particle at rest height, whatever its density: drops
+  /// relax to one angle, set by beta (its own table, about 96-136 deg).
+  kRelaxing,
+};
+
 struct FluidConfig {
+  /// The particle liquid. kRelaxing also sets the defaults of cohesion and curvature (the
+  /// scene reader applies them; in code, start from relaxing_liquid()).
+  LiquidModel liquid = LiquidModel::kCohesive;
   float density = 1000.0f;          ///< rest density rho0 [kg/m^3]
   float surface_tension = 0.0728f;  ///< gamma [N/m], drives the Akinci 2013 cohesion
   float viscosity = 0.001f;         ///< dynamic viscosity mu [Pa s]
@@ -98,8 +112,7 @@ struct FluidConfig {
   float sound_speed = 0.0f;
   /// Weight of the Akinci 2013 cohesion relative to gamma [-]. 1 (the default) makes gamma the
   /// cohesion's Kirkwood-Buff tension; the cohesion alone gives the liquid a yield stress
-  /// (docs/calibration.md), and cohesion 0.5 with curvature 0.1 is a liquid that relaxes
-  /// (docs/models.md), not calibrated in degrees yet.
+  /// (docs/calibration.md). The relaxing liquid uses 0.5 with curvature 0.1.
   float cohesion = 1.0f;
   /// Weight of the Akinci 2013 curvature term relative to gamma s [-], projected on the pair
   /// direction (central). Off by default (docs/models.md).
@@ -107,6 +120,19 @@ struct FluidConfig {
   /// XSPH velocity averaging epsilon [-] (Monaghan 1989), applied as a viscosity; 0 = off.
   float xsph = 0.0f;
 };
+
+/// Cohesion and curvature weights of the relaxing liquid, which its beta table is measured at.
+inline constexpr float kRelaxingCohesion = 0.5f;
+inline constexpr float kRelaxingCurvature = 0.1f;
+
+/// The relaxing liquid (water otherwise): LiquidModel::kRelaxing with its weights.
+inline FluidConfig relaxing_liquid() {
+  FluidConfig f;
+  f.liquid = LiquidModel::kRelaxing;
+  f.cohesion = kRelaxingCohesion;
+  f.curvature = kRelaxingCurvature;
+  return f;
+}
 
 struct SimulationConfig {
   float particle_spacing = 2.0e-4f;  ///< s [m]; support radius h = 2 s

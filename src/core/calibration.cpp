@@ -9,33 +9,39 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "contact_angle_calibration_data.hpp"  // kCalibrationCsv, generated from data/
+#include "contact_angle_calibration_data.hpp"  // k*CalibrationCsv, generated from data/
 #include "wetting/materials.hpp"
 
 namespace shizuku::calibration {
 namespace {
 
-/// The angle(k) curve of one resolution, sorted by k.
+/// The angle curve of one resolution, oriented so that the angle grows along it (by value for
+/// a k_ift table, against it for a beta table) and made monotone (a running maximum), so that
+/// measurement noise cannot fold the inverse.
 std::vector<Point> curve(const Table& t, float resolution) {
   std::vector<Point> c;
   for (const Point& p : t.points)
     if (p.resolution == resolution) c.push_back(p);
-  std::sort(c.begin(), c.end(), [](const Point& a, const Point& b) { return a.k_ift < b.k_ift; });
+  std::sort(c.begin(), c.end(), [](const Point& a, const Point& b) { return a.value < b.value; });
+  if (t.parameter == Parameter::kBeta) std::reverse(c.begin(), c.end());  // more beta, less angle
+  for (std::size_t i = 1; i < c.size(); ++i) c[i].angle = std::max(c[i].angle, c[i - 1].angle);
   return c;
 }
 
-/// Inverts a curve: k for an angle (clamped to its ends). Angles are made monotone first
-/// (a running maximum), so measurement noise cannot fold the inverse.
-float invert(std::vector<Point> c, float angle) {
-  for (std::size_t i = 1; i < c.size(); ++i) c[i].angle = std::max(c[i].angle, c[i - 1].angle);
-  if (angle <= c.front().angle) return c.front().k_ift;
+/// Inverts a curve: the value for an angle (clamped to its ends).
+float invert(const std::vector<Point>& c, float angle) {
+  if (angle <= c.front().angle) return c.front().value;
   for (std::size_t i = 1; i < c.size(); ++i)
     if (angle <= c[i].angle) {
       const float da = c[i].angle - c[i - 1].angle;
       const float u = da > 0 ? (angle - c[i - 1].angle) / da : 0.0f;
-      return c[i - 1].k_ift + u * (c[i].k_ift - c[i - 1].k_ift);
+      return c[i - 1].value + u * (c[i].value - c[i - 1].value);
     }
-  return c.back().k_ift;
+  return c.back().value;
+}
+
+const char* parameter_name(Parameter p) {
+  return p == Parameter::kBeta ? "beta" : "k_ift";
 }
 
 /// The two table resolutions around r and the weight of the upper one (log interpolation).
@@ -63,15 +69,14 @@ std::vector<float> Table::resolutions() const {
   return r;
 }
 
-Table parse_csv(const std::string& text) {
+Table parse_csv(const std::string& text, const std::string& source) {
   Table t;
   std::istringstream in(text);
   std::string line;
   int lineno = 0;
-  bool header = false;
+  bool header = false, beta_line = false;
   auto fail = [&](const std::string& why) {
-    throw std::invalid_argument("contact angle calibration, line " + std::to_string(lineno) + ": " +
-                                why);
+    throw std::invalid_argument(source + ", line " + std::to_string(lineno) + ": " + why);
   };
   while (std::getline(in, line)) {
     ++lineno;
@@ -82,24 +87,37 @@ Table parse_csv(const std::string& text) {
       const float v = std::strtof(line.c_str() + eq + 1, &end);
       if (end == line.c_str() + eq + 1) fail("expected a number after '='");
       (line[0] == 'b' ? t.beta : t.c) = v;
+      beta_line |= line[0] == 'b';
       continue;
     }
     if (!header) {
-      if (line != "resolution,k_ift,angle_deg")
-        fail("expected the header resolution,k_ift,angle_deg");
+      if (line == "resolution,beta,angle_deg")
+        t.parameter = Parameter::kBeta;
+      else if (line != "resolution,k_ift,angle_deg")
+        fail("expected the header resolution,k_ift,angle_deg or resolution,beta,angle_deg");
       header = true;
       continue;
     }
     Point p;
-    if (std::sscanf(line.c_str(), "%f,%f,%f", &p.resolution, &p.k_ift, &p.angle) != 3)
-      fail("expected three numbers resolution,k_ift,angle_deg, got '" + line + "'");
-    if (!(p.resolution > 0) || !(p.angle > 0 && p.angle < 180) || !std::isfinite(p.k_ift))
+    const std::string columns =
+        std::string("resolution,") + parameter_name(t.parameter) + ",angle_deg";
+    if (std::sscanf(line.c_str(), "%f,%f,%f", &p.resolution, &p.value, &p.angle) != 3)
+      fail("expected three numbers " + columns + ", got '" + line + "'");
+    if (!(p.resolution > 0) || !(p.angle > 0 && p.angle < 180) || !std::isfinite(p.value) ||
+        (t.parameter == Parameter::kBeta && !(p.value >= 0)))
       fail("values out of range in '" + line + "'");
     t.points.push_back(p);
   }
   if (t.points.empty()) fail("no rows");
-  for (float r : t.resolutions())
-    if (curve(t, r).size() < 2) fail("resolution " + std::to_string(r) + " needs two rows or more");
+  if (beta_line && t.parameter == Parameter::kBeta)
+    fail("a beta table sweeps beta; a 'beta=' line means nothing in it");
+  for (float r : t.resolutions()) {
+    const std::vector<Point> c = curve(t, r);
+    if (c.size() < 2) fail("resolution " + std::to_string(r) + " needs two rows or more");
+    if (!(c.back().angle > c.front().angle))
+      fail("resolution " + std::to_string(r) + ": the angle must " +
+           (t.parameter == Parameter::kBeta ? "fall as beta grows" : "grow with k_ift"));
+  }
   return t;
 }
 
@@ -107,37 +125,56 @@ std::string to_csv(const Table& t, const std::string& comment) {
   std::ostringstream out;
   std::istringstream c(comment);
   for (std::string line; std::getline(c, line);) out << "# " << line << "\n";
-  out << "beta=" << t.beta << "\nc=" << t.c << "\nresolution,k_ift,angle_deg\n";
+  if (t.parameter == Parameter::kKift) out << "beta=" << t.beta << "\n";
+  out << "c=" << t.c << "\nresolution," << parameter_name(t.parameter) << ",angle_deg\n";
   char buf[96];
   for (const Point& p : t.points) {
-    std::snprintf(buf, sizeof buf, "%.3f,%.4f,%.2f\n", double(p.resolution), double(p.k_ift),
+    std::snprintf(buf, sizeof buf, "%.3f,%.4f,%.2f\n", double(p.resolution), double(p.value),
                   double(p.angle));
     out << buf;
   }
   return out.str();
 }
 
+/// A shipped table, checked for the constant it must sweep.
+Table shipped_table(const char* csv, const char* file, Parameter parameter) {
+  Table t = parse_csv(csv, file);
+  if (t.parameter != parameter)
+    throw std::logic_error(std::string(file) + ": expected a table of angle against " +
+                           parameter_name(parameter));
+  return t;
+}
+
 const Table& shipped() {
-  static const Table table = parse_csv(kCalibrationCsv);
+  static const Table table =
+      shipped_table(kCalibrationCsv, "data/contact_angle_calibration.csv", Parameter::kKift);
   return table;
+}
+
+const Table& shipped_relaxing() {
+  static const Table table = shipped_table(kRelaxingCalibrationCsv,
+                                           "data/relaxing_angle_calibration.csv", Parameter::kBeta);
+  return table;
+}
+
+const Table& shipped_for(LiquidModel liquid) {
+  return liquid == LiquidModel::kRelaxing ? shipped_relaxing() : shipped();
 }
 
 std::pair<float, float> angle_range(const Table& t, float resolution) {
   // Each resolution's reachable range (running maximum, as the inversion sees it), then the
-  // same log interpolation as k_ift_for.
+  // same log interpolation as value_for.
   const Bracket b = bracket(t, resolution);
   auto range = [&t](float r) {
     const std::vector<Point> c = curve(t, r);
-    float top = c.front().angle;
-    for (const Point& p : c) top = std::max(top, p.angle);
-    return std::pair<float, float>{c.front().angle, top};
+    return std::pair<float, float>{c.front().angle, c.back().angle};
   };
   const auto [lo0, hi0] = range(b.lo);
   const auto [lo1, hi1] = range(b.hi);
   return {lo0 + b.w * (lo1 - lo0), hi0 + b.w * (hi1 - hi0)};
 }
 
-float k_ift_for(const Table& t, float angle_deg, float resolution) {
+float value_for(const Table& t, float angle_deg, float resolution) {
   const Bracket b = bracket(t, resolution);
   const float k_lo = invert(curve(t, b.lo), angle_deg);
   const float k_hi = invert(curve(t, b.hi), angle_deg);
@@ -209,7 +246,8 @@ float max_hysteresis_deg(float static_deg) {
   return lo;
 }
 
-std::string resolve_degrees(WettingConfig& w, float resolution, const std::string& key) {
+std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float resolution,
+                            const std::string& key) {
   auto num = [](float v) {
     char b[32];
     std::snprintf(b, sizeof b, "%g", double(v));
@@ -229,17 +267,47 @@ std::string resolve_degrees(WettingConfig& w, float resolution, const std::strin
   if (w.hysteresis_deg >= 0 && w.contact_angle_deg < 0)
     return key + ".hysteresis_deg: needs the static angle too; give contact_angle_deg";
   if (w.contact_angle_deg < 0) return {};
-  if (w.model != WettingModel::kAbe)
-    return key + ".contact_angle_deg: only the abe model is calibrated in degrees";
-  const Table& t = shipped();
+  const bool relaxing = fluid.liquid == LiquidModel::kRelaxing;
+  if (relaxing) {  // beta sets the angle of both models; the Abe force is off (k_ift 0)
+    if (w.model == WettingModel::kNone)
+      return key + ".contact_angle_deg: the none model has no adhesion to set an angle with";
+    if (fluid.cohesion != kRelaxingCohesion || fluid.curvature != kRelaxingCurvature)
+      return key + ".contact_angle_deg: the relaxing liquid's table is measured at " +
+             "fluid.cohesion " + num(kRelaxingCohesion) + " and fluid.curvature " +
+             num(kRelaxingCurvature) + ", got " + num(fluid.cohesion) + " and " +
+             num(fluid.curvature) + " (or give beta)";
+    if (w.hysteresis_deg >= 0) {
+      if (!w.material.empty())
+        return key + ".material: '" + w.material + "' has " + num(w.hysteresis_deg) +
+               " deg of hysteresis, and the kinetic model is not calibrated for the relaxing " +
+               "liquid; remove the material and give its static angle, contact_angle_deg " +
+               num(w.contact_angle_deg);
+      return key + ".hysteresis_deg: the kinetic model is not calibrated for the relaxing " +
+             "liquid; give contact_angle_deg alone";
+    }
+  } else {
+    if (w.model != WettingModel::kAbe)
+      return key + ".contact_angle_deg: only the abe model is calibrated in degrees";
+    if (fluid.cohesion != 1.0f || fluid.curvature != 0.0f)
+      return key + ".contact_angle_deg: the k_ift table is measured at fluid.cohesion 1 and " +
+             "fluid.curvature 0, got " + num(fluid.cohesion) + " and " + num(fluid.curvature) +
+             " (give k_ift and beta, or \"liquid\": \"relaxing\")";
+  }
+  const Table& t = shipped_for(fluid.liquid);
   const auto [lo, hi] = angle_range(t, resolution);
   if (w.contact_angle_deg < lo || w.contact_angle_deg > hi)
     return key + ".contact_angle_deg: " + num(w.contact_angle_deg) +
            " deg is outside the calibrated range " + num(lo) + "-" + num(hi) +
            " deg for drops of R/s = " + num(resolution) +
+           (relaxing ? " of the relaxing liquid" : "") +
            (w.material.empty() ? "" : " (material '" + w.material + "')") +
-           " (or give k_ift and beta)";
-  w.k_ift = k_ift_for(t, w.contact_angle_deg, resolution);
+           (relaxing ? " (or give beta)" : " (or give k_ift and beta)");
+  if (relaxing) {
+    w.beta = value_for(t, w.contact_angle_deg, resolution);
+    w.k_ift = 0;
+    return {};
+  }
+  w.k_ift = value_for(t, w.contact_angle_deg, resolution);
   w.c = t.c;
   w.beta = t.beta;
   if (w.hysteresis_deg >= 0) {
@@ -289,6 +357,17 @@ SceneConfig experiment(float resolution, float k_ift, float beta, float c) {
   d.center = {0, r + s, 0};  // one spacing above the plate
   sc.drops.push_back(d);
   sc.output.every = 0.3f;
+  return sc;
+}
+
+SceneConfig relaxing_experiment(float resolution, float beta, float cap_deg) {
+  SceneConfig sc = experiment(resolution, 0.0f, beta, 15.0f);
+  sc.name = "relaxing-angle-calibration";
+  sc.fluid = relaxing_liquid();
+  sc.simulation.duration = 0.2f;
+  sc.output.every = 0.2f;
+  sc.drops[0].cap_angle_deg = cap_deg;
+  sc.drops[0].center = {0, sc.simulation.particle_spacing, 0};  // base one spacing up
   return sc;
 }
 

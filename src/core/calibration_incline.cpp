@@ -31,7 +31,7 @@ SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radi
 SceneConfig incline_experiment_with_k_ca(float k_ca) {
   SceneConfig sc = incline_experiment(90.0f, -1.0f);
   WettingConfig& w = sc.solids[0].wetting;
-  const std::string error = resolve_degrees(w, scene_resolution(sc), "wetting");
+  const std::string error = resolve_degrees(w, sc.fluid, scene_resolution(sc), "wetting");
   if (!error.empty()) throw std::invalid_argument("the incline experiment: " + error);
   w.contact_angle_deg = -1;  // keep the resolved k_ift, give k_ca itself
   w.k_ca = k_ca;

@@ -109,8 +109,8 @@ std::string validate(const SceneConfig& sc) {
     if (!(w.k_ca >= 0)) return key + ".wetting.k_ca: must be >= 0, got " + num(w.k_ca);
     if (!(w.beta >= 0)) return key + ".wetting.beta: must be >= 0, got " + num(w.beta);
     WettingConfig resolved = w;  // the angles in degrees must map to constants
-    if (std::string msg = calibration::resolve_degrees(resolved, calibration::scene_resolution(sc),
-                                                       key + ".wetting");
+    if (std::string msg = calibration::resolve_degrees(
+            resolved, sc.fluid, calibration::scene_resolution(sc), key + ".wetting");
         !msg.empty())
       return msg;
   }

@@ -410,7 +410,8 @@ void World::Impl::resolve_wetting(std::size_t si) {
   rw.beta = w.model == WettingModel::kNone ? 0.0f : w.beta;
   if (w.contact_angle_deg >= 0 || !w.material.empty()) {  // the user's word, in degrees
     WettingConfig& used = scene.solids[si].wetting;       // what summary.json reports
-    calibration::resolve_degrees(used, calibration::scene_resolution(scene), "");  // validated
+    calibration::resolve_degrees(used, scene.fluid, calibration::scene_resolution(scene),
+                                 "");  // validated
     rw.k_ift = used.k_ift;
     rw.c = used.c;
     rw.beta = used.beta;
@@ -634,6 +635,7 @@ void World::Impl::phase_forces(float dt) {
   const Vec3 body = body_acceleration(t);
   const bool has_boundary = b.size() > 0;
   const bool with_curvature = curv != 0, with_xsph = xsph > 0;
+  const bool wall_balances_all = scene.fluid.liquid == LiquidModel::kRelaxing;
   const float vol = m / rho0;  // V = m / rho0 [m^3]
   const float h = k.h;
 #pragma omp parallel num_threads(thread_count())
@@ -653,8 +655,14 @@ void World::Impl::phase_forces(float dt) {
       const float rhoi = f.density[i];
       const float pi_r2 = f.pressure[i] / (rhoi * rhoi);
       // The wall pushes only with the compression part of the pressure: the background
-      // P_coh stands for the pull of fluid neighbours, which a solid does not have...
-      const float pwall = f.pressure[i] - k.cohesion_pressure;
+      // P_coh stands for the pull of fluid neighbours, which a solid does not have. On the
+      // cohesive liquid a density deficit (a surface particle) makes that part negative and
+      // eats into the background beta P_adh that balances adhesion at rest height, so the
+      // contact line is pulled into the plate; the relaxing liquid takes the part at >= 0, so
+      // that adhesion is balanced on every particle (p_w = max(0, p - P_coh) + beta P_adh, as
+      // P_adh >= 0; docs/models.md).
+      const float pcomp = f.pressure[i] - k.cohesion_pressure;
+      const float pwall = wall_balances_all ? std::max(0.0f, pcomp) : pcomp;
       const float inv_rhoi2 = 1.0f / (rhoi * rhoi);
       const float nxi = f.nx[i], nyi = f.ny[i], nzi = f.nz[i];
       const int padded = pad_list(js.data(), fluid_neighbour_list(i, js), i);

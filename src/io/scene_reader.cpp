@@ -475,9 +475,12 @@ SimulationConfig read_simulation(const Node& n) {
 }
 
 FluidConfig read_fluid(const Node& n) {
-  check_keys(n, {"density", "surface_tension", "viscosity", "artificial_viscosity", "sound_speed",
-                 "cohesion", "curvature", "xsph"});
+  check_keys(n, {"liquid", "density", "surface_tension", "viscosity", "artificial_viscosity",
+                 "sound_speed", "cohesion", "curvature", "xsph"});
   FluidConfig f;
+  get_enum(n, "liquid", f.liquid,
+           {{"cohesive", LiquidModel::kCohesive}, {"relaxing", LiquidModel::kRelaxing}});
+  if (f.liquid == LiquidModel::kRelaxing) f = relaxing_liquid();  // its weights, unless given
   get(n, "density", f.density);
   get(n, "surface_tension", f.surface_tension);
   get(n, "viscosity", f.viscosity);

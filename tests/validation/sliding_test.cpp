@@ -84,7 +84,8 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
     sc.solids[0].wetting.hysteresis_deg = -1;
     sc.solids[0].wetting.material = material;
     WettingConfig w = sc.solids[0].wetting;  // the material's published angles
-    ASSERT_EQ(calibration::resolve_degrees(w, calibration::scene_resolution(sc), "w"), "");
+    ASSERT_EQ(calibration::resolve_degrees(w, sc.fluid, calibration::scene_resolution(sc), "w"),
+              "");
     theta = w.contact_angle_deg;
     hysteresis = w.hysteresis_deg;
   }

@@ -29,8 +29,10 @@ using validation::record;
 /// With `profile`, also its outline: (distance from the axis, height of the top particle + s)
 /// in bins one spacing wide.
 DropMetrics settle(float radius, float resolution, float angle_deg, float duration,
-                   std::vector<std::pair<double, double>>* profile = nullptr) {
+                   std::vector<std::pair<double, double>>* profile = nullptr,
+                   const FluidConfig& fluid = FluidConfig{}) {
   SceneConfig sc = calibration::experiment(resolution, 0.0f, 0.9f, 15.0f);
+  sc.fluid = fluid;
   const float s = radius / resolution;
   sc.simulation.particle_spacing = s;
   sc.simulation.duration = duration;
@@ -96,14 +98,6 @@ double free_hemisphere_aspect(const FluidConfig& fluid) {
   return testing::hemisphere_aspect(w.fluid());
 }
 
-/// The relaxing liquid of docs/models.md: half the cohesion and the central curvature term.
-FluidConfig relaxing_liquid() {
-  FluidConfig f;
-  f.cohesion = 0.5f;
-  f.curvature = 0.1f;
-  return f;
-}
-
 TEST(WettingValidation, FreeHemisphereRoundsUpIntoASphere) {
   record({"liquid", "free hemisphere, 0.1 s (1204 p)", "<r_h^2>/<y^2>",
           free_hemisphere_aspect(FluidConfig{}), 1.0, 0.1, false, ""});
@@ -129,61 +123,86 @@ TEST(WettingValidation, SettledAngleDoesNotDependOnTheDeposit) {
   sc.solids[0].wetting.contact_angle_deg = 75;
   record({"liquid", "75 deg, deposited at 110 vs 45 deg (1204 p)", "angle difference",
           settled_from_cap(sc, 110) - settled_from_cap(sc, 45), 0.0, 5.0, false});
-  // The relaxing liquid on a weaker wetting base (beta 0.3, k_ift 0; not calibrated in
-  // degrees): with beta 0.9 its contact line still pins (77.9 vs 99.2 deg, docs/models.md).
-  SceneConfig rl = calibration::experiment(6.6f, 0.0f, 0.3f, 15.0f);
+  // The relaxing liquid at 120 deg (its beta table; the table's own runs are at these caps
+  // too, so this row is about the deposit, and the next group about the angle).
+  SceneConfig rl = calibration::experiment(6.6f, 0.0f, 0.9f, 15.0f);
   rl.fluid = relaxing_liquid();
-  record({"liquid", "relaxing liquid, beta 0.3: at 110 vs 45 deg", "angle difference",
+  rl.solids[0].wetting.contact_angle_deg = 120;
+  record({"liquid", "relaxing liquid, 120 deg: at 110 vs 45 deg", "angle difference",
           settled_from_cap(rl, 110) - settled_from_cap(rl, 45), 0.0, 5.0, false});
+}
+
+// The relaxing liquid in degrees (its beta table, data/relaxing_angle_calibration.csv),
+// deposited the third way, as a sphere one spacing above the plate, at R/s 4.924 and 9.85
+// (500 and 4000 particles: spacing 2x apart).
+TEST(RelaxingValidation, SameAngleAtTwoResolutions) {
+  for (float target : {110.0f, 125.0f}) {
+    for (float res : {4.924f, 9.85f}) {
+      const DropMetrics m = settle(1.0e-3f, res, target, 0.3f, nullptr, relaxing_liquid());
+      char name[80];
+      std::snprintf(name, sizeof name, "relaxing, target %.0f deg, R/s %.2f (%d p)", double(target),
+                    double(res), m.particles);
+      record({"relaxing", name, "angle", m.contact_angle, target, 5.0, false});
+    }
+  }
+}
+
+/// The Young–Laplace rows of one settled drop (R/s 9.85, 4000 particles): two comparisons with
+/// the Young–Laplace drop of the same volume and capillary length:
+///  - at the target angle (young-laplace rows): the shape the user asked for;
+///  - at the angle whose footprint is the measured one (shape rows): whether the height that
+///    gravity and surface tension give a drop of that footprint is right, whatever its angle.
+/// The sphere-fit angle is compared with the target only for small drops, where the drop is
+/// a spherical cap; a flattened drop is not, and its cap-fit angle means nothing. Writes the
+/// outline to <prefix>profile_<target>_<10 R in mm>.dat for the plots.
+void shape_rows(float target, float radius, const FluidConfig& fluid, const std::string& tag,
+                const std::string& prefix) {
+  const float duration = radius < 2e-3f ? 0.3f : 0.5f;
+  std::vector<std::pair<double, double>> outline;
+  const DropMetrics m = settle(radius, 9.85f, target, duration, &outline, fluid);
+  const double v = m.volume;
+  const double bond = reference::bond_number(v, kLc);
+  const reference::SessileDrop yl = reference::young_laplace(v, target, kLc);
+  const double theta_a = reference::angle_for_footprint(v, m.footprint_radius, kLc);
+  const reference::SessileDrop same_footprint = reference::young_laplace(v, theta_a, kLc);
+  char name[96];
+  std::snprintf(name, sizeof name, "%sBo %.2f, target %.0f deg (%d p)", tag.c_str(), bond,
+                double(target), m.particles);
+  record({"young-laplace", name, "height", m.height, yl.height, 0.10, true});
+  record({"young-laplace", name, "footprint", m.footprint_radius, yl.footprint_radius, 0.10, true});
+  char q[64];
+  std::snprintf(q, sizeof q, "height at %.0f deg", theta_a);
+  record({"shape", name, q, m.height, same_footprint.height, 0.10, true});
+  if (bond < 0.5) record({"spherical-cap", name, "angle", m.contact_angle, target, 5.0, false});
+  if (radius > 5e-3f)  // R > 2 l_c: on the way to a puddle
+    record({"puddle", name, "height", m.height, reference::puddle_height(target, kLc), 0.15, true});
+  const std::string path =
+      validation::data_path(prefix + "profile_" + std::to_string(std::lround(target)) + "_" +
+                            std::to_string(std::lround(radius * 1e4)) + ".dat");
+  if (!path.empty()) {  // the drop's outline, then the Young–Laplace profiles [mm]
+    std::ofstream out(path);
+    out << "# " << name << ": measured outline (r, height)\n";
+    for (const auto& [rr, hh] : outline) out << 1e3 * rr << " " << 1e3 * hh << "\n";
+    for (const reference::SessileDrop* d : {&yl, &same_footprint}) {
+      out << "\n\n# Young-Laplace (r, height)\n";
+      for (std::size_t i = 0; i < d->r.size(); ++i)
+        out << 1e3 * d->r[i] << " " << 1e3 * (d->height - d->z[i]) << "\n";
+    }
+  }
 }
 
 TEST(WettingValidation, ShapesMatchYoungLaplace) {
   // Bond numbers 0.14, 1 and 5 (R = 1, 2.7, 6.1 mm) at four angles (45-125 deg, within the
-  // range the table reaches at 4000 particles), at R/s 9.85 (4000 particles). Two comparisons with
-  // the Young–Laplace drop of the same volume and capillary length:
-  //  - at the target angle (young-laplace rows): the shape the user asked for;
-  //  - at the angle whose footprint is the measured one (shape rows): whether the height that
-  //    gravity and surface tension give a drop of that footprint is right, whatever its angle.
-  // The sphere-fit angle is compared with the target only for small drops, where the drop is
-  // a spherical cap; a flattened drop is not, and its cap-fit angle means nothing.
-  for (float target : {45.0f, 75.0f, 100.0f, 125.0f}) {
-    for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f}) {
-      const float duration = radius < 2e-3f ? 0.3f : 0.5f;
-      std::vector<std::pair<double, double>> outline;
-      const DropMetrics m = settle(radius, 9.85f, target, duration, &outline);
-      const double v = m.volume;
-      const double bond = reference::bond_number(v, kLc);
-      const reference::SessileDrop yl = reference::young_laplace(v, target, kLc);
-      const double theta_a = reference::angle_for_footprint(v, m.footprint_radius, kLc);
-      const reference::SessileDrop same_footprint = reference::young_laplace(v, theta_a, kLc);
-      char name[80];
-      std::snprintf(name, sizeof name, "Bo %.2f, target %.0f deg (%d p)", bond, double(target),
-                    m.particles);
-      record({"young-laplace", name, "height", m.height, yl.height, 0.10, true});
-      record({"young-laplace", name, "footprint", m.footprint_radius, yl.footprint_radius, 0.10,
-              true});
-      char q[64];
-      std::snprintf(q, sizeof q, "height at %.0f deg", theta_a);
-      record({"shape", name, q, m.height, same_footprint.height, 0.10, true});
-      if (bond < 0.5) record({"spherical-cap", name, "angle", m.contact_angle, target, 5.0, false});
-      if (radius > 5e-3f)  // R > 2 l_c: on the way to a puddle
-        record({"puddle", name, "height", m.height, reference::puddle_height(target, kLc), 0.15,
-                true});
-      const std::string path =
-          validation::data_path("profile_" + std::to_string(std::lround(target)) + "_" +
-                                std::to_string(std::lround(radius * 1e4)) + ".dat");
-      if (!path.empty()) {  // the drop's outline, then the Young–Laplace profiles [mm]
-        std::ofstream out(path);
-        out << "# " << name << ": measured outline (r, height)\n";
-        for (const auto& [rr, hh] : outline) out << 1e3 * rr << " " << 1e3 * hh << "\n";
-        for (const reference::SessileDrop* d : {&yl, &same_footprint}) {
-          out << "\n\n# Young-Laplace (r, height)\n";
-          for (std::size_t i = 0; i < d->r.size(); ++i)
-            out << 1e3 * d->r[i] << " " << 1e3 * (d->height - d->z[i]) << "\n";
-        }
-      }
-    }
-  }
+  // range the table reaches at 4000 particles), the cohesive liquid.
+  for (float target : {45.0f, 75.0f, 100.0f, 125.0f})
+    for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f}) shape_rows(target, radius, {}, "", "");
+}
+
+TEST(RelaxingValidation, ShapesMatchYoungLaplace) {
+  // The same Bond numbers with the relaxing liquid, at two angles of its range.
+  for (float target : {110.0f, 125.0f})
+    for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f})
+      shape_rows(target, radius, relaxing_liquid(), "relaxing, ", "relaxing_");
 }
 
 }  // namespace
