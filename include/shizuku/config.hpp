@@ -95,7 +95,7 @@ enum class LiquidModel {
   kCohesive,
   /// Half the cohesion with the central curvature term (cohesion 0.5, curvature 0.1), and a
   /// wall that balances adhesion on every particle at rest height, whatever its density: drops
-  /// relax to one angle, set by beta (its own table, about 96-136 deg).
+  /// relax to one angle, set by beta (its own table, about 96-138 deg).
   kRelaxing,
 };
 
