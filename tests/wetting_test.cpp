@@ -368,7 +368,6 @@ TEST(RelaxingLiquid, SettlesToItsAngleFromEitherCap) {
   for (int i = 0; i < 2; ++i) {
     SceneConfig sc = calibration::relaxing_experiment(4.924f, 0.0f, calibration::kRelaxingCaps[i]);
     sc.solids[0].wetting.contact_angle_deg = 120;
-    sc.simulation.threads = 2;
     World w(sc);
     testing::run_until(w, sc.simulation.duration);
     settled[i] = w.measure().contact_angle;
@@ -388,15 +387,14 @@ TEST(RelaxingLiquid, WallHoldsTheContactLineAtRestHeight) {
   auto lowest = [](LiquidModel wall) {
     SceneConfig sc = calibration::relaxing_experiment(4.924f, 0.9f, 45.0f);
     sc.fluid.liquid = wall;  // the weights stay the relaxing liquid's
-    sc.simulation.threads = 2;
     World w(sc);
     testing::run_until(w, sc.simulation.duration);
     const std::vector<float>& y = w.fluid().y;
     return *std::min_element(y.begin(), y.end()) / sc.simulation.particle_spacing;
   };
   const float relaxing = lowest(LiquidModel::kRelaxing), cohesive = lowest(LiquidModel::kCohesive);
-  std::printf("lowest particle: %.3f s (relaxing wall), %.3f s (cohesive wall)\n",
-              double(relaxing), double(cohesive));
+  std::printf("lowest particle: %.3f s (relaxing wall), %.3f s (cohesive wall)\n", double(relaxing),
+              double(cohesive));
   EXPECT_GT(relaxing, 0.88f);
   EXPECT_LT(cohesive, 0.85f);
 }
