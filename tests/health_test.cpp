@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "drop_fixture.hpp"
 
@@ -39,6 +41,26 @@ TEST(Health, InjectedNanIsNamedWithParticleStepAndQuantity) {
   EXPECT_NE(m.find("step 50"), std::string::npos) << m;
   EXPECT_NE(m.find("particle " + std::to_string(s.id[17])), std::string::npos) << m;
   EXPECT_NE(m.find("vy is nan"), std::string::npos) << m;
+}
+
+TEST(Health, AStateWithoutATimeStepThrowsInsteadOfStalling) {
+  // A NaN speed gives a NaN time step: step() must say so, not return without advancing,
+  // which would leave `while (time < end) step(end - time)` spinning forever.
+  World w = settled_drop();
+  WorldState s = w.save_state();
+  s.max_speed = std::numeric_limits<float>::quiet_NaN();
+  w.restore_state(s);
+  const double t = w.time();
+  try {
+    w.step();
+    ADD_FAILURE() << "step() returned with no time step";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("step 50, t = "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no time step"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(w.time(), t);
+  w.step(0);  // clipped to nothing: a no-op
+  EXPECT_EQ(w.time(), t);
 }
 
 TEST(Health, ParticleOutsideTheDomainUnlessOutflowIsAllowed) {

@@ -1,6 +1,7 @@
 // shizuku: command-line front end (DESIGN.md §4). Subcommands live in their own files.
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <exception>
 #include <string>
 
 #include "commands.hpp"
@@ -152,29 +153,36 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : kExitBadInput;
   }
-  if (*run_cmd) return run_command(run);
-  if (*bench_cmd) return bench_command(bench);
-  if (*cal_cmd) {
-    cal.duration_given = cal_cmd->count("--duration") > 0;
-    cal.resolutions_given = cal_cmd->count("--resolutions") > 0;
-    for (const char* o : {"--k-ift", "--beta", "--c"})
-      if (cal_cmd->count(o) > 0) cal.k_ift_table_options.push_back(o);
-    return calibrate_command(cal);
-  }
-#ifdef SHIZUKU_HAVE_VIEWER
-  if (*view_cmd) {
-    if (!view_size.empty() &&
-        std::sscanf(view_size.c_str(), "%dx%d", &view.width, &view.height) != 2) {
-      std::fprintf(stderr, "shizuku view: --size: expected WIDTHxHEIGHT, got '%s'\n",
-                   view_size.c_str());
-      return kExitBadInput;
+  // A command reports its own errors; this catches what escapes one (a simulation that blew up
+  // in a loop without a health check, say), so that it ends with a message, not abort().
+  try {
+    if (*run_cmd) return run_command(run);
+    if (*bench_cmd) return bench_command(bench);
+    if (*cal_cmd) {
+      cal.duration_given = cal_cmd->count("--duration") > 0;
+      cal.resolutions_given = cal_cmd->count("--resolutions") > 0;
+      for (const char* o : {"--k-ift", "--beta", "--c"})
+        if (cal_cmd->count(o) > 0) cal.k_ift_table_options.push_back(o);
+      return calibrate_command(cal);
     }
-    return shizuku::viewer::view_command(view);
-  }
+#ifdef SHIZUKU_HAVE_VIEWER
+    if (*view_cmd) {
+      if (!view_size.empty() &&
+          std::sscanf(view_size.c_str(), "%dx%d", &view.width, &view.height) != 2) {
+        std::fprintf(stderr, "shizuku view: --size: expected WIDTHxHEIGHT, got '%s'\n",
+                     view_size.c_str());
+        return kExitBadInput;
+      }
+      return shizuku::viewer::view_command(view);
+    }
 #endif
-  if (*render_cmd) return render_command(render);
-  if (*plot_cmd) return plot_command(plot);
-  if (*video_cmd) return video_command(video);
-  if (*soak_cmd) return soak_command(soak);
+    if (*render_cmd) return render_command(render);
+    if (*plot_cmd) return plot_command(plot);
+    if (*video_cmd) return video_command(video);
+    if (*soak_cmd) return soak_command(soak);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "shizuku: error: %s\n", e.what());
+    return kExitFailure;
+  }
   return kExitBadInput;
 }

@@ -116,7 +116,9 @@ class World {
   World& operator=(World&&) noexcept;
 
   /// Advances by one time step (automatic or fixed, see SimulationConfig::time_step).
-  /// `max_dt` clips the step, e.g. to land exactly on an output time.
+  /// `max_dt` clips the step, e.g. to land exactly on an output time; max_dt <= 0 does
+  /// nothing. Throws std::runtime_error, naming the step, where the state gives no time step
+  /// (a speed or acceleration that is NaN or Inf), rather than returning without advancing.
   void step(double max_dt = 1e30);
 
   /// Computes the derived per-particle data (density, pressure, neighbour counts, flags,

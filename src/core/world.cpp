@@ -901,8 +901,15 @@ World& World::operator=(World&&) noexcept = default;
 
 void World::step(double max_dt) {
   Impl& w = *impl_;
+  if (!(max_dt > 0)) return;
   const double dt = std::min(w.compute_dt(), max_dt);
-  if (!(dt > 0)) return;
+  // A state whose speed or acceleration is not finite gives no time step; returning would
+  // leave every `while (time < end) step(end - time)` loop spinning at the same time.
+  if (!(dt > 0))
+    throw std::runtime_error("step " + std::to_string(w.steps) + ", t = " + std::to_string(w.t) +
+                             " s: no time step (largest speed " + std::to_string(w.max_speed) +
+                             " m/s, acceleration " + std::to_string(w.max_accel) +
+                             " m/s^2): the state is not finite");
   const auto dtf = static_cast<float>(dt);
   auto t0 = Clock::now();
   w.phase_neighbour_search();
