@@ -22,6 +22,11 @@ status=0
   ctest -L validation --output-on-failure -V "$@" |
   grep -E "measured|offset|ensemble|critical tilt|  tilt|Passed|Failed|tests passed") || status=$?
 seconds=$(($(date +%s) - start))
+# The tree that was measured: HEAD, and whether tracked files differed from it.
+commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+if [[ -n "$(git status --porcelain --untracked-files=no -- src include tests data 2>/dev/null)" ]]; then
+  commit+=" with uncommitted changes to the code or data"
+fi
 touch "$rows"
 
 # Plots, where their data were written.
@@ -99,7 +104,7 @@ tmp="$report.tmp"
   echo "# Validation: measured against reference"
   echo
   echo "Written by \`bash scripts/validate.sh\` on $(date -u +%Y-%m-%d) ($(nproc) cores, ${seconds} s,"
-  echo "commit $(git rev-parse --short HEAD 2>/dev/null || echo unknown)). What each case is, how it is measured and what"
+  echo "commit ${commit}). What each case is, how it is measured and what"
   echo "the results mean: [calibration.md](calibration.md#validation). Angles: absolute error;"
   echo "lengths: relative error."
   echo

@@ -101,9 +101,7 @@ TEST(FreeDrop, RelaxingLiquidRoundsTheMergedDropUp) {
   // Half the cohesion and the (central) curvature term: a liquid without the yield stress of
   // cohesion alone (docs/models.md), so the merged pair becomes round (aspect 1.12). At 150
   // particles per drop it needs XSPH 0.1: without it the merge throws out 8 of 300 particles.
-  FluidConfig fluid;
-  fluid.cohesion = 0.5f;
-  fluid.curvature = 0.1f;
+  FluidConfig fluid = relaxing_liquid();  // no wall here: only its weights matter
   fluid.xsph = 0.1f;
   const auto [before, after] = merge_two_drops(fluid, 0.15);
   EXPECT_GT(before, 1.8f);
@@ -115,9 +113,7 @@ TEST(FreeDrop, RelaxingLiquidRoundsAHemisphereIntoASphere) {
   // 1. With cohesion alone it stops at 2.2 (the validation's `liquid` rows); the relaxing
   // liquid gets there in a quarter period of its l = 2 oscillation (~2-4 ms; Rayleigh's period
   // for water is 8.2 ms) and stays.
-  FluidConfig fluid;
-  fluid.cohesion = 0.5f;
-  fluid.curvature = 0.1f;
+  FluidConfig fluid = relaxing_liquid();
   World w(free_hemisphere(fluid));
   auto aspect = [&w] { return hemisphere_aspect(w.fluid()); };
   EXPECT_NEAR(aspect(), 3.3, 0.1);
@@ -132,9 +128,7 @@ TEST(FreeDrop, CurvatureTermConservesAngularMomentum) {
   // The curvature term in its central form (docs/models.md): the relaxing hemisphere's angular
   // momentum about its centroid, relative to sum |r| |v|, stays at round-off (5e-7 over
   // 0.02 s). Akinci's printed form, -gamma s (n_i - n_j), is not along x_ij and gives 0.4.
-  FluidConfig fluid;
-  fluid.cohesion = 0.5f;
-  fluid.curvature = 0.1f;
+  FluidConfig fluid = relaxing_liquid();
   World w(free_hemisphere(fluid));
   run_until(w, 0.02);
   const FluidParticles& f = w.fluid();

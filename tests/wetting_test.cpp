@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <vector>
 
 #include "drop_fixture.hpp"
@@ -343,7 +344,7 @@ TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
   FluidConfig other = fluid;
   other.cohesion = 0.7f;
   e = error(w, other);
-  EXPECT_NE(e.find("measured at fluid.cohesion 0.5 and fluid.curvature 0.1, got 0.7 and 0.1"),
+  EXPECT_NE(e.find("measured at fluid.cohesion 0.5 and fluid.curvature 0.19, got 0.7 and 0.19"),
             std::string::npos)
       << e;
   FluidConfig weighted;  // the cohesive liquid with other weights: the k_ift table does not hold
@@ -383,20 +384,22 @@ TEST(RelaxingLiquid, WallHoldsTheContactLineAtRestHeight) {
   // The relaxing liquid's wall balances adhesion on every particle at rest height (about 1.04
   // spacings above the plate). The cohesive wall lets a surface particle's density deficit eat
   // that balance, and the contact line sinks into the plate, where it pins (docs/models.md).
-  // The same drop on beta 0.9 from a 45 deg cap, 500 particles, with either wall:
+  // The same drop on beta 0.9 from a 45 deg cap, 500 particles, with either wall: the mean
+  // height of its 10 lowest particles (the contact line's).
   auto lowest = [](LiquidModel wall) {
     SceneConfig sc = calibration::relaxing_experiment(4.924f, 0.9f, 45.0f);
     sc.fluid.liquid = wall;  // the weights stay the relaxing liquid's
     World w(sc);
     testing::run_until(w, sc.simulation.duration);
-    const std::vector<float>& y = w.fluid().y;
-    return *std::min_element(y.begin(), y.end()) / sc.simulation.particle_spacing;
+    std::vector<float> y = w.fluid().y;
+    std::partial_sort(y.begin(), y.begin() + 10, y.end());
+    return std::accumulate(y.begin(), y.begin() + 10, 0.0f) / 10 / sc.simulation.particle_spacing;
   };
   const float relaxing = lowest(LiquidModel::kRelaxing), cohesive = lowest(LiquidModel::kCohesive);
-  std::printf("lowest particle: %.3f s (relaxing wall), %.3f s (cohesive wall)\n", double(relaxing),
-              double(cohesive));
-  EXPECT_GT(relaxing, 0.88f);
-  EXPECT_LT(cohesive, 0.85f);
+  std::printf("10 lowest particles: %.3f s (relaxing wall), %.3f s (cohesive wall)\n",
+              double(relaxing), double(cohesive));
+  EXPECT_GT(relaxing, 0.85f);  // 0.893 measured
+  EXPECT_LT(cohesive, 0.80f);  // 0.742
 }
 
 TEST(ContactAngleTable, HysteresisMapsToKcaByTheSlidingOnsetCurve) {

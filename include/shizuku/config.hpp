@@ -93,9 +93,9 @@ enum class LiquidModel {
   /// Akinci 2013 pair cohesion at full weight: the default, with the Abe k_ift table. It has a
   /// yield stress: drops keep what their spreading left (docs/calibration.md).
   kCohesive,
-  /// Half the cohesion with the central curvature term (cohesion 0.5, curvature 0.1), and a
+  /// Half the cohesion with the central curvature term (cohesion 0.5, curvature 0.19), and a
   /// wall that balances adhesion on every particle at rest height, whatever its density: drops
-  /// relax to one angle, set by beta (its own table, about 96-138 deg).
+  /// relax to one angle, set by beta (its own table, about 101-147 deg).
   kRelaxing,
 };
 
@@ -112,7 +112,7 @@ struct FluidConfig {
   float sound_speed = 0.0f;
   /// Weight of the Akinci 2013 cohesion relative to gamma [-]. 1 (the default) makes gamma the
   /// cohesion's Kirkwood-Buff tension; the cohesion alone gives the liquid a yield stress
-  /// (docs/calibration.md). The relaxing liquid uses 0.5 with curvature 0.1.
+  /// (docs/calibration.md). The relaxing liquid uses 0.5 with curvature 0.19.
   float cohesion = 1.0f;
   /// Weight of the Akinci 2013 curvature term relative to gamma s [-], projected on the pair
   /// direction (central). Off by default (docs/models.md).
@@ -122,8 +122,10 @@ struct FluidConfig {
 };
 
 /// Cohesion and curvature weights of the relaxing liquid, which its beta table is measured at.
+/// With half the cohesion, the curvature weight sets the tension a puddle feels: 0.19 carries
+/// about gamma (0.1 carried 0.55 gamma; docs/models.md).
 inline constexpr float kRelaxingCohesion = 0.5f;
-inline constexpr float kRelaxingCurvature = 0.1f;
+inline constexpr float kRelaxingCurvature = 0.19f;
 
 /// The relaxing liquid (water otherwise): LiquidModel::kRelaxing with its weights.
 inline FluidConfig relaxing_liquid() {

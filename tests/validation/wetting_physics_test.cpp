@@ -101,7 +101,7 @@ double free_hemisphere_aspect(const FluidConfig& fluid) {
 TEST(WettingValidation, FreeHemisphereRoundsUpIntoASphere) {
   record({"liquid", "free hemisphere, 0.1 s (1204 p)", "<r_h^2>/<y^2>",
           free_hemisphere_aspect(FluidConfig{}), 1.0, 0.1, false, ""});
-  record({"liquid", "same, relaxing liquid (cohesion 0.5, curvature 0.1)", "<r_h^2>/<y^2>",
+  record({"liquid", "same, relaxing liquid (cohesion 0.5, curvature 0.19)", "<r_h^2>/<y^2>",
           free_hemisphere_aspect(relaxing_liquid()), 1.0, 0.1, false, ""});
 }
 
