@@ -111,16 +111,19 @@ TEST(FreeDrop, RelaxingLiquidRoundsTheMergedDropUp) {
 TEST(FreeDrop, RelaxingLiquidRoundsAHemisphereIntoASphere) {
   // A free 1 mm hemisphere (1204 particles, no gravity): <r_h^2>/<y^2> is 3.3; a sphere's is
   // 1. With cohesion alone it stops at 2.2 (the validation's `liquid` rows); the relaxing
-  // liquid gets there in a quarter period of its l = 2 oscillation (~2-4 ms; Rayleigh's period
-  // for water is 8.2 ms) and stays.
-  FluidConfig fluid = relaxing_liquid();
-  World w(free_hemisphere(fluid));
+  // liquid overshoots within a quarter period of its l = 2 oscillation (0.54 at 4 ms; Rayleigh's
+  // period for water is 8.2 ms) and is steady from ~30 ms on at 0.96 (0.95 in the ASan build):
+  // 2 % between the axes, a tenth of a spacing, the packing of the particles.
+  World w(free_hemisphere(relaxing_liquid()));
   auto aspect = [&w] { return hemisphere_aspect(w.fluid()); };
   EXPECT_NEAR(aspect(), 3.3, 0.1);
   testing::run_until(w, 0.005);
   EXPECT_LT(aspect(), 1.15) << "rounds up within a few ms";
+  testing::run_until(w, 0.04);
+  const double at40 = aspect();
   testing::run_until(w, 0.05);
-  EXPECT_NEAR(aspect(), 1.0, 0.05) << "and stays round";
+  EXPECT_NEAR(aspect(), 1.0, 0.07) << "and is round";
+  EXPECT_NEAR(aspect(), at40, 0.02) << "and stays so";
   EXPECT_LT(std::sqrt(2 * w.kinetic_energy() / w.total_mass()), 0.01) << "rms speed [m/s]";
 }
 
