@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "camera.hpp"
 #include "controls.hpp"
@@ -276,6 +278,30 @@ TEST(ViewerSession, TiltPushWettingDropAndReset) {
   EXPECT_EQ(s.world().fluid().size(), n0);
   EXPECT_EQ(s.world().time(), 0.0);
   EXPECT_FLOAT_EQ(s.world().scene().solids[0].wetting.k_ift, 0.8f);  // kept across reset
+}
+
+TEST(ViewerSession, ABlowUpPausesWithAMessageUntilReset) {
+  // A state without a finite time step (World::step throws): the session pauses and says why
+  // instead of ending the viewer; R (reset) starts again.
+  Session s(push_left_scene());
+  s.world().set_threads(1);
+  s.advance_to(0.0005);
+  WorldState bad = s.world().save_state();
+  bad.max_speed = std::numeric_limits<float>::quiet_NaN();
+  s.world().restore_state(bad);
+  const double t = s.world().time();
+  EXPECT_EQ(s.advance_frame(1.0 / 60), 0);
+  EXPECT_TRUE(s.paused);
+  EXPECT_NE(s.failure.find("the simulation blew up: step "), std::string::npos) << s.failure;
+  EXPECT_EQ(s.world().time(), t);
+  s.single_step();  // does not step a dead run
+  EXPECT_EQ(s.advance_to(t + 0.001), 0);
+  EXPECT_EQ(s.world().time(), t);
+  s.reset();
+  EXPECT_TRUE(s.failure.empty());
+  EXPECT_FALSE(s.paused);
+  EXPECT_GE(s.advance_frame(1.0 / 60), 1);
+  EXPECT_GT(s.world().time(), 0.0);
 }
 
 TEST(ViewerVisibility, BuriedParticlesGoLastAndFlaggedOnesAlwaysShow) {

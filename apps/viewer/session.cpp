@@ -33,6 +33,20 @@ void Session::reset() {
   apply_inputs();
   world_->refresh();
   maybe_measure();
+  if (!failure.empty()) paused = false;  // the pause was the failure's
+  failure.clear();
+}
+
+bool Session::step_world(double max_dt) {
+  if (!failure.empty()) return false;
+  try {
+    world_->step(max_dt);
+    return true;
+  } catch (const std::runtime_error& e) {
+    failure = std::string("the simulation blew up: ") + e.what() + "; R resets";
+    paused = true;
+    return false;
+  }
 }
 
 void Session::set_threads(int threads) {
@@ -98,15 +112,13 @@ int Session::advance_frame(double frame_wall_dt) {
   const int n = controller.substeps(frame_wall_dt, world_->next_dt());
   const double t0 = world_->time();
   const double w0 = now_seconds();
-  for (int i = 0; i < n; ++i) {
-    world_->step();
-    maybe_measure();
-  }
+  int done = 0;
+  for (; done < n && step_world(1e30); ++done) maybe_measure();
   last_sim_seconds = now_seconds() - w0;
-  controller.record_simulation(n, last_sim_seconds);
-  last_substeps = n;
+  controller.record_simulation(done, last_sim_seconds);
+  last_substeps = done;
   last_sim_advance = world_->time() - t0;
-  return n;
+  return done;
 }
 
 int Session::advance_to(double t) {
@@ -114,8 +126,7 @@ int Session::advance_to(double t) {
   const double t0 = world_->time();
   const double w0 = now_seconds();
   int n = 0;
-  while (world_->time() < t - 1e-12) {
-    world_->step(t - world_->time());
+  while (world_->time() < t - 1e-12 && step_world(t - world_->time())) {
     maybe_measure();
     ++n;
   }
@@ -127,7 +138,7 @@ int Session::advance_to(double t) {
 
 void Session::single_step() {
   apply_inputs();
-  world_->step();
+  if (!step_world(1e30)) return;
   maybe_measure();
   last_substeps = 1;
 }

@@ -51,6 +51,10 @@ class Session {
   /// One step (the "step" button while paused).
   void single_step();
 
+  /// Why the simulation stopped: a step that threw (a blow-up: no finite time step); empty
+  /// while it runs. Once set, the session is paused and does not step until reset().
+  std::string failure;
+
   SubstepController controller;
 
   /// Measures the drop every `measure_every` simulated seconds into `history`.
@@ -69,6 +73,8 @@ class Session {
  private:
   void apply_inputs();
   void maybe_measure();
+  /// One world step; on failure sets `failure`, pauses and returns false.
+  bool step_world(double max_dt);
 
   SceneConfig scene_;
   WettingConfig wetting_;

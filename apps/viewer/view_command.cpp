@@ -186,6 +186,12 @@ class App {
         } else {
           session_.advance_frame(frame_dt);
         }
+        if (!session_.failure.empty()) {
+          if (headless) throw std::runtime_error(session_.failure);  // no frames of a dead run
+          message_ = session_.failure;
+        } else if (message_.rfind("the simulation blew up", 0) == 0) {
+          message_.clear();  // reset since
+        }
         const double d0 = now_seconds();
         draw_frame(headless, frame_dt);
         if (!opt_.record.empty()) {
