@@ -402,6 +402,32 @@ TEST(RelaxingLiquid, WallHoldsTheContactLineAtRestHeight) {
   EXPECT_LT(cohesive, 0.80f);  // 0.742
 }
 
+TEST(RelaxingLiquid, KineticTermResistsSlidingWithoutTheAbeForce) {
+  // The relaxing liquid has k_ift 0, so there is no Abe force to take f^_ift from; the kinetic
+  // term then uses the direction it would have (the sum of unit(x_j - x_i)) on the particles
+  // Abe's criterion picks. A 1 mm drop at 120 deg (515 particles) on a plate tilted 30 deg:
+  // without k_ca it slides 8.0 mm in 0.1 s, with k_ca 0.8 it creeps 1.7 mm.
+  auto slid = [](float k_ca) {
+    SceneConfig sc = io::parse_scene(R"({
+      "fluid": {"liquid": "relaxing"},
+      "simulation": {"particle_spacing": 2.0e-4, "duration": 0.1},
+      "solids": [{"name": "plate", "shape": "box", "min": [-0.012, -0.0006, -0.004],
+                  "max": [0.012, 0, 0.004], "tilt_deg": [0, 0, 30],
+                  "wetting": {"model": "abe", "contact_angle_deg": 120}}],
+      "drops": [{"center": [0, 0.0016, 0], "radius": 1.0e-3}]})",
+                                     "incline", ".");
+    sc.solids[0].wetting.k_ca = k_ca;
+    World w(sc);
+    testing::run_until(w, sc.simulation.duration);
+    std::printf("k_ca %.1f: %.2f mm downhill, %d kinetic sites\n", double(k_ca),
+                -1e3 * double(w.measure().centroid.x), w.ift_particle_count());
+    return -w.measure().centroid.x;
+  };
+  const float free = slid(0.0f), held = slid(0.8f);
+  EXPECT_GT(free, 4e-3f) << "without k_ca the drop slides";
+  EXPECT_LT(held, 0.4f * free) << "k_ca resists the sliding";
+}
+
 TEST(ContactAngleTable, HysteresisMapsToKcaByTheSlidingOnsetCurve) {
   EXPECT_FLOAT_EQ(calibration::k_ca_for(100, 0), 0.0f);
   // (cos 80 - cos 100) = 0.347; the curve 0.516 (1 - exp(-k / 0.249)) retains it at k = 0.278.

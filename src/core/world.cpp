@@ -250,6 +250,12 @@ struct World::Impl {
   void phase_normals();
   void phase_forces(float dt);
   void phase_kinetic(float dt);
+  /// Sum of unit(x_j - x_i) over i's fluid neighbours: the direction of the Abe force on i
+  /// (valid from phase_density until the positions change).
+  Vec3 abe_direction(std::size_t i, std::vector<uint32_t>& js) const;
+  /// Sato/Moriya/Takahashi resistance on particle i, whose Abe direction is `fdir`.
+  void kinetic_resistance(std::size_t i, float k_ca, Vec3 fdir, float gamma, float s, float m,
+                          float dt);
   Vec3 sum_tangential_ift_force() const;
   void phase_integrate(float dt);
 };
@@ -549,8 +555,11 @@ void World::Impl::phase_density() {
         if (std::sqrt(best) - half_s <= w.band) {
           flags |= kNearSolid;
           // Abe 2009: who receives the interfacial tension is known once N_i is (the force
-          // scale k_ift gamma s / N_i is formed in phase_forces).
-          if (w.model == WettingModel::kAbe && w.k_ift != 0 && abe2009::receives_force(count, w.c))
+          // scale k_ift gamma s / N_i is formed in phase_forces). The kinetic term acts on the
+          // same particles, so with k_ca > 0 they are marked even where k_ift is 0 (the relaxing
+          // liquid): they then receive a zero Abe force and the kinetic resistance.
+          if (w.model == WettingModel::kAbe && (w.k_ift != 0 || w.k_ca > 0) &&
+              abe2009::receives_force(count, w.c))
             flags |= kReceivesIft;
         }
       }
@@ -817,38 +826,64 @@ void World::Impl::phase_kinetic(float dt) {
   // net force along the surface; resistance to sliding comes from the kinetic term alone.
   const Vec3 net = sum_tangential_ift_force();
   const Vec3 net_acc = n > 0 ? net * (1.0f / (m * float(n))) : Vec3{};
-#pragma omp parallel for schedule(static) num_threads(thread_count())
-  for (std::int64_t ii = 0; ii < n; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
-    f.ax[i] -= net_acc.x;
-    f.ay[i] -= net_acc.y;
-    f.az[i] -= net_acc.z;
-    f.fca_x[i] = f.fca_y[i] = f.fca_z[i] = 0;
-    if (!(f.flags[i] & kReceivesIft)) continue;
-    const SolidWetting& w = wetting[static_cast<std::size_t>(f.solid[i])];
-    if (w.k_ca <= 0) continue;
-    // Relative to the solid, which is static.
-    const Vec3 vnow{f.vx[i], f.vy[i], f.vz[i]};
-    const Vec3 vpred = vnow + Vec3{f.ax[i], f.ay[i], f.az[i]} * dt;
-    const Vec3 fdir = normalized(Vec3{f.fift_x[i], f.fift_y[i], f.fift_z[i]});
-    if (length(fdir) == 0) continue;
-    // Direction: the particle's velocity (Eq. 4); at rest, the velocity this step's other
-    // forces would give it, so that the term acts as static friction.
-    const bool moving = length(vnow) > kinetic_contact_angle::kRestSpeed;
-    const Vec3 vhat = normalized(moving ? vnow : vpred);
-    if (length(vhat) == 0) continue;
-    const float along = dot(vpred, vhat);  // what the step would leave along v^
-    if (along <= 0) continue;
-    const float dv =
-        kinetic_contact_angle::velocity_reduction(along, dot(vhat, fdir), w.k_ca, gamma, s, m, dt);
-    const Vec3 acc = vhat * (-dv / dt);
-    f.ax[i] += acc.x;
-    f.ay[i] += acc.y;
-    f.az[i] += acc.z;
-    f.fca_x[i] = m * acc.x;
-    f.fca_y[i] = m * acc.y;
-    f.fca_z[i] = m * acc.z;
+#pragma omp parallel num_threads(thread_count())
+  {
+    std::vector<uint32_t> js;  // neighbour lists, for abe_direction
+#pragma omp for schedule(static)
+    for (std::int64_t ii = 0; ii < n; ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      f.ax[i] -= net_acc.x;
+      f.ay[i] -= net_acc.y;
+      f.az[i] -= net_acc.z;
+      f.fca_x[i] = f.fca_y[i] = f.fca_z[i] = 0;
+      if (!(f.flags[i] & kReceivesIft)) continue;
+      const SolidWetting& w = wetting[static_cast<std::size_t>(f.solid[i])];
+      if (w.k_ca <= 0) continue;
+      // f^_ift: the direction of the Abe force, or where k_ift is 0 (no force to read it
+      // from) the direction it would have, the sum of unit(x_j - x_i).
+      const Vec3 fdir = w.k_ift != 0 ? normalized(Vec3{f.fift_x[i], f.fift_y[i], f.fift_z[i]})
+                                     : normalized(abe_direction(i, js));
+      kinetic_resistance(i, w.k_ca, fdir, gamma, s, m, dt);
+    }
   }
+}
+
+Vec3 World::Impl::abe_direction(std::size_t i, std::vector<uint32_t>& js) const {
+  const int count = fluid_neighbour_list(i, js);
+  const float xi = f.x[i], yi = f.y[i], zi = f.z[i];
+  Vec3 u;
+  for (int q = 0; q < count; ++q) {
+    const uint32_t j = js[static_cast<std::size_t>(q)];
+    if (j == i) continue;
+    const Vec3 d{f.x[j] - xi, f.y[j] - yi, f.z[j] - zi};
+    const float r = length(d);
+    if (r > 0) u = u + d * (1.0f / r);
+  }
+  return u;
+}
+
+void World::Impl::kinetic_resistance(std::size_t i, float k_ca, Vec3 fdir, float gamma, float s,
+                                     float m, float dt) {
+  if (length(fdir) == 0) return;
+  // Relative to the solid, which is static.
+  const Vec3 vnow{f.vx[i], f.vy[i], f.vz[i]};
+  const Vec3 vpred = vnow + Vec3{f.ax[i], f.ay[i], f.az[i]} * dt;
+  // Direction: the particle's velocity (Eq. 4); at rest, the velocity this step's other
+  // forces would give it, so that the term acts as static friction.
+  const bool moving = length(vnow) > kinetic_contact_angle::kRestSpeed;
+  const Vec3 vhat = normalized(moving ? vnow : vpred);
+  if (length(vhat) == 0) return;
+  const float along = dot(vpred, vhat);  // what the step would leave along v^
+  if (along <= 0) return;
+  const float dv =
+      kinetic_contact_angle::velocity_reduction(along, dot(vhat, fdir), k_ca, gamma, s, m, dt);
+  const Vec3 acc = vhat * (-dv / dt);
+  f.ax[i] += acc.x;
+  f.ay[i] += acc.y;
+  f.az[i] += acc.z;
+  f.fca_x[i] = m * acc.x;
+  f.fca_y[i] = m * acc.y;
+  f.fca_z[i] = m * acc.z;
 }
 
 // ---------------------------------------------------------------------------------------------
