@@ -133,6 +133,14 @@ TEST_F(Cli, BadCalibrationValuesAreNamed) {
   EXPECT_NE(r.output.find("--k-ift: only for the k_ift table, not with --relaxing-betas"),
             std::string::npos)
       << r.output;
+  r = run_shizuku("calibrate --k-ca 0.2 --liquid water");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--liquid: expected cohesive or relaxing, got 'water'"),
+            std::string::npos)
+      << r.output;
+  r = run_shizuku("calibrate --relaxing-betas 0.5,0.9 --liquid relaxing");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--liquid: only with --k-ca"), std::string::npos) << r.output;
 }
 
 TEST_F(Cli, GoodRunWritesTheResultFiles) {

@@ -338,7 +338,8 @@ TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
   e = error(ptfe, fluid);
   EXPECT_NE(e.find("solids[0].wetting.material: 'ptfe' has 26 deg of hysteresis, and the "
                    "kinetic model is not calibrated for the relaxing liquid; remove the material "
-                   "and give its static angle, contact_angle_deg 110"),
+                   "and give its static angle, contact_angle_deg 110 (it creeps instead of "
+                   "pinning"),
             std::string::npos)
       << e;
   FluidConfig other = fluid;
@@ -462,6 +463,19 @@ TEST(ContactAngleTable, InclineExperimentTakesKcaDirectly) {
   EXPECT_LT(w.contact_angle_deg, 0.0f) << "the angle is resolved, not resolved again";
   EXPECT_FLOAT_EQ(w.k_ift, calibration::value_for(calibration::shipped(), 90.0f,
                                                   calibration::scene_resolution(sc)));
+  EXPECT_EQ(sc.drops[0].particles, 500);
+}
+
+TEST(ContactAngleTable, RelaxingInclineExperimentUsesItsOwnLiquidAndTable) {
+  const SceneConfig sc = calibration::incline_experiment_with_k_ca(0.3f, LiquidModel::kRelaxing);
+  const WettingConfig& w = sc.solids[0].wetting;
+  EXPECT_EQ(sc.fluid.liquid, LiquidModel::kRelaxing);
+  EXPECT_FLOAT_EQ(sc.fluid.curvature, kRelaxingCurvature);
+  EXPECT_FLOAT_EQ(w.k_ca, 0.3f);
+  EXPECT_FLOAT_EQ(w.k_ift, 0.0f);
+  EXPECT_FLOAT_EQ(w.beta, calibration::value_for(calibration::shipped_relaxing(),
+                                                 calibration::kKineticAngleRelaxing,
+                                                 calibration::scene_resolution(sc)));
   EXPECT_EQ(sc.drops[0].particles, 500);
 }
 

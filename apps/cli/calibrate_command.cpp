@@ -4,7 +4,8 @@
 //    every resolution and k_ift;
 //  - --relaxing-betas: the relaxing liquid's beta table (data/relaxing_angle_calibration.csv,
 //    calibration::relaxing_experiment from both of its caps);
-//  - --k-ca: the sliding-onset curve calibration::kRetention.
+//  - --k-ca: the sliding-onset curve calibration::kRetention (--liquid relaxing: the same
+//    measurement on the relaxing liquid, which has no such curve; docs/calibration.md).
 // With --check, each table is checked: for each angle a fresh experiment at the interpolated
 // constant, measured against target.
 #include <omp.h>
@@ -69,9 +70,16 @@ void check_table(const calibration::Table& table, const std::vector<float>& reso
 }
 
 /// The k_ca table (calibration::kRetention): for each k_ca, the critical tilt of the incline
-/// experiment (a 2 mm, 90 deg, 500-particle drop) by bisection, and the retention
-/// m g sin(alpha_c) / (gamma w) it stands for. Prints the table and the fitted curve.
+/// experiment (a 2 mm, 500-particle drop at calibration::kinetic_angle) by bisection, and the
+/// retention m g sin(alpha_c) / (gamma w) it stands for. Prints the table and the fitted curve.
 int calibrate_kinetic(const CalibrateOptions& opt) {
+  if (opt.liquid != "cohesive" && opt.liquid != "relaxing") {
+    std::fprintf(stderr, "shizuku: --liquid: expected cohesive or relaxing, got '%s'\n",
+                 opt.liquid.c_str());
+    return kExitBadInput;
+  }
+  const LiquidModel liquid =
+      opt.liquid == "relaxing" ? LiquidModel::kRelaxing : LiquidModel::kCohesive;
   for (float k : opt.k_ca)
     if (!(k >= 0.0f && k <= 10.0f)) {
       std::fprintf(stderr, "shizuku: --k-ca: must be from 0 to 10 gamma s, got %g\n", double(k));
@@ -84,7 +92,8 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
   const int threads = opt.threads > 0 ? opt.threads : omp_get_max_threads();
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int i = 0; i < total; ++i) {
-    const SceneConfig sc = calibration::incline_experiment_with_k_ca(opt.k_ca[std::size_t(i)]);
+    const SceneConfig sc =
+        calibration::incline_experiment_with_k_ca(opt.k_ca[std::size_t(i)], liquid);
     onsets[std::size_t(i)] = calibration::sliding_onset(sc, 2.5f, 1);
 #pragma omp critical
     {
@@ -97,7 +106,9 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
     }
   }
   std::printf("%8s %10s %10s %10s %10s\n", "k_ca", "held_deg", "slid_deg", "width_mm", "retention");
-  const float gamma = calibration::incline_experiment(90.0f, -1.0f).fluid.surface_tension;
+  const float gamma =
+      calibration::incline_experiment(calibration::kinetic_angle(liquid), -1.0f, 2.0e-3f, liquid)
+          .fluid.surface_tension;
   std::vector<std::pair<float, float>> points;
   for (std::size_t i = 0; i < onsets.size(); ++i) {
     const calibration::Onset& o = onsets[i];
@@ -115,14 +126,23 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
     std::fprintf(stderr, "shizuku: calibrate --k-ca: no onset measured; nothing to fit\n");
     return 1;
   }
+  if (2 * points.size() < onsets.size())
+    std::printf("\nnote: only %zu of %zu k_ca values have an onset between 5 and 50 deg\n",
+                points.size(), onsets.size());
   const calibration::RetentionCurve fit = calibration::RetentionCurve::fit(points);
   double sse = 0;
   for (const auto& [k, r] : points) sse += (fit.at(k) - r) * (fit.at(k) - r);
   std::printf(
-      "\nfit: retention = %.3f (1 - exp(-k_ca / %.3f)), rms residual %.3f, up to k_ca %.3g\n"
-      "calibration::kRetention{%.3ff, %.3ff, %.3gf}  (include/shizuku/calibration.hpp)\n",
+      "\nfit: retention = %.3f (1 - exp(-k_ca / %.3f)), rms residual %.3f, up to k_ca %.3g\n",
       double(fit.max), double(fit.scale), std::sqrt(sse / double(points.size())),
-      double(fit.k_ca_max), double(fit.max), double(fit.scale), double(fit.k_ca_max));
+      double(fit.k_ca_max));
+  if (liquid == LiquidModel::kRelaxing)
+    std::printf(
+        "(the relaxing liquid has no retention curve: held by the kinetic term it creeps\n"
+        "and slips instead of pinning; docs/calibration.md)\n");
+  else
+    std::printf("calibration::kRetention{%.3ff, %.3ff, %.3gf}  (include/shizuku/calibration.hpp)\n",
+                double(fit.max), double(fit.scale), double(fit.k_ca_max));
   return 0;
 }
 
@@ -241,6 +261,12 @@ int calibrate_command(const CalibrateOptions& opt) {
   }
   if (opt.duration_given && !(opt.duration > 0)) {
     std::fprintf(stderr, "shizuku: --duration: must be > 0 s, got %g\n", opt.duration);
+    return kExitBadInput;
+  }
+  if (opt.liquid_given && opt.k_ca.empty()) {
+    std::fprintf(stderr,
+                 "shizuku: --liquid: only with --k-ca (--relaxing-betas is the relaxing "
+                 "liquid's angle table, the default the cohesive one's)\n");
     return kExitBadInput;
   }
   if (!opt.k_ca.empty()) return calibrate_kinetic(opt);

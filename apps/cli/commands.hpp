@@ -39,6 +39,10 @@ struct CalibrateOptions {
   /// Given: calibrate the kinetic term instead (calibration::kRetention): the sliding onset
   /// of the incline experiment for each k_ca [gamma s].
   std::vector<float> k_ca;
+  /// With k_ca: the liquid of the incline experiment, "cohesive" (calibration::kRetention) or
+  /// "relaxing" (calibration::kRetentionRelaxing).
+  std::string liquid = "cohesive";
+  bool liquid_given = false;  ///< --liquid was given (only with --k-ca)
   /// Given: calibrate the relaxing liquid instead (data/relaxing_angle_calibration.csv): the
   /// angle of calibration::relaxing_experiment for each beta, the mean over its two caps.
   std::vector<float> relaxing_betas;

@@ -62,6 +62,9 @@ int main(int argc, char** argv) {
       ->add_option("--k-ca", cal.k_ca,
                    "Calibrate hysteresis instead: sliding onset for each k_ca [gamma s]")
       ->delimiter(',');
+  cal_cmd->add_option("--liquid", cal.liquid,
+                      "With --k-ca: the liquid whose sliding onset to measure (cohesive, "
+                      "relaxing)");
   cal_cmd
       ->add_option("--relaxing-betas", cal.relaxing_betas,
                    "Calibrate the relaxing liquid instead: angle for each beta (table "
@@ -161,6 +164,7 @@ int main(int argc, char** argv) {
     if (*cal_cmd) {
       cal.duration_given = cal_cmd->count("--duration") > 0;
       cal.resolutions_given = cal_cmd->count("--resolutions") > 0;
+      cal.liquid_given = cal_cmd->count("--liquid") > 0;
       for (const char* o : {"--k-ift", "--beta", "--c"})
         if (cal_cmd->count(o) > 0) cal.k_ift_table_options.push_back(o);
       return calibrate_command(cal);

@@ -88,6 +88,13 @@ struct RetentionCurve {
 /// Measured 2026-12-13, `shizuku calibrate --k-ca 0.1,0.145,0.2,0.285,0.35,0.5,0.65,0.8`
 /// (docs/calibration.md): rms residual 0.038.
 inline constexpr RetentionCurve kRetention{0.516f, 0.249f, 0.8f};
+/// The static angle of the sliding experiment of each liquid [deg]: 90 for the cohesive liquid
+/// (kRetention); 120 for the relaxing liquid, whose table starts near 101 deg. The relaxing
+/// liquid has no retention curve: held by the kinetic term it creeps and slips instead of
+/// pinning (docs/calibration.md), so `calibrate --k-ca --liquid relaxing` only measures.
+inline constexpr float kKineticAngle = 90.0f;
+inline constexpr float kKineticAngleRelaxing = 120.0f;
+float kinetic_angle(LiquidModel liquid);
 /// cos th_R - cos th_A for a static angle and hysteresis (th_A,R = static +- H/2, in 0-180).
 float hysteresis_retention(float static_deg, float hysteresis_deg);
 /// k_ca for advancing/receding angles th_A = static + H/2, th_R = static - H/2: the inverse of
@@ -111,11 +118,14 @@ float scene_resolution(const SceneConfig& scene);
 /// The sliding experiment behind kRetention: a water drop of `radius` (default 2 mm, Bond
 /// number 0.54) at R/s 4.92 (500 particles) with a static angle and hysteresis in degrees
 /// (hysteresis < 0: none given; set k_ca yourself), one spacing above a plate that runs from
-/// -3 radii to 30 radii along +x, the downhill direction.
-SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radius = 2.0e-3f);
-/// The drop kRetention is measured on: the incline experiment at 90 deg (k_ift from the angle
-/// table) with k_ca given directly. Throws std::invalid_argument if the table misses 90 deg.
-SceneConfig incline_experiment_with_k_ca(float k_ca);
+/// -3 radii to 30 radii along +x, the downhill direction; of the cohesive liquid or, with
+/// `liquid` kRelaxing, of relaxing_liquid().
+SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radius = 2.0e-3f,
+                               LiquidModel liquid = LiquidModel::kCohesive);
+/// The drop a liquid's sliding onset is measured on (kRetention: the cohesive one): the incline
+/// experiment at kinetic_angle(liquid) (k_ift or beta from the angle table) with k_ca given
+/// directly. Throws std::invalid_argument if the table misses that angle.
+SceneConfig incline_experiment_with_k_ca(float k_ca, LiquidModel liquid = LiquidModel::kCohesive);
 
 /// One tilt of the sliding experiment: settled 0.2 s on the level plate, tilted (gravity
 /// turned about z, downhill +x), 0.15 s for the transient, then measured over a 0.3 s window

@@ -232,6 +232,10 @@ RetentionCurve RetentionCurve::fit(const std::vector<std::pair<float, float>>& p
   return {float(m), float(scale), k_max};
 }
 
+float kinetic_angle(LiquidModel liquid) {
+  return liquid == LiquidModel::kRelaxing ? kKineticAngleRelaxing : kKineticAngle;
+}
+
 float k_ca_for(float static_deg, float hysteresis_deg) {
   return kRetention.inverse(hysteresis_retention(static_deg, hysteresis_deg));
 }
@@ -277,13 +281,18 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
              num(kRelaxingCurvature) + ", got " + num(fluid.cohesion) + " and " +
              num(fluid.curvature) + " (or give beta)";
     if (w.hysteresis_deg >= 0) {
+      // Held by the kinetic term, this liquid creeps and slips instead of pinning, so it has
+      // no sliding onset to calibrate k_ca on (docs/calibration.md); k_ca is still accepted.
+      const std::string why =
+          " (it creeps instead of pinning: docs/calibration.md; k_ca may "
+          "still be given)";
       if (!w.material.empty())
         return key + ".material: '" + w.material + "' has " + num(w.hysteresis_deg) +
                " deg of hysteresis, and the kinetic model is not calibrated for the relaxing " +
                "liquid; remove the material and give its static angle, contact_angle_deg " +
-               num(w.contact_angle_deg);
+               num(w.contact_angle_deg) + why;
       return key + ".hysteresis_deg: the kinetic model is not calibrated for the relaxing " +
-             "liquid; give contact_angle_deg alone";
+             "liquid; give contact_angle_deg alone" + why;
     }
   } else {
     if (w.model != WettingModel::kAbe)

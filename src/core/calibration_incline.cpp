@@ -12,9 +12,11 @@
 
 namespace shizuku::calibration {
 
-SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radius) {
+SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radius,
+                               LiquidModel liquid) {
   constexpr float kResolution = 4.924f;  // 500 particles
   SceneConfig sc = experiment(kResolution, 0.0f, 0.9f, 15.0f);
+  if (liquid == LiquidModel::kRelaxing) sc.fluid = relaxing_liquid();
   const float s = radius / kResolution;
   sc.name = "incline-calibration";
   sc.simulation.particle_spacing = s;
@@ -28,8 +30,8 @@ SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radi
   return sc;
 }
 
-SceneConfig incline_experiment_with_k_ca(float k_ca) {
-  SceneConfig sc = incline_experiment(90.0f, -1.0f);
+SceneConfig incline_experiment_with_k_ca(float k_ca, LiquidModel liquid) {
+  SceneConfig sc = incline_experiment(kinetic_angle(liquid), -1.0f, 2.0e-3f, liquid);
   WettingConfig& w = sc.solids[0].wetting;
   const std::string error = resolve_degrees(w, sc.fluid, scene_resolution(sc), "wetting");
   if (!error.empty()) throw std::invalid_argument("the incline experiment: " + error);
