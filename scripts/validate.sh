@@ -6,12 +6,15 @@
 # onset against Furmidge, the kinetic model's advancing - receding against speed). Writes
 # docs/validation.md: the table of measured against reference, and the plots (gnuplot) in
 # docs/images/validation_*.png. Exit status 1 if any case is outside its tolerance.
-# Extra arguments go to ctest (e.g. -R Sliding to run only those cases).
+# Extra arguments go to ctest (e.g. -R Sliding to run only those cases); such a subset writes
+# its table to build/validation_subset.md, leaving docs/validation.md (the whole suite's) alone.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 root="$PWD"
 report="$root/docs/validation.md"
+images="images"  # the plots, relative to the report
+[[ $# -gt 0 ]] && report="$root/build/validation_subset.md" && images="../docs/images"
 rows="$root/build/validation-rows.md"
 data="$root/build/validation-data"
 rm -rf "$data" "$rows"
@@ -114,7 +117,7 @@ tmp="$report.tmp"
   echo
   echo "$pass of $total rows pass."
   for img in validation_shapes validation_shapes_relaxing validation_sliding validation_kinetic; do
-    [[ -s "docs/images/$img.png" ]] && { echo; echo "![$img](images/$img.png)"; }
+    [[ -s "docs/images/$img.png" ]] && { echo; echo "![$img]($images/$img.png)"; }
   done
 } > "$tmp"
 mv "$tmp" "$report"
