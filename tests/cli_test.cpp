@@ -141,6 +141,14 @@ TEST_F(Cli, BadCalibrationValuesAreNamed) {
   r = run_shizuku("calibrate --relaxing-betas 0.5,0.9 --liquid relaxing");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("--liquid: only with --k-ca"), std::string::npos) << r.output;
+  r = run_shizuku("calibrate --k-ca 0.2 --resolutions 3.3,4.924");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--resolutions: --k-ca takes one R/s, got 2"), std::string::npos)
+      << r.output;
+  r = run_shizuku("calibrate --k-ca 0.2 --resolutions 50");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--resolutions: R/s must be from 2 to 40, got 50"), std::string::npos)
+      << r.output;
 }
 
 TEST_F(Cli, GoodRunWritesTheResultFiles) {

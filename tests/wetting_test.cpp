@@ -456,6 +456,54 @@ TEST(ContactAngleTable, HysteresisMapsToKcaByTheSlidingOnsetCurve) {
       << e;
 }
 
+TEST(ContactAngleTable, RetentionCurvesAreInterpolatedInLogResolution) {
+  const auto& curves = calibration::kRetentionCurves;
+  ASSERT_GE(std::size(curves), 2u) << "a curve per resolution measured";
+  for (std::size_t i = 0; i < std::size(curves); ++i) {
+    const auto& c = curves[i];
+    if (i > 0) {
+      EXPECT_GT(c.resolution, curves[i - 1].resolution) << "sorted by R/s";
+    }
+    for (float k : {0.05f, 0.2f, 0.5f}) {  // at a measured resolution, its own curve
+      EXPECT_NEAR(calibration::retention(k, c.resolution), c.curve.at(k), 1e-5f) << c.resolution;
+    }
+    EXPECT_FLOAT_EQ(calibration::k_ca_max(c.resolution), c.curve.k_ca_max);
+  }
+  const auto& lo = curves[0];
+  const auto& hi = curves[std::size(curves) - 1];
+  // Outside them, the nearest; between two, the mean at the geometric mean of their R/s.
+  EXPECT_FLOAT_EQ(calibration::retention(0.2f, 0.5f * lo.resolution), lo.curve.at(0.2f));
+  EXPECT_FLOAT_EQ(calibration::retention(0.2f, 2 * hi.resolution), hi.curve.at(0.2f));
+  const float mid = std::sqrt(curves[0].resolution * curves[1].resolution);
+  EXPECT_NEAR(calibration::retention(0.2f, mid),
+              0.5f * (curves[0].curve.at(0.2f) + curves[1].curve.at(0.2f)), 1e-5f);
+  // k_ca_for inverts it at every resolution, and the 500-particle drop keeps kRetention.
+  EXPECT_FLOAT_EQ(calibration::retention(0.3f, calibration::kInclineResolution),
+                  calibration::kRetention.at(0.3f));
+  for (float r : {lo.resolution, mid, 7.0f, hi.resolution}) {
+    const float k = calibration::k_ca_for(90, 10, r);
+    ASSERT_TRUE(k > 0) << r;
+    EXPECT_NEAR(calibration::retention(k, r), calibration::hysteresis_retention(90, 10), 1e-4f)
+        << r;
+  }
+  // A finer drop holds less: the most hysteresis it can be given shrinks with R/s, and a scene
+  // is refused at the resolution it runs at.
+  EXPECT_GT(calibration::max_hysteresis_deg(90, lo.resolution),
+            calibration::max_hysteresis_deg(90, calibration::kInclineResolution));
+  EXPECT_GT(calibration::max_hysteresis_deg(90, calibration::kInclineResolution),
+            calibration::max_hysteresis_deg(90, hi.resolution));
+  WettingConfig w;
+  w.contact_angle_deg = 90;
+  w.hysteresis_deg = 20;
+  EXPECT_EQ(calibration::resolve_degrees(w, FluidConfig{}, calibration::kInclineResolution, "w"),
+            "");
+  w.k_ca = 0;
+  const std::string e = calibration::resolve_degrees(w, FluidConfig{}, 9.85f, "w");
+  EXPECT_NE(e.find("w.hysteresis_deg: 20 deg around 90 deg is more than the kinetic model holds"),
+            std::string::npos)
+      << e;
+}
+
 TEST(ContactAngleTable, InclineExperimentTakesKcaDirectly) {
   const SceneConfig sc = calibration::incline_experiment_with_k_ca(0.3f);
   const WettingConfig& w = sc.solids[0].wetting;

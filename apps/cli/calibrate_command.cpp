@@ -4,8 +4,9 @@
 //    every resolution and k_ift;
 //  - --relaxing-betas: the relaxing liquid's beta table (data/relaxing_angle_calibration.csv,
 //    calibration::relaxing_experiment from both of its caps);
-//  - --k-ca: the sliding-onset curve calibration::kRetention (--liquid relaxing: the same
-//    measurement on the relaxing liquid, which has no such curve; docs/calibration.md).
+//  - --k-ca: a sliding-onset curve of calibration::kRetentionCurves, at one --resolutions R/s
+//    (500 particles unless given; --liquid relaxing: the same measurement on the relaxing
+//    liquid, which has no such curve; docs/calibration.md).
 // With --check, each table is checked: for each angle a fresh experiment at the interpolated
 // constant, measured against target.
 #include <omp.h>
@@ -69,9 +70,10 @@ void check_table(const calibration::Table& table, const std::vector<float>& reso
   }
 }
 
-/// The k_ca table (calibration::kRetention): for each k_ca, the critical tilt of the incline
-/// experiment (a 2 mm, 500-particle drop at calibration::kinetic_angle) by bisection, and the
-/// retention m g sin(alpha_c) / (gamma w) it stands for. Prints the table and the fitted curve.
+/// The k_ca table (calibration::kRetentionCurves): for each k_ca, the critical tilt of the
+/// incline experiment (a 2 mm drop at calibration::kinetic_angle, 500 particles unless
+/// --resolutions gives its one R/s) by bisection, and the retention m g sin(alpha_c) / (gamma w)
+/// it stands for. Prints the table and the fitted curve.
 int calibrate_kinetic(const CalibrateOptions& opt) {
   if (opt.liquid != "cohesive" && opt.liquid != "relaxing") {
     std::fprintf(stderr, "shizuku: --liquid: expected cohesive or relaxing, got '%s'\n",
@@ -80,6 +82,13 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
   }
   const LiquidModel liquid =
       opt.liquid == "relaxing" ? LiquidModel::kRelaxing : LiquidModel::kCohesive;
+  if (opt.resolutions_given && opt.resolutions.size() != 1) {
+    std::fprintf(stderr, "shizuku: --resolutions: --k-ca takes one R/s, got %zu\n",
+                 opt.resolutions.size());
+    return kExitBadInput;
+  }
+  const float resolution =
+      opt.resolutions_given ? opt.resolutions.front() : calibration::kInclineResolution;
   for (float k : opt.k_ca)
     if (!(k >= 0.0f && k <= 10.0f)) {
       std::fprintf(stderr, "shizuku: --k-ca: must be from 0 to 10 gamma s, got %g\n", double(k));
@@ -93,17 +102,34 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int i = 0; i < total; ++i) {
     const SceneConfig sc =
-        calibration::incline_experiment_with_k_ca(opt.k_ca[std::size_t(i)], liquid);
-    onsets[std::size_t(i)] = calibration::sliding_onset(sc, 2.5f, 1);
+        calibration::incline_experiment_with_k_ca(opt.k_ca[std::size_t(i)], liquid, resolution);
+    const float k_ca = sc.solids[0].wetting.k_ca;
+    onsets[std::size_t(i)] =
+        calibration::sliding_onset(sc, 2.5f, 1, [&](const calibration::TiltRun& r) {
+#pragma omp critical
+          std::fprintf(stderr, "  k_ca %.3f at %4.1f deg: %s (%.2f mm/s)  (%.0f s)\n", double(k_ca),
+                       double(r.tilt), r.slid ? "slid" : "held", 1e3 * r.speed,
+                       std::chrono::duration<double>(Clock::now() - t0).count());
+        });
 #pragma omp critical
     {
       const calibration::Onset& o = onsets[std::size_t(i)];
       char what[96];
-      std::snprintf(what, sizeof what, "k_ca %.3f -> %s %.1f deg",
-                    double(sc.solids[0].wetting.k_ca),
-                    o.bracketed ? "onset" : "no onset in 5-50, last", double(o.critical()));
+      if (o.bracketed)
+        std::snprintf(what, sizeof what, "k_ca %.3f -> onset %.1f deg", double(k_ca),
+                      double(o.critical()));
+      else
+        std::snprintf(what, sizeof what, "k_ca %.3f -> no onset in 5-50 deg (%s)", double(k_ca),
+                      o.runs[0].slid ? "slid at 5" : "held at 50");
       report(++done, total, std::chrono::duration<double>(Clock::now() - t0).count(), what);
     }
+  }
+  {
+    const SceneConfig sc = calibration::incline_experiment_with_k_ca(0, liquid, resolution);
+    std::printf(
+        "sliding onset of the %s liquid: a 2 mm drop at %.0f deg, R/s %.3f (%d particles)\n",
+        opt.liquid.c_str(), double(calibration::kinetic_angle(liquid)), double(resolution),
+        sc.drops[0].particles);
   }
   std::printf("%8s %10s %10s %10s %10s\n", "k_ca", "held_deg", "slid_deg", "width_mm", "retention");
   const float gamma =
@@ -141,8 +167,10 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
         "(the relaxing liquid has no retention curve: held by the kinetic term it creeps\n"
         "and slips instead of pinning; docs/calibration.md)\n");
   else
-    std::printf("calibration::kRetention{%.3ff, %.3ff, %.3gf}  (include/shizuku/calibration.hpp)\n",
-                double(fit.max), double(fit.scale), double(fit.k_ca_max));
+    std::printf(
+        "calibration::kRetentionCurves entry: {%.3ff, {%.3ff, %.3ff, %.3gf}}"
+        "  (include/shizuku/calibration.hpp)\n",
+        double(resolution), double(fit.max), double(fit.scale), double(fit.k_ca_max));
   return 0;
 }
 
@@ -269,12 +297,12 @@ int calibrate_command(const CalibrateOptions& opt) {
                  "liquid's angle table, the default the cohesive one's)\n");
     return kExitBadInput;
   }
-  if (!opt.k_ca.empty()) return calibrate_kinetic(opt);
   for (float r : opt.resolutions)
     if (!(r >= 2.0f && r <= 40.0f)) {
       std::fprintf(stderr, "shizuku: --resolutions: R/s must be from 2 to 40, got %g\n", double(r));
       return kExitBadInput;
     }
+  if (!opt.k_ca.empty()) return calibrate_kinetic(opt);
   if (!opt.relaxing_betas.empty()) return calibrate_relaxing(opt);
   if (opt.k_ift.size() < 2) {
     std::fprintf(stderr, "shizuku: --k-ift: give at least two values\n");

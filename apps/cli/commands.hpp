@@ -36,11 +36,11 @@ struct CalibrateOptions {
   double duration = 0.3;  ///< settling time per run [s]
   std::string out;        ///< CSV to write (e.g. data/contact_angle_calibration.csv)
   int threads = 0;        ///< runs in parallel (each single-threaded); 0 = all cores
-  /// Given: calibrate the kinetic term instead (calibration::kRetention): the sliding onset
-  /// of the incline experiment for each k_ca [gamma s].
+  /// Given: calibrate the kinetic term instead (calibration::kRetentionCurves): the sliding
+  /// onset of the incline experiment for each k_ca [gamma s], at one of `resolutions`.
   std::vector<float> k_ca;
-  /// With k_ca: the liquid of the incline experiment, "cohesive" (calibration::kRetention) or
-  /// "relaxing" (calibration::kRetentionRelaxing).
+  /// With k_ca: the liquid of the incline experiment, "cohesive" (calibration::kRetentionCurves)
+  /// or "relaxing" (measured only: it creeps instead of pinning, docs/calibration.md).
   std::string liquid = "cohesive";
   bool liquid_given = false;  ///< --liquid was given (only with --k-ca)
   /// Given: calibrate the relaxing liquid instead (data/relaxing_angle_calibration.csv): the

@@ -60,7 +60,8 @@ int main(int argc, char** argv) {
   cal_cmd->add_option("--threads", cal.threads, "Runs in parallel (0 = all cores)");
   cal_cmd
       ->add_option("--k-ca", cal.k_ca,
-                   "Calibrate hysteresis instead: sliding onset for each k_ca [gamma s]")
+                   "Calibrate hysteresis instead: sliding onset for each k_ca [gamma s], at one "
+                   "--resolutions R/s (default 4.924, 500 particles)")
       ->delimiter(',');
   cal_cmd->add_option("--liquid", cal.liquid,
                       "With --k-ca: the liquid whose sliding onset to measure (cohesive, "

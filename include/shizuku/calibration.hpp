@@ -11,6 +11,7 @@
 // `shizuku calibrate` regenerates them.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -62,6 +63,9 @@ std::pair<float, float> angle_range(const Table& table, float resolution);
 /// (validate() refuses them first).
 float value_for(const Table& table, float angle_deg, float resolution);
 
+/// R/s of the sliding experiment's drop unless given: 500 particles.
+inline constexpr float kInclineResolution = 4.924f;
+
 /// Hysteresis -> Sato et al. k_ca, by the sliding onset. Furmidge's relation says what a
 /// hysteresis holds on an incline: m g sin(alpha_c) = gamma w (cos th_R - cos th_A). The
 /// kinetic term is what holds a drop in this model (without it a drop slides at 5 deg), so
@@ -86,8 +90,26 @@ struct RetentionCurve {
   static RetentionCurve fit(const std::vector<std::pair<float, float>>& points);
 };
 /// Measured 2026-12-13, `shizuku calibrate --k-ca 0.1,0.145,0.2,0.285,0.35,0.5,0.65,0.8`
-/// (docs/calibration.md): rms residual 0.038.
+/// (docs/calibration.md): rms residual 0.038. At R/s 4.92 (500 particles).
 inline constexpr RetentionCurve kRetention{0.516f, 0.249f, 0.8f};
+/// The same k_ca holds a coarser drop more and a finer one less (docs/calibration.md, "At other
+/// resolutions"): at 4003 particles any k_ca from 0.1 to 0.8 holds the drop to 14-16 deg and no
+/// further. So the curve is measured at three resolutions, `calibrate --k-ca ... --resolutions
+/// R` (the 4003-particle one takes about 55 min per k_ca on one core).
+struct RetentionAt {
+  float resolution;  ///< R/s of the incline experiment's drop
+  RetentionCurve curve;
+};
+inline constexpr RetentionAt kRetentionCurves[] = {
+    {3.300f, {1.116f, 0.524f, 0.5f}},  // 151 particles, 2026-12-16, rms residual 0.011
+    {4.924f, kRetention},
+    {9.850f, {0.215f, 0.030f, 0.8f}},  // 4003 particles, 2026-12-16, rms residual 0.008
+};
+/// The retention k_ca gives a drop of `resolution` R/s: the curves of kRetentionCurves
+/// interpolated linearly in log(R/s); the nearest one outside them.
+float retention(float k_ca, float resolution);
+/// The largest k_ca measured at `resolution` (the smaller of the two curves interpolated).
+float k_ca_max(float resolution);
 /// The static angle of the sliding experiment of each liquid [deg]: 90 for the cohesive liquid
 /// (kRetention); 120 for the relaxing liquid, whose table starts near 101 deg. The relaxing
 /// liquid has no retention curve: held by the kinetic term it creeps and slips instead of
@@ -97,12 +119,13 @@ inline constexpr float kKineticAngleRelaxing = 120.0f;
 float kinetic_angle(LiquidModel liquid);
 /// cos th_R - cos th_A for a static angle and hysteresis (th_A,R = static +- H/2, in 0-180).
 float hysteresis_retention(float static_deg, float hysteresis_deg);
-/// k_ca for advancing/receding angles th_A = static + H/2, th_R = static - H/2: the inverse of
-/// kRetention; NaN where the hysteresis asks for more than it holds.
-float k_ca_for(float static_deg, float hysteresis_deg);
-/// The largest hysteresis [deg] around `static_deg` that k_ca can hold (kRetention at its largest
-/// k_ca).
-float max_hysteresis_deg(float static_deg);
+/// k_ca for advancing/receding angles th_A = static + H/2, th_R = static - H/2 on a drop of
+/// `resolution` R/s: the inverse of retention(); NaN where the hysteresis asks for more than it
+/// holds.
+float k_ca_for(float static_deg, float hysteresis_deg, float resolution = kInclineResolution);
+/// The largest hysteresis [deg] around `static_deg` that k_ca can hold on a drop of `resolution`
+/// (retention() at k_ca_max()).
+float max_hysteresis_deg(float static_deg, float resolution = kInclineResolution);
 
 /// Resolves the angles a user gives (material, contact_angle_deg, hysteresis_deg) into model
 /// constants for a drop of `resolution` of `fluid`: fills k_ift, c, beta and k_ca (the cohesive
@@ -116,16 +139,18 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
 float scene_resolution(const SceneConfig& scene);
 
 /// The sliding experiment behind kRetention: a water drop of `radius` (default 2 mm, Bond
-/// number 0.54) at R/s 4.92 (500 particles) with a static angle and hysteresis in degrees
-/// (hysteresis < 0: none given; set k_ca yourself), one spacing above a plate that runs from
-/// -3 radii to 30 radii along +x, the downhill direction; of the cohesive liquid or, with
-/// `liquid` kRelaxing, of relaxing_liquid().
+/// number 0.54) at `resolution` R/s (default 4.92, 500 particles) with a static angle and
+/// hysteresis in degrees (hysteresis < 0: none given; set k_ca yourself), one spacing above a plate
+/// that runs from -3 radii to 30 radii along +x, the downhill direction; of the cohesive liquid or,
+/// with `liquid` kRelaxing, of relaxing_liquid().
 SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radius = 2.0e-3f,
-                               LiquidModel liquid = LiquidModel::kCohesive);
+                               LiquidModel liquid = LiquidModel::kCohesive,
+                               float resolution = kInclineResolution);
 /// The drop a liquid's sliding onset is measured on (kRetention: the cohesive one): the incline
 /// experiment at kinetic_angle(liquid) (k_ift or beta from the angle table) with k_ca given
 /// directly. Throws std::invalid_argument if the table misses that angle.
-SceneConfig incline_experiment_with_k_ca(float k_ca, LiquidModel liquid = LiquidModel::kCohesive);
+SceneConfig incline_experiment_with_k_ca(float k_ca, LiquidModel liquid = LiquidModel::kCohesive,
+                                         float resolution = kInclineResolution);
 
 /// One tilt of the sliding experiment: settled 0.2 s on the level plate, tilted (gravity
 /// turned about z, downhill +x), 0.15 s for the transient, then measured over a 0.3 s window
@@ -154,7 +179,10 @@ struct Onset {
   /// m g sin(alpha_c) / (gamma w), w the width of the steepest drop that held.
   double retention(float gamma) const;
 };
-Onset sliding_onset(const SceneConfig& scene, float precision_deg = 2.5f, int threads = 0);
+/// `on_run`, if given, is called after every tilt run (a progress line: at 4000 particles each
+/// takes minutes).
+Onset sliding_onset(const SceneConfig& scene, float precision_deg = 2.5f, int threads = 0,
+                    const std::function<void(const TiltRun&)>& on_run = {});
 
 /// The calibration experiment as a scene: a 1 mm water drop at `resolution` R/s on a plate,
 /// wetting abe with the table's beta and c and the given k_ift.

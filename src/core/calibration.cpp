@@ -236,12 +236,57 @@ float kinetic_angle(LiquidModel liquid) {
   return liquid == LiquidModel::kRelaxing ? kKineticAngleRelaxing : kKineticAngle;
 }
 
-float k_ca_for(float static_deg, float hysteresis_deg) {
-  return kRetention.inverse(hysteresis_retention(static_deg, hysteresis_deg));
+namespace {
+
+/// The two curves of kRetentionCurves about `resolution` and the weight of the upper, in
+/// log(R/s); both the nearest outside them.
+struct RetentionBracket {
+  const RetentionCurve *lo, *hi;
+  float w;
+};
+
+RetentionBracket retention_bracket(float resolution) {
+  const auto& c = kRetentionCurves;
+  const std::size_t n = std::size(c);
+  if (!(resolution > c[0].resolution)) return {&c[0].curve, &c[0].curve, 0};
+  for (std::size_t i = 1; i < n; ++i)
+    if (resolution <= c[i].resolution) {
+      const float w = std::log(resolution / c[i - 1].resolution) /
+                      std::log(c[i].resolution / c[i - 1].resolution);
+      return {&c[i - 1].curve, &c[i].curve, w};
+    }
+  return {&c[n - 1].curve, &c[n - 1].curve, 0};
 }
 
-float max_hysteresis_deg(float static_deg) {
-  const float most = kRetention.at(kRetention.k_ca_max);
+}  // namespace
+
+float retention(float k_ca, float resolution) {
+  const RetentionBracket b = retention_bracket(resolution);
+  return (1 - b.w) * b.lo->at(k_ca) + b.w * b.hi->at(k_ca);
+}
+
+float k_ca_max(float resolution) {
+  const RetentionBracket b = retention_bracket(resolution);
+  if (b.w <= 0) return b.lo->k_ca_max;
+  if (b.w >= 1) return b.hi->k_ca_max;
+  return std::min(b.lo->k_ca_max, b.hi->k_ca_max);
+}
+
+float k_ca_for(float static_deg, float hysteresis_deg, float resolution) {
+  const float want = hysteresis_retention(static_deg, hysteresis_deg);
+  if (want == 0) return 0;
+  float lo = 0, hi = k_ca_max(resolution);
+  if (!(want >= 0 && want <= retention(hi, resolution)))
+    return std::numeric_limits<float>::quiet_NaN();
+  for (int i = 0; i < 40; ++i) {  // retention() grows with k_ca
+    const float mid = 0.5f * (lo + hi);
+    (retention(mid, resolution) < want ? lo : hi) = mid;
+  }
+  return 0.5f * (lo + hi);
+}
+
+float max_hysteresis_deg(float static_deg, float resolution) {
+  const float most = retention(k_ca_max(resolution), resolution);
   float lo = 0, hi = 180;
   for (int i = 0; i < 40; ++i) {
     const float mid = 0.5f * (lo + hi);
@@ -322,12 +367,13 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
   if (w.hysteresis_deg >= 0) {
     if (w.hysteresis_deg > 90)
       return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg; expected 0 to 90";
-    w.k_ca = k_ca_for(w.contact_angle_deg, w.hysteresis_deg);
+    w.k_ca = k_ca_for(w.contact_angle_deg, w.hysteresis_deg, resolution);
     if (!(w.k_ca >= 0))
       return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg around " +
              num(w.contact_angle_deg) + " deg is more than the kinetic model holds; at most " +
-             num(std::round(10 * max_hysteresis_deg(w.contact_angle_deg)) / 10) +
-             " deg (docs/calibration.md, sliding onset)" +
+             num(std::round(10 * max_hysteresis_deg(w.contact_angle_deg, resolution)) / 10) +
+             " deg at this resolution (R/s " + num(std::round(100 * resolution) / 100) +
+             "; docs/calibration.md, sliding onset)" +
              (w.material.empty() ? "" : " (material '" + w.material + "')");
   }
   return {};

@@ -13,11 +13,10 @@
 namespace shizuku::calibration {
 
 SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radius,
-                               LiquidModel liquid) {
-  constexpr float kResolution = 4.924f;  // 500 particles
-  SceneConfig sc = experiment(kResolution, 0.0f, 0.9f, 15.0f);
+                               LiquidModel liquid, float resolution) {
+  SceneConfig sc = experiment(resolution, 0.0f, 0.9f, 15.0f);
   if (liquid == LiquidModel::kRelaxing) sc.fluid = relaxing_liquid();
-  const float s = radius / kResolution;
+  const float s = radius / resolution;
   sc.name = "incline-calibration";
   sc.simulation.particle_spacing = s;
   sc.solids[0].min = {-3 * radius, -3 * s, -3 * radius};
@@ -30,8 +29,8 @@ SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radi
   return sc;
 }
 
-SceneConfig incline_experiment_with_k_ca(float k_ca, LiquidModel liquid) {
-  SceneConfig sc = incline_experiment(kinetic_angle(liquid), -1.0f, 2.0e-3f, liquid);
+SceneConfig incline_experiment_with_k_ca(float k_ca, LiquidModel liquid, float resolution) {
+  SceneConfig sc = incline_experiment(kinetic_angle(liquid), -1.0f, 2.0e-3f, liquid, resolution);
   WettingConfig& w = sc.solids[0].wetting;
   const std::string error = resolve_degrees(w, sc.fluid, scene_resolution(sc), "wetting");
   if (!error.empty()) throw std::invalid_argument("the incline experiment: " + error);
@@ -86,15 +85,21 @@ double Onset::retention(float gamma) const {
   return held.weight * std::sin(double(critical()) * rad) / (double(gamma) * held.width);
 }
 
-Onset sliding_onset(const SceneConfig& sc, float precision_deg, int threads) {
+Onset sliding_onset(const SceneConfig& sc, float precision_deg, int threads,
+                    const std::function<void(const TiltRun&)>& on_run) {
+  auto run = [&](float tilt) {
+    const TiltRun r = tilt_run(sc, tilt, threads);
+    if (on_run) on_run(r);
+    return r;
+  };
   Onset o;
-  o.held = tilt_run(sc, 5, threads);
-  o.slid = tilt_run(sc, 50, threads);
+  o.held = run(5);
+  o.slid = run(50);
   o.runs = {o.held, o.slid};
   o.bracketed = !o.held.slid && o.slid.slid;
   if (!o.bracketed) return o;
   while (o.slid.tilt - o.held.tilt > precision_deg) {
-    const TiltRun mid = tilt_run(sc, 0.5f * (o.held.tilt + o.slid.tilt), threads);
+    const TiltRun mid = run(0.5f * (o.held.tilt + o.slid.tilt));
     (mid.slid ? o.slid : o.held) = mid;
     o.runs.push_back(mid);
   }
