@@ -477,9 +477,14 @@ TEST(ContactAngleTable, RetentionCurvesAreInterpolatedInLogResolution) {
   const float mid = std::sqrt(curves[0].resolution * curves[1].resolution);
   EXPECT_NEAR(calibration::retention(0.2f, mid),
               0.5f * (curves[0].curve.at(0.2f) + curves[1].curve.at(0.2f)), 1e-5f);
-  // k_ca_for inverts it at every resolution, and the 500-particle drop keeps kRetention.
-  EXPECT_FLOAT_EQ(calibration::retention(0.3f, calibration::kInclineResolution),
-                  calibration::kRetention.at(0.3f));
+  // k_ca_for inverts it at every resolution, and the 500-particle drop keeps kRetention,
+  // exactly, at the R/s its scene measures (4.9237).
+  const float r500 = calibration::scene_resolution(calibration::incline_experiment_with_k_ca(0.3f));
+  EXPECT_NE(r500, calibration::kInclineResolution);
+  EXPECT_EQ(calibration::retention(0.3f, r500), calibration::kRetention.at(0.3f));
+  EXPECT_EQ(calibration::k_ca_for(90, 20, r500),
+            calibration::kRetention.inverse(calibration::hysteresis_retention(90, 20)));
+  EXPECT_EQ(calibration::k_ca_max(r500), calibration::kRetention.k_ca_max);
   for (float r : {lo.resolution, mid, 7.0f, hi.resolution}) {
     const float k = calibration::k_ca_for(90, 10, r);
     ASSERT_TRUE(k > 0) << r;

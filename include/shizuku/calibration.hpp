@@ -106,7 +106,8 @@ inline constexpr RetentionAt kRetentionCurves[] = {
     {9.850f, {0.215f, 0.030f, 0.8f}},  // 4003 particles, 2026-12-16, rms residual 0.008
 };
 /// The retention k_ca gives a drop of `resolution` R/s: the curves of kRetentionCurves
-/// interpolated linearly in log(R/s); the nearest one outside them.
+/// interpolated linearly in log(R/s); the nearest one outside them; one within 1 % of
+/// `resolution` alone.
 float retention(float k_ca, float resolution);
 /// The largest k_ca measured at `resolution` (the smaller of the two curves interpolated).
 float k_ca_max(float resolution);

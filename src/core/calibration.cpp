@@ -239,7 +239,7 @@ float kinetic_angle(LiquidModel liquid) {
 namespace {
 
 /// The two curves of kRetentionCurves about `resolution` and the weight of the upper, in
-/// log(R/s); both the nearest outside them.
+/// log(R/s); both the nearest outside them, or the one within 1 % of it.
 struct RetentionBracket {
   const RetentionCurve *lo, *hi;
   float w;
@@ -248,6 +248,10 @@ struct RetentionBracket {
 RetentionBracket retention_bracket(float resolution) {
   const auto& c = kRetentionCurves;
   const std::size_t n = std::size(c);
+  // A drop within 1 % of a measured resolution is that one (scene_resolution() of the
+  // 500-particle experiment gives 4.9237, not 4.924).
+  for (const RetentionAt& at : c)
+    if (std::fabs(std::log(resolution / at.resolution)) < 0.01f) return {&at.curve, &at.curve, 0};
   if (!(resolution > c[0].resolution)) return {&c[0].curve, &c[0].curve, 0};
   for (std::size_t i = 1; i < n; ++i)
     if (resolution <= c[i].resolution) {
@@ -274,6 +278,10 @@ float k_ca_max(float resolution) {
 
 float k_ca_for(float static_deg, float hysteresis_deg, float resolution) {
   const float want = hysteresis_retention(static_deg, hysteresis_deg);
+  // At a measured resolution (or outside them) one curve, inverted in closed form.
+  const RetentionBracket b = retention_bracket(resolution);
+  if (b.w <= 0) return b.lo->inverse(want);
+  if (b.w >= 1) return b.hi->inverse(want);
   if (want == 0) return 0;
   float lo = 0, hi = k_ca_max(resolution);
   if (!(want >= 0 && want <= retention(hi, resolution)))
