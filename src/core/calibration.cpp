@@ -271,8 +271,6 @@ float retention(float k_ca, float resolution) {
 
 float k_ca_max(float resolution) {
   const RetentionBracket b = retention_bracket(resolution);
-  if (b.w <= 0) return b.lo->k_ca_max;
-  if (b.w >= 1) return b.hi->k_ca_max;
   return std::min(b.lo->k_ca_max, b.hi->k_ca_max);
 }
 
@@ -280,8 +278,7 @@ float k_ca_for(float static_deg, float hysteresis_deg, float resolution) {
   const float want = hysteresis_retention(static_deg, hysteresis_deg);
   // At a measured resolution (or outside them) one curve, inverted in closed form.
   const RetentionBracket b = retention_bracket(resolution);
-  if (b.w <= 0) return b.lo->inverse(want);
-  if (b.w >= 1) return b.hi->inverse(want);
+  if (b.lo == b.hi) return b.lo->inverse(want);
   if (want == 0) return 0;
   float lo = 0, hi = k_ca_max(resolution);
   if (!(want >= 0 && want <= retention(hi, resolution)))
