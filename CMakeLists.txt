@@ -175,7 +175,10 @@ if(SHIZUKU_BUILD_TESTS)
   # The fast validation cases (seconds each) run in CI too: no `validation` label.
   add_test(NAME validation_fast
            COMMAND shizuku_validation --gtest_filter=*.Fast*)
-  set_tests_properties(validation_fast PROPERTIES TIMEOUT 600 LABELS quick)
+  set_tests_properties(validation_fast PROPERTIES TIMEOUT 600 LABELS "quick;long" COST 183)
+  # Labels and costs of the long runs, applied after the discovered tests are defined.
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+               ${CMAKE_CURRENT_SOURCE_DIR}/tests/long_tests.cmake)
 endif()
 
 if(SHIZUKU_BUILD_BENCH)

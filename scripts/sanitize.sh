@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Builds and runs the tests under sanitizers (docs/reliability.md).
-#   scripts/sanitize.sh asan   AddressSanitizer + UndefinedBehaviorSanitizer (gcc), build-asan/,
+#   scripts/sanitize.sh asan   AddressSanitizer + UndefinedBehaviorSanitizer (gcc -O1), build-asan/,
 #                              the fast test suite (ctest -LE validation) less its long physics
-#                              runs (ASAN_SKIP below: 75-850 s each under ASan on a 2-core
-#                              machine, 45 min of the 50 the suite took). The same World, Abe,
-#                              kinetic and relaxing code runs under ASan in the shorter tests
-#                              (determinism, checkpoint, merge, viewer session, CLI runs).
-#                              ASAN_SKIP= (empty) runs them all.
+#                              runs (label `long`, tests/long_tests.cmake: 75-850 s each under
+#                              ASan on a 2-core machine, 45 min of the 50 the suite took). The
+#                              same World, Abe, kinetic and relaxing code runs under ASan in the
+#                              shorter tests (determinism, checkpoint, merge, viewer session,
+#                              CLI runs). ASAN_ALL=1 runs them too.
 #   scripts/sanitize.sh tsan   ThreadSanitizer (clang + LLVM libomp + the Archer OMPT tool, so
 #                              TSan understands OpenMP barriers), build-tsan/, the threaded
 #                              determinism test with 2 threads
@@ -18,21 +18,24 @@ shift || true
 jobs="$(nproc)"
 case "$mode" in
   asan)
+    # -O1 -g1 (line tables, enough for file:line in every report) compiles in half the time of
+    # RelWithDebInfo's -O2 -g (world.cpp 20 vs 45 s, main.cpp 51 vs 105 s under ASan); the build
+    # was 772 of the stage's 992 s on the CI machine.
     cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHIZUKU_SANITIZE="address;undefined" \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
       -DSHIZUKU_NATIVE=OFF -DSHIZUKU_BUILD_BENCH=OFF > /dev/null
     cmake --build build-asan -j"$jobs"
     supp="$PWD/scripts/lsan.supp"
     # The long physics runs (docs/reliability.md, "Sanitizers"), left out by default.
-    skip="${ASAN_SKIP-^(validation_fast|Abe2009\.|KineticContactAngle\.|RelaxingLiquid\.|RestingDrop\.|FreeDrop\.RelaxingLiquidRoundsAHemisphere|ViewerHeadless\.(PushLeft|SkippingBuried))}"
-    exclude=()
-    [ -n "$skip" ] && exclude=(-E "$skip")
+    labels='validation|long'
+    [ "${ASAN_ALL:-0}" = 1 ] && labels=validation
     cd build-asan
     # halt_on_error: a UBSan report fails the test instead of scrolling past. LSan ignores the
     # few allocations the sanitizer runtime itself keeps (seen in the viewer's GL processes).
     LSAN_OPTIONS="suppressions=$supp" \
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 OMP_NUM_THREADS=1 \
-      ctest -j"$jobs" -LE validation "${exclude[@]}" --output-on-failure "$@"
+      ctest -j"$jobs" -LE "$labels" --output-on-failure "$@"
     ;;
   tsan)
     cxx="$(command -v clang++-14 || command -v clang++)"
