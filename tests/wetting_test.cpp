@@ -25,11 +25,13 @@ namespace {
 using testing::DropOnPlate;
 using testing::run_until;
 
+/// The angle of the 500-particle drop at 0.15 s: it has settled by then (k_ift -0.3, 0, 0.5
+/// and 1.0 gave 53.9, 75.0, 98.3 and 109.8 deg at 0.15 s and 53.9, 75.0, 98.3, 109.2 at 0.3).
 float settled_angle(float k_ift) {
   DropOnPlate cfg;
   cfg.wetting.k_ift = k_ift;
   World w(cfg.scene());
-  run_until(w, 0.3);
+  run_until(w, 0.15);
   return w.measure().contact_angle;
 }
 
@@ -62,7 +64,7 @@ TEST(Abe2009, ThresholdFlattensDropsLargerThanTheCapillaryLength) {
     DropOnPlate run = cfg;
     run.wetting.c = c;
     World w(run.scene());
-    run_until(w, 0.3);
+    run_until(w, 0.15);  // settled: heights 2.635 / 3.057 mm at 0.15 s, 2.631 / 3.055 at 0.3
     const DropMetrics m = w.measure();
     std::printf("c = %4.1f: height %.3g m, footprint %.3g m, %d IFT particles\n", double(c),
                 double(m.height), double(m.footprint_radius), w.ift_particle_count());
@@ -178,14 +180,16 @@ TEST(KineticContactAngle, PinsADropUnderAGentlePushThatSlidesWithoutIt) {
   // whether one trajectory sticks is chaotic: moving the drop by 1e-6 spacing (round-off
   // scale) turned a 5.8 mm slide into 0.02 mm in the code before the vectorised passes, and
   // the other way round after them (docs/performance.md). So three starts: the kinetic term
-  // must pin every one, and the free drop must slide in the median one.
+  // must pin every one, and the free drop must slide in the median one. The push starts at
+  // 0.2 s; over its first 0.2 s the free starts moved 2.9, 3.9 and 0.016 mm (4.4, 6.1, 0.016
+  // by 0.5 s), the pinned ones under 0.005 mm.
   auto moved = [](float k_ca, float shift) {
     SceneConfig sc = push_left(k_ca, -3.0f);
     sc.drops.at(0).center.x += shift * sc.simulation.particle_spacing;
     World w(sc);
     run_until(w, 0.2);
     const double x0 = centroid_x(w);
-    run_until(w, 0.5);
+    run_until(w, 0.4);
     return x0 - centroid_x(w);
   };
   std::vector<double> free;
@@ -193,12 +197,12 @@ TEST(KineticContactAngle, PinsADropUnderAGentlePushThatSlidesWithoutIt) {
     const double pinned = moved(0.04f, shift);
     free.push_back(moved(0.0f, shift));
     std::printf(
-        "3 m/s^2 push for 0.3 s, start moved %g s: %.3g m with k_ca = 0.04, %.3g m without\n",
+        "3 m/s^2 push for 0.2 s, start moved %g s: %.3g m with k_ca = 0.04, %.3g m without\n",
         double(shift), pinned, free.back());
     EXPECT_LT(std::fabs(pinned), 2e-4);  // less than a spacing
   }
   std::sort(free.begin(), free.end());
-  EXPECT_GT(free[1], 3e-3) << "the free drop slides (median of three starts)";
+  EXPECT_GT(free[1], 2e-3) << "the free drop slides (median of three starts)";
 }
 
 TEST(KineticContactAngle, SlowsTheDropInThePushLeftExperiment) {
