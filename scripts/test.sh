@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Installs, builds and runs the test suite (CTest) except the long validation runs. About 3
-# minutes on 2 cores including the build.
+# Installs, builds and runs the test suite (CTest) except the long validation runs. About 12
+# minutes on a 2-core machine including the build (722 s on a clean clone, docs/reliability.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
