@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Builds and runs the tests under sanitizers (docs/reliability.md).
-#   scripts/sanitize.sh asan   AddressSanitizer + UndefinedBehaviorSanitizer (gcc -O1), build-asan/,
-#                              the fast test suite (ctest -LE validation) less its long physics
-#                              runs (label `long`, tests/long_tests.cmake: 75-850 s each under
-#                              ASan on a 2-core machine, 45 min of the 50 the suite took). The
-#                              same World, Abe, kinetic and relaxing code runs under ASan in the
-#                              shorter tests (determinism, checkpoint, merge, viewer session,
-#                              CLI runs). ASAN_ALL=1 runs them too.
+#   scripts/sanitize.sh asan   AddressSanitizer + UndefinedBehaviorSanitizer (gcc -O1),
+#                              build-asan/, the fast test suite (ctest -LE validation) less its
+#                              long physics runs (label `long`, tests/long_tests.cmake: 75-850 s
+#                              each under ASan on a 2-core machine, 45 min of the 50 the suite
+#                              took). The same World, Abe, kinetic and relaxing code runs under
+#                              ASan in the shorter tests (determinism, checkpoint, angular
+#                              momentum, viewer session, CLI runs). ASAN_ALL=1 runs them too.
 #   scripts/sanitize.sh tsan   ThreadSanitizer (clang + LLVM libomp + the Archer OMPT tool, so
 #                              TSan understands OpenMP barriers), build-tsan/, the threaded
 #                              determinism test with 2 threads

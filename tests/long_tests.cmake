@@ -2,8 +2,9 @@
 # The suite's long physics runs, with their one-thread seconds on this 2-core machine
 # (2026-12-16; validation_fast, 183 s, is labelled in CMakeLists.txt): label `long`
 # (scripts/sanitize.sh leaves them out under ASan, where they cost 4-5x as much) and that COST,
-# so `ctest -j` starts them first instead of ending on one of them while the other core idles. CTest ignores a name that is not in the suite: after editing,
-# check with `ctest -N -L long` (14 tests).
+# so `ctest -j` starts them first instead of ending on one of them while the other core idles.
+# CTest ignores a name that is not in the suite: after editing, check with `ctest -N -L long`
+# (14 tests).
 set(shizuku_long_tests
   KineticContactAngle.PinsADropUnderAGentlePushThatSlidesWithoutIt 115
   Abe2009.ContactAngleGrowsWithKift 80
@@ -12,8 +13,8 @@ set(shizuku_long_tests
   KineticContactAngle.ResistsHardestAtFrontAndBackAndNeverDrives 44
   KineticContactAngle.SlowsTheDropInThePushLeftExperiment 44
   ViewerHeadless.PushLeftFramesShowRedParticlesAndTheDropMovingLeft 44
-  RestingDrop.SettlesWithSmallDensityErrorAndNoLeak 42
   Abe2009.ThresholdFlattensDropsLargerThanTheCapillaryLength 45
+  RestingDrop.SettlesWithSmallDensityErrorAndNoLeak 42
   RelaxingLiquid.KineticTermResistsSlidingWithoutTheAbeForce 37
   FreeDrop.RelaxingLiquidRoundsAHemisphereIntoASphere 24
   ViewerHeadless.SkippingBuriedParticlesChangesAlmostNoPixel 24
