@@ -149,6 +149,15 @@ TEST_F(Cli, BadCalibrationValuesAreNamed) {
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("--resolutions: R/s must be from 2 to 40, got 50"), std::string::npos)
       << r.output;
+  r = run_shizuku("calibrate --resolutions 3.3 --placements 0");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--placements: must be from 1 to 64, got 0"), std::string::npos)
+      << r.output;
+  r = run_shizuku("calibrate --relaxing-betas 0.5,0.9 --placements 3");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--placements: only for the k_ift table, not with --relaxing-betas"),
+            std::string::npos)
+      << r.output;
 }
 
 TEST_F(Cli, GoodRunWritesTheResultFiles) {

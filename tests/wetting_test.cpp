@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <utility>
 #include <vector>
 
 #include "drop_fixture.hpp"
@@ -224,10 +225,16 @@ TEST(ContactAngleTable, DegreesMapToKiftAndOutOfRangeIsRefused) {
   SceneConfig sc = cfg.scene();
   const calibration::Table& table = calibration::shipped();
   const float res = calibration::scene_resolution(sc);
-  // A table row is reproduced exactly at its own resolution.
-  const calibration::Point row = table.points[table.points.size() / 2];
+  // A table row on its resolution's running maximum (the curve the inverse uses) is reproduced
+  // exactly at its own resolution.
+  std::vector<calibration::Point> rising;
+  for (const calibration::Point& p : table.points)
+    if (std::fabs(p.resolution - res) < 1e-3f && (rising.empty() || p.angle > rising.back().angle))
+      rising.push_back(p);
+  ASSERT_GE(rising.size(), 3u) << "the scene's resolution " << res << " is a table resolution";
+  const calibration::Point row = rising[rising.size() / 2];
   sc.solids[0].wetting.contact_angle_deg = row.angle;
-  if (std::fabs(res - row.resolution) < 1e-3f) {
+  {
     World w(sc);
     EXPECT_NEAR(w.scene().solids[0].wetting.k_ift, row.value, 1e-4f);
   }
@@ -243,6 +250,35 @@ TEST(ContactAngleTable, DegreesMapToKiftAndOutOfRangeIsRefused) {
   const std::string msg = validate(sc);
   EXPECT_NE(msg.find("solids[0].wetting.contact_angle_deg"), std::string::npos) << msg;
   EXPECT_NE(msg.find("calibrated range"), std::string::npos) << msg;
+}
+
+// Placements: the calibration drop at other spots of the boundary lattice (cell s / 2), all
+// distinct, placement 0 the centre (the single-placement table is the one before placements).
+TEST(ContactAngleTable, PlacementsSpreadTheDropOverOneBoundaryCell) {
+  EXPECT_EQ(calibration::placement_offset(0), std::make_pair(0.0f, 0.0f));
+  std::vector<std::pair<float, float>> seen;
+  for (int p = 0; p < 16; ++p) {
+    const auto o = calibration::placement_offset(p);
+    EXPECT_GE(o.first, 0.0f);
+    EXPECT_LT(o.first, 0.5f);
+    EXPECT_GE(o.second, 0.0f);
+    EXPECT_LT(o.second, 0.5f);
+    for (const auto& q : seen)
+      EXPECT_GT(std::hypot(o.first - q.first, o.second - q.second), 0.02f) << "placement " << p;
+    seen.push_back(o);
+  }
+  const SceneConfig a = calibration::experiment(3.3f, 0.25f, 0.9f, 15.0f, 0);
+  const SceneConfig b = calibration::experiment(3.3f, 0.25f, 0.9f, 15.0f, 3);
+  const float s = a.simulation.particle_spacing;
+  const auto o3 = calibration::placement_offset(3);
+  EXPECT_EQ(a.drops[0].center.x, 0.0f);
+  EXPECT_FLOAT_EQ(b.drops[0].center.x, o3.first * s);
+  EXPECT_FLOAT_EQ(b.drops[0].center.z, o3.second * s);
+  EXPECT_EQ(a.drops[0].center.y, b.drops[0].center.y);
+  const auto [mean, sd] = calibration::mean_and_sd({70.0f, 80.0f, 90.0f});
+  EXPECT_FLOAT_EQ(mean, 80.0f);
+  EXPECT_FLOAT_EQ(sd, 10.0f);
+  EXPECT_EQ(calibration::mean_and_sd({75.0f}).second, 0.0f);
 }
 
 TEST(ContactAngleTable, InterpolatesBetweenResolutionsInLogSpace) {

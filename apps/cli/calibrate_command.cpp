@@ -8,7 +8,8 @@
 //    (500 particles unless given; --liquid relaxing: the same measurement on the relaxing
 //    liquid, which has no such curve; docs/calibration.md).
 // With --check, each table is checked: for each angle a fresh experiment at the interpolated
-// constant, measured against target.
+// constant, measured against target. With --placements M, each point of the k_ift table (and
+// each check) is the mean over M placements of the drop on the plate.
 #include <omp.h>
 
 #include <algorithm>
@@ -30,8 +31,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 /// Runs one calibration experiment single-threaded and returns the settled angle.
-float settled_angle(float resolution, float k_ift, const CalibrateOptions& opt) {
-  SceneConfig sc = calibration::experiment(resolution, k_ift, opt.beta, opt.c);
+float settled_angle(float resolution, float k_ift, const CalibrateOptions& opt, int placement = 0) {
+  SceneConfig sc = calibration::experiment(resolution, k_ift, opt.beta, opt.c, placement);
   sc.simulation.duration = float(opt.duration);
   World w(sc);
   w.set_threads(1);
@@ -312,44 +313,61 @@ int calibrate_command(const CalibrateOptions& opt) {
     std::fprintf(stderr, "shizuku: --duration: must be > 0 s\n");
     return kExitBadInput;
   }
+  if (opt.placements < 1 || opt.placements > 64) {
+    std::fprintf(stderr, "shizuku: --placements: must be from 1 to 64, got %d\n", opt.placements);
+    return kExitBadInput;
+  }
+  const int np = opt.placements;
   calibration::Table table;
   table.beta = opt.beta;
   table.c = opt.c;
   for (float r : opt.resolutions)
     for (float k : opt.k_ift) table.points.push_back({r, k, 0});
-  const int total = int(table.points.size());
+  // One job per point and placement; a point's angle is the mean over its placements.
+  std::vector<float> angle(table.points.size() * std::size_t(np), 0.0f);
+  const int total = int(angle.size());
   const auto t0 = Clock::now();
   int done = 0;
   // Runs are independent: one per thread, each single-threaded (results do not depend on it).
   const int threads = opt.threads > 0 ? opt.threads : omp_get_max_threads();
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int i = 0; i < total; ++i) {
-    calibration::Point& p = table.points[std::size_t(i)];
-    p.angle = settled_angle(p.resolution, p.value, opt);
+    const calibration::Point& p = table.points[std::size_t(i / np)];
+    angle[std::size_t(i)] = settled_angle(p.resolution, p.value, opt, i % np);
 #pragma omp critical
     {
       char what[96];
-      std::snprintf(what, sizeof what, "R/s %.2f  k_ift %+.3f -> %.1f deg", double(p.resolution),
-                    double(p.value), double(p.angle));
+      std::snprintf(what, sizeof what, "R/s %.2f  k_ift %+.3f  placement %d -> %.1f deg",
+                    double(p.resolution), double(p.value), i % np, double(angle[std::size_t(i)]));
       report(++done, total, std::chrono::duration<double>(Clock::now() - t0).count(), what);
     }
   }
-  std::printf("%10s %8s %10s\n", "R/s", "k_ift", "angle_deg");
-  for (const auto& p : table.points)
-    std::printf("%10.3f %8.3f %10.2f\n", double(p.resolution), double(p.value), double(p.angle));
+  std::printf("%10s %8s %10s %8s\n", "R/s", "k_ift", "angle_deg", "sd");
+  for (std::size_t q = 0; q < table.points.size(); ++q) {
+    calibration::Point& p = table.points[q];
+    const auto first = angle.begin() + std::ptrdiff_t(q) * np;
+    const auto [mean, sd] = calibration::mean_and_sd(std::vector<float>(first, first + np));
+    p.angle = mean;
+    std::printf("%10.3f %8.3f %10.2f %8.2f\n", double(p.resolution), double(p.value),
+                double(p.angle), double(sd));
+  }
   if (!opt.out.empty()) {
     const std::string comment =
         "Static contact angle of the calibration experiment (include/shizuku/calibration.hpp)\n"
         "against Abe k_ift [gamma s], for drops of resolution R/s. Written by `shizuku "
         "calibrate`\n(duration " +
-        std::to_string(opt.duration) + " s); rebuild to embed it.";
+        std::to_string(opt.duration) + " s, mean of " + std::to_string(np) +
+        " placement(s) per point); rebuild to embed it.";
     io::write_file_atomic(opt.out, calibration::to_csv(table, comment));
     std::printf("shizuku: wrote %s (rebuild to use it)\n", opt.out.c_str());
   }
   // Check: the interpolated table against fresh runs.
   if (!opt.check.empty())
-    check_table(table, opt.resolutions, opt.check, threads,
-                [&opt](float r, float k) { return settled_angle(r, k, opt); });
+    check_table(table, opt.resolutions, opt.check, threads, [&opt, np](float r, float k) {
+      std::vector<float> a;
+      for (int q = 0; q < np; ++q) a.push_back(settled_angle(r, k, opt, q));
+      return calibration::mean_and_sd(a).first;
+    });
   return 0;
 }
 

@@ -36,6 +36,9 @@ struct CalibrateOptions {
   double duration = 0.3;  ///< settling time per run [s]
   std::string out;        ///< CSV to write (e.g. data/contact_angle_calibration.csv)
   int threads = 0;        ///< runs in parallel (each single-threaded); 0 = all cores
+  /// Drops per k_ift at other spots of the plate (calibration::placement_offset): the table
+  /// holds their mean angle. Single small drops are chaotic (docs/calibration.md).
+  int placements = 1;
   /// Given: calibrate the kinetic term instead (calibration::kRetentionCurves): the sliding
   /// onset of the incline experiment for each k_ca [gamma s], at one of `resolutions`.
   std::vector<float> k_ca;

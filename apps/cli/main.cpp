@@ -58,6 +58,9 @@ int main(int argc, char** argv) {
   cal_cmd->add_option("--out", cal.out,
                       "Write the table (CSV), e.g. data/contact_angle_calibration.csv");
   cal_cmd->add_option("--threads", cal.threads, "Runs in parallel (0 = all cores)");
+  cal_cmd->add_option("--placements", cal.placements,
+                      "k_ift table: drops per point at other spots of the plate; the table "
+                      "holds their mean angle (default 1)");
   cal_cmd
       ->add_option("--k-ca", cal.k_ca,
                    "Calibrate hysteresis instead: sliding onset for each k_ca [gamma s], at one "
@@ -166,7 +169,7 @@ int main(int argc, char** argv) {
       cal.duration_given = cal_cmd->count("--duration") > 0;
       cal.resolutions_given = cal_cmd->count("--resolutions") > 0;
       cal.liquid_given = cal_cmd->count("--liquid") > 0;
-      for (const char* o : {"--k-ift", "--beta", "--c"})
+      for (const char* o : {"--k-ift", "--beta", "--c", "--placements"})
         if (cal_cmd->count(o) > 0) cal.k_ift_table_options.push_back(o);
       return calibrate_command(cal);
     }

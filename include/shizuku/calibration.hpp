@@ -186,8 +186,18 @@ Onset sliding_onset(const SceneConfig& scene, float precision_deg = 2.5f, int th
                     const std::function<void(const TiltRun&)>& on_run = {});
 
 /// The calibration experiment as a scene: a 1 mm water drop at `resolution` R/s on a plate,
-/// wetting abe with the table's beta and c and the given k_ift.
-SceneConfig experiment(float resolution, float k_ift, float beta, float c);
+/// wetting abe with the table's beta and c and the given k_ift. `placement` > 0 puts the same
+/// drop at another spot of the plate's boundary lattice (placement_offset); 0 is the centre.
+SceneConfig experiment(float resolution, float k_ift, float beta, float c, int placement = 0);
+
+/// Where placement p puts the calibration drop's centre, in x and z, as fractions of the
+/// particle spacing s: points of the additive sequence (p a1, p a2) mod 1 with the plastic
+/// number's a1, a2 (Roberts' R2 sequence), scaled to [0, 1/2), the boundary lattice's cell
+/// (solids are sampled at s / 2). Placement 0 gives (0, 0).
+std::pair<float, float> placement_offset(int placement);
+
+/// Mean and standard deviation (n - 1) of settled angles; sd 0 for one value.
+std::pair<float, float> mean_and_sd(const std::vector<float>& angles);
 
 /// The relaxing liquid's calibration experiment: the same drop and plate, the relaxing liquid,
 /// adhesion `beta` with k_ift = 0, deposited as a spherical cap of `cap_deg` one spacing above

@@ -394,7 +394,25 @@ float scene_resolution(const SceneConfig& sc) {
   return r;
 }
 
-SceneConfig experiment(float resolution, float k_ift, float beta, float c) {
+std::pair<float, float> placement_offset(int placement) {
+  // R2: a1 = 1/g, a2 = 1/g^2 with g^3 = g + 1 (Roberts 2018); well spread for any count.
+  constexpr double a1 = 0.7548776662466927, a2 = 0.5698402909980532;
+  const double p = placement;
+  return {float(0.5 * (p * a1 - std::floor(p * a1))), float(0.5 * (p * a2 - std::floor(p * a2)))};
+}
+
+std::pair<float, float> mean_and_sd(const std::vector<float>& angles) {
+  if (angles.empty()) return {0.0f, 0.0f};
+  double sum = 0;
+  for (float a : angles) sum += a;
+  const double mean = sum / double(angles.size());
+  double ss = 0;
+  for (float a : angles) ss += (a - mean) * (a - mean);
+  const double sd = angles.size() > 1 ? std::sqrt(ss / double(angles.size() - 1)) : 0.0;
+  return {float(mean), float(sd)};
+}
+
+SceneConfig experiment(float resolution, float k_ift, float beta, float c, int placement) {
   constexpr float kRadius = 1.0e-3f;
   const float s = kRadius / resolution;
   SceneConfig sc;
@@ -414,7 +432,8 @@ SceneConfig experiment(float resolution, float k_ift, float beta, float c) {
   d.particles = static_cast<int>(
       std::lround(4.0 / 3.0 * std::numbers::pi * std::pow(double(resolution), 3.0)));
   const float r = s * std::cbrt(3.0f * float(d.particles) / (4.0f * std::numbers::pi_v<float>));
-  d.center = {0, r + s, 0};  // one spacing above the plate
+  const auto [ox, oz] = placement_offset(placement);
+  d.center = {ox * s, r + s, oz * s};  // one spacing above the plate
   sc.drops.push_back(d);
   sc.output.every = 0.3f;
   return sc;
