@@ -101,7 +101,7 @@ struct RetentionAt {
   RetentionCurve curve;
 };
 inline constexpr RetentionAt kRetentionCurves[] = {
-    {3.300f, {1.116f, 0.524f, 0.5f}},  // 151 particles, 2026-12-16, rms residual 0.011
+    {3.300f, {1.215f, 0.574f, 0.5f}},  // 151 particles, 2026-12-17, rms residual 0.012
     {4.924f, kRetention},
     {9.850f, {0.215f, 0.030f, 0.8f}},  // 4003 particles, 2026-12-16, rms residual 0.008
 };

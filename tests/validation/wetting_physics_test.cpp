@@ -27,10 +27,11 @@ using validation::record;
 
 /// A water drop of radius R at resolution R/s with a target static angle, settled on a plate.
 /// With `profile`, also its outline: (distance from the axis, height of the top particle + s)
-/// in bins one spacing wide.
+/// in bins one spacing wide. `placement` puts it at another spot of the plate's boundary
+/// lattice (calibration::placement_offset).
 DropMetrics settle(float radius, float resolution, float angle_deg, float duration,
                    std::vector<std::pair<double, double>>* profile = nullptr,
-                   const FluidConfig& fluid = FluidConfig{}) {
+                   const FluidConfig& fluid = FluidConfig{}, int placement = 0) {
   SceneConfig sc = calibration::experiment(resolution, 0.0f, 0.9f, 15.0f);
   sc.fluid = fluid;
   const float s = radius / resolution;
@@ -40,7 +41,8 @@ DropMetrics settle(float radius, float resolution, float angle_deg, float durati
   sc.solids[0].max = {4 * radius, 0, 4 * radius};
   sc.solids[0].wetting.contact_angle_deg = angle_deg;
   const float r = s * std::cbrt(3.0f * float(sc.drops[0].particles) / (4.0f * 3.14159265f));
-  sc.drops[0].center = {0, r + s, 0};
+  const auto [ox, oz] = calibration::placement_offset(placement);
+  sc.drops[0].center = {ox * s, r + s, oz * s};
   World w(sc);
   testing::run_until(w, duration);
   const DropMetrics m = w.measure();
@@ -71,16 +73,37 @@ TEST(WettingValidation, FastAngleAt1200Particles) {
           false});
 }
 
-TEST(WettingValidation, SameAngleAtTwoResolutions) {
+// Single small drops are chaotic: at 150 particles, k_ift 0.24 / 0.245 / 0.25 / 0.255 / 0.26
+// settled at 83.0 / 75.0 / 65.1 / 80.3 / 66.3 deg (sd 7.6; 2.5 at 500 particles). So the angle
+// a resolution gives is the mean over drops put down at other spots of the plate (the
+// calibration table's placements), and the row names their sd: what one drop may be off by.
+// They are placements 16 and up, spots the table (placements 0-9) was not measured at.
+void same_angle_rows(float resolution, int placements) {
+  constexpr int kFirstPlacement = 16;
   for (float target : {75.0f, 90.0f}) {
-    for (float res : {3.3f, 6.6f}) {  // ~150 and ~1200 particles: spacing 2x apart
-      const DropMetrics m = settle(1.0e-3f, res, target, 0.3f);
-      char name[64];
-      std::snprintf(name, sizeof name, "target %.0f deg, R/s %.1f (%d p)", double(target),
-                    double(res), m.particles);
-      record({"resolution", name, "angle", m.contact_angle, target, 5.0, false});
+    std::vector<float> angles;
+    int particles = 0;
+    for (int p = 0; p < placements; ++p) {
+      const DropMetrics m =
+          settle(1.0e-3f, resolution, target, 0.3f, nullptr, FluidConfig{}, kFirstPlacement + p);
+      angles.push_back(m.contact_angle);
+      particles = m.particles;
     }
+    const auto [mean, sd] = calibration::mean_and_sd(angles);
+    char name[96];
+    std::snprintf(name, sizeof name, "target %.0f deg, R/s %.1f (%d p), mean of %d, sd %.1f deg",
+                  double(target), double(resolution), particles, placements, double(sd));
+    record({"resolution", name, "angle", mean, target, 5.0, false});
   }
+}
+
+// ~150 and ~1200 particles: spacing 2x apart; fewer placements where runs cost more and scatter
+// less. Two tests, so that ctest runs them side by side.
+TEST(WettingValidation, SameAngleAtTwoResolutions150Particles) {
+  same_angle_rows(3.3f, 10);
+}
+TEST(WettingValidation, SameAngleAtTwoResolutions1200Particles) {
+  same_angle_rows(6.6f, 3);
 }
 
 // Is the particle liquid a liquid? Two cases that need no wetting model to interpret:
