@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "shell.hpp"
 
@@ -112,52 +113,30 @@ TEST_F(Cli, UsageErrorExitsTwo) {
 }
 
 TEST_F(Cli, BadCalibrationValuesAreNamed) {
-  Result r = run_shizuku("calibrate --k-ca 0.2,-1");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("--k-ca: must be from 0 to 10 gamma s, got -1"), std::string::npos)
-      << r.output;
-  r = run_shizuku("calibrate --resolutions 1");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("--resolutions: R/s must be from 2 to 40, got 1"), std::string::npos)
-      << r.output;
-  r = run_shizuku("calibrate --relaxing-betas 0.5,-0.2");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("--relaxing-betas: beta must be from 0 to 5, got -0.2"),
-            std::string::npos)
-      << r.output;
-  r = run_shizuku("calibrate --relaxing-betas 0.5,0.9 --duration 0");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("--duration: must be > 0 s, got 0"), std::string::npos) << r.output;
-  r = run_shizuku("calibrate --relaxing-betas 0.5,0.9 --k-ift 0,1");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("--k-ift: only for the k_ift table, not with --relaxing-betas"),
-            std::string::npos)
-      << r.output;
-  r = run_shizuku("calibrate --k-ca 0.2 --liquid water");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("--liquid: expected cohesive or relaxing, got 'water'"),
-            std::string::npos)
-      << r.output;
-  r = run_shizuku("calibrate --relaxing-betas 0.5,0.9 --liquid relaxing");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("--liquid: only with --k-ca"), std::string::npos) << r.output;
-  r = run_shizuku("calibrate --k-ca 0.2 --resolutions 3.3,4.924");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("--resolutions: --k-ca takes one R/s, got 2"), std::string::npos)
-      << r.output;
-  r = run_shizuku("calibrate --k-ca 0.2 --resolutions 50");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("--resolutions: R/s must be from 2 to 40, got 50"), std::string::npos)
-      << r.output;
-  r = run_shizuku("calibrate --resolutions 3.3 --placements 0");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("--placements: must be from 1 to 64, got 0"), std::string::npos)
-      << r.output;
-  r = run_shizuku("calibrate --relaxing-betas 0.5,0.9 --placements 3");
-  EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("--placements: only for the k_ift table, not with --relaxing-betas"),
-            std::string::npos)
-      << r.output;
+  // (arguments, what the message must say); each exits 2
+  const std::pair<const char*, const char*> cases[] = {
+      {"calibrate --k-ca 0.2,-1", "--k-ca: must be from 0 to 10 gamma s, got -1"},
+      {"calibrate --resolutions 1", "--resolutions: R/s must be from 2 to 40, got 1"},
+      {"calibrate --relaxing-betas 0.5,-0.2",
+       "--relaxing-betas: beta must be from 0 to 5, got -0.2"},
+      {"calibrate --relaxing-betas 0.5,0.9 --duration 0", "--duration: must be > 0 s, got 0"},
+      {"calibrate --relaxing-betas 0.5,0.9 --k-ift 0,1",
+       "--k-ift: only for the k_ift table, not with --relaxing-betas"},
+      {"calibrate --k-ca 0.2 --liquid water",
+       "--liquid: expected cohesive or relaxing, got 'water'"},
+      {"calibrate --relaxing-betas 0.5,0.9 --liquid relaxing", "--liquid: only with --k-ca"},
+      {"calibrate --k-ca 0.2 --resolutions 3.3,4.924",
+       "--resolutions: --k-ca takes one R/s, got 2"},
+      {"calibrate --k-ca 0.2 --resolutions 50", "--resolutions: R/s must be from 2 to 40, got 50"},
+      {"calibrate --resolutions 3.3 --placements 0", "--placements: must be from 1 to 64, got 0"},
+      {"calibrate --relaxing-betas 0.5,0.9 --placements 3",
+       "--placements: only for the k_ift table, not with --relaxing-betas"},
+  };
+  for (const auto& [args, message] : cases) {
+    const Result r = run_shizuku(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
+  }
 }
 
 TEST_F(Cli, GoodRunWritesTheResultFiles) {
