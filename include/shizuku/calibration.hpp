@@ -27,7 +27,7 @@ enum class Parameter { kKift, kBeta };
 struct Point {
   float resolution = 0;  ///< R / s of the calibration drop
   float value = 0;       ///< the swept constant: k_ift [gamma s] or beta [-]
-  float angle = 0;       ///< measured static angle [deg]
+  float angle = 0;       ///< measured static angle [deg]; a mean over placements where measured so
 };
 
 struct Table {
