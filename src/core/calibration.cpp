@@ -307,6 +307,11 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
     std::snprintf(b, sizeof b, "%g", double(v));
     return std::string(b);
   };
+  auto fixed1 = [](float v, const char* format = "%.1f") {  // table means, not exact values
+    char b[32];
+    std::snprintf(b, sizeof b, format, double(v));
+    return std::string(b);
+  };
   if (!w.material.empty()) {
     const materials::Material* m = materials::find(w.material);
     if (!m) {
@@ -356,8 +361,8 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
   const auto [lo, hi] = angle_range(t, resolution);
   if (w.contact_angle_deg < lo || w.contact_angle_deg > hi)
     return key + ".contact_angle_deg: " + num(w.contact_angle_deg) +
-           " deg is outside the calibrated range " + num(lo) + "-" + num(hi) +
-           " deg for drops of R/s = " + num(resolution) +
+           " deg is outside the calibrated range " + fixed1(lo) + "-" + fixed1(hi) +
+           " deg for drops of R/s = " + fixed1(resolution, "%.3g") +
            (relaxing ? " of the relaxing liquid" : "") +
            (w.material.empty() ? "" : " (material '" + w.material + "')") +
            (relaxing ? " (or give beta)" : " (or give k_ift and beta)");
