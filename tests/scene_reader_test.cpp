@@ -229,8 +229,9 @@ TEST(SceneReader, HysteresisAndMaterialsResolveToConstants) {
   EXPECT_NE(e.find("outside the calibrated range"), std::string::npos) << e;
   // Materials: a known preset is accepted; one beyond the model's reach is refused with its
   // value; an unknown name lists the known ones.
-  EXPECT_EQ(parse(one_solid(R"("wetting": {"material": "ptfe"})")).solids[0].wetting.material,
-            "ptfe");
+  EXPECT_EQ(
+      parse(one_solid(R"("wetting": {"material": "car_paint_wax"})")).solids[0].wetting.material,
+      "car_paint_wax");
   e = parse_error(one_solid(R"("wetting": {"material": "lotus_leaf"})"));
   EXPECT_NE(e.find("160 deg is outside the calibrated range"), std::string::npos) << e;
   EXPECT_NE(e.find("lotus_leaf"), std::string::npos) << e;

@@ -240,7 +240,7 @@ TEST(ContactAngleTable, DegreesMapToKiftAndOutOfRangeIsRefused) {
   }
   // Larger angles need a larger k_ift.
   float last = -1e9f;
-  for (float deg = 60; deg <= 110; deg += 10) {
+  for (float deg = 60; deg <= 100; deg += 10) {
     sc.solids[0].wetting.contact_angle_deg = deg;
     World w(sc);
     EXPECT_GT(w.scene().solids[0].wetting.k_ift, last) << deg;
@@ -584,14 +584,27 @@ TEST(ContactAngleTable, RetentionFitRecoversItsCurve) {
   EXPECT_TRUE(std::isnan(f.inverse(0.49f)));  // beyond at(0.9) = 0.475
 }
 
-TEST(ContactAngleTable, PublishedMaterialsResolveWithinTheCurve) {
-  // The published materials the angle table reaches are within it too.
-  for (const char* m : {"ptfe", "car_paint_wax"}) {
-    WettingConfig mw;
-    mw.material = m;
-    EXPECT_EQ(calibration::resolve_degrees(mw, FluidConfig{}, 4.924f, "w"), "") << m;
-    EXPECT_GT(mw.k_ca, 0.2f) << m;
+TEST(ContactAngleTable, PublishedMaterialsResolveOrAreRefusedByName) {
+  // At 500 particles waxed car paint (90 deg, 25 deg of hysteresis) is within the angle table
+  // and the retention curve. PTFE's 110 deg is beyond the table's reach there (about 109 deg,
+  // the mean of eight drops at k_ift 1): refused, naming the material and the range.
+  WettingConfig wax;
+  wax.material = "car_paint_wax";
+  EXPECT_EQ(calibration::resolve_degrees(wax, FluidConfig{}, 4.924f, "w"), "");
+  EXPECT_GT(wax.k_ca, 0.2f);
+  const auto [lo, hi] = calibration::angle_range(calibration::shipped(), 4.924f);
+  WettingConfig ptfe;
+  ptfe.material = "ptfe";
+  const std::string e = calibration::resolve_degrees(ptfe, FluidConfig{}, 4.924f, "w");
+  if (hi >= 110) {
+    EXPECT_EQ(e, "");
+  } else {
+    EXPECT_NE(e.find("w.contact_angle_deg: 110 deg is outside the calibrated range"),
+              std::string::npos)
+        << e;
+    EXPECT_NE(e.find("(material 'ptfe')"), std::string::npos) << e;
   }
+  EXPECT_LT(lo, 60.0f);
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "drop_fixture.hpp"
 #include "report.hpp"
 #include "shizuku/calibration.hpp"
+#include "wetting/materials.hpp"
 
 namespace shizuku {
 namespace {
@@ -32,9 +33,12 @@ constexpr float kRadius = 2.0e-3f;  // Bond number 0.54: the drop of a tilt expe
 
 using calibration::TiltRun;
 
-/// The calibration's incline (calibration::incline_experiment): a 2 mm drop, 500 particles.
-SceneConfig incline_scene(float angle_deg, float hysteresis_deg, float radius = kRadius) {
-  return calibration::incline_experiment(angle_deg, hysteresis_deg, radius);
+/// The calibration's incline (calibration::incline_experiment): a 2 mm drop, 500 particles
+/// unless `resolution` (R/s) says otherwise.
+SceneConfig incline_scene(float angle_deg, float hysteresis_deg, float radius = kRadius,
+                          float resolution = calibration::kInclineResolution) {
+  return calibration::incline_experiment(angle_deg, hysteresis_deg, radius, LiquidModel::kCohesive,
+                                         resolution);
 }
 
 void print(const TiltRun& r) {
@@ -76,16 +80,31 @@ TEST(SlidingValidation, FastHysteresisHoldsWhatTiltRunsWithoutIt) {
 /// Finds the critical tilt of a drop by bisection between 5 and 50 deg (to 2.5 deg) and
 /// records it against Furmidge's relation. `material` overrides the angles when given.
 void onset_case(float theta, float hysteresis, const std::string& material, float radius,
-                const char* note, const std::string& data_name) {
+                const char* note, const std::string& data_name,
+                float resolution = calibration::kInclineResolution) {
   const double gamma = 0.0728;
-  SceneConfig sc = incline_scene(theta, hysteresis, radius);
+  SceneConfig sc = incline_scene(theta, hysteresis, radius, resolution);
   if (!material.empty()) {
     sc.solids[0].wetting.contact_angle_deg = -1;
     sc.solids[0].wetting.hysteresis_deg = -1;
     sc.solids[0].wetting.material = material;
     WettingConfig w = sc.solids[0].wetting;  // the material's published angles
-    ASSERT_EQ(calibration::resolve_degrees(w, sc.fluid, calibration::scene_resolution(sc), "w"),
-              "");
+    const float scene_res = calibration::scene_resolution(sc);
+    const std::string refused = calibration::resolve_degrees(w, sc.fluid, scene_res, "w");
+    if (!refused.empty()) {
+      // The published static angle is beyond what the table reaches at this resolution: the
+      // row says by how much (and fails), instead of the case vanishing from the report.
+      std::printf("%s\n", refused.c_str());
+      const materials::Material* m = materials::find(material);
+      ASSERT_NE(m, nullptr) << material;
+      char name[128];
+      std::snprintf(name, sizeof name, "R %.1f mm, %s %.0f deg: out of range", 1e3 * double(radius),
+                    material.c_str(), double(m->static_deg));
+      record({"sliding onset", name, "most reached",
+              calibration::angle_range(calibration::shipped_for(sc.fluid.liquid), scene_res).second,
+              m->static_deg, 0.0, false});
+      return;
+    }
     theta = w.contact_angle_deg;
     hysteresis = w.hysteresis_deg;
   }
@@ -165,7 +184,10 @@ TEST(SlidingValidation, OnsetOfALargerDropWithMoreHysteresis) {
 }
 
 TEST(SlidingValidation, OnsetOnPtfeByItsPublishedAngles) {
-  onset_case(0, 0, "ptfe", kRadius, "", "sliding_ptfe.dat");
+  // PTFE's 110 deg is above the 54-109 deg a 500-particle drop reaches, and its 26 deg of
+  // hysteresis above what k_ca holds at R/s 6.6 and finer: the case runs at R/s 5.8 (817
+  // particles), within both (docs/calibration.md, materials).
+  onset_case(0, 0, "ptfe", kRadius, ", 817 p", "sliding_ptfe.dat", 5.8f);
 }
 
 TEST(SlidingValidation, KineticModelRaisesAdvancingMinusRecedingAtEverySpeed) {
