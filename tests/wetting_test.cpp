@@ -471,9 +471,9 @@ TEST(RelaxingLiquid, KineticTermResistsSlidingWithoutTheAbeForce) {
 
 TEST(ContactAngleTable, HysteresisMapsToKcaByTheSlidingOnsetCurve) {
   EXPECT_FLOAT_EQ(calibration::k_ca_for(100, 0), 0.0f);
-  // (cos 80 - cos 100) = 0.347; the curve 0.516 (1 - exp(-k / 0.249)) retains it at k = 0.278.
+  // (cos 80 - cos 100) = 0.347; the curve 0.622 (1 - exp(-k / 0.308)) retains it at k = 0.252.
   EXPECT_NEAR(calibration::hysteresis_retention(90, 20), 0.34730f, 1e-4f);
-  EXPECT_NEAR(calibration::k_ca_for(90, 20), -0.249f * std::log(1 - 0.3473f / 0.516f), 1e-3f);
+  EXPECT_NEAR(calibration::k_ca_for(90, 20), -0.308f * std::log(1 - 0.3473f / 0.622f), 1e-3f);
   EXPECT_NEAR(calibration::kRetention.at(calibration::k_ca_for(90, 20)), 0.3473f, 1e-4f);
   float last = 0;
   for (float h = 2; h <= 26; h += 2) {  // more hysteresis, more k_ca
@@ -481,17 +481,18 @@ TEST(ContactAngleTable, HysteresisMapsToKcaByTheSlidingOnsetCurve) {
     EXPECT_GT(k, last) << h;
     last = k;
   }
-  // The curve at its largest measured k_ca (0.8) is the most it holds: about 28.7 deg at 90.
+  // The curve at its largest measured k_ca (0.8) is the most it holds: about 33.5 deg at 90.
   const float most = calibration::kRetention.at(0.8f);
-  EXPECT_NEAR(most, 0.495f, 1e-3f);
+  EXPECT_NEAR(most, 0.5757f, 1e-3f);
   EXPECT_NEAR(calibration::max_hysteresis_deg(90), 2 * std::asin(most / 2) * 57.29578f, 0.01f);
-  EXPECT_TRUE(std::isnan(calibration::k_ca_for(90, 30)));
+  EXPECT_FALSE(std::isnan(calibration::k_ca_for(90, 33)));
+  EXPECT_TRUE(std::isnan(calibration::k_ca_for(90, 34)));
   WettingConfig w;
   w.contact_angle_deg = 90;
   w.hysteresis_deg = 40;
   const std::string e = calibration::resolve_degrees(w, FluidConfig{}, 4.924f, "solids[0].wetting");
   EXPECT_NE(e.find("solids[0].wetting.hysteresis_deg: 40 deg around 90 deg is more than the "
-                   "kinetic model holds; at most 28.7 deg"),
+                   "kinetic model holds; at most 33.5 deg"),
             std::string::npos)
       << e;
 }

@@ -89,9 +89,10 @@ struct RetentionCurve {
   /// `shizuku calibrate --k-ca`; k_ca_max is the largest k_ca given.
   static RetentionCurve fit(const std::vector<std::pair<float, float>>& points);
 };
-/// Measured 2026-12-13, `shizuku calibrate --k-ca 0.1,0.145,0.2,0.285,0.35,0.5,0.65,0.8`
-/// (docs/calibration.md): rms residual 0.038. At R/s 4.92 (500 particles).
-inline constexpr RetentionCurve kRetention{0.516f, 0.249f, 0.8f};
+/// Measured 2026-12-17, `shizuku calibrate --k-ca 0.1,0.145,0.2,0.285,0.35,0.5,0.65,0.8`
+/// (docs/calibration.md), with the angle table's eight-placement row for R/s 4.92: rms
+/// residual 0.016. At R/s 4.92 (500 particles).
+inline constexpr RetentionCurve kRetention{0.622f, 0.308f, 0.8f};
 /// The same k_ca holds a coarser drop more and a finer one less (docs/calibration.md, "At other
 /// resolutions"): at 4003 particles any k_ca from 0.1 to 0.8 holds the drop to 14-16 deg and no
 /// further. So the curve is measured at three resolutions, `calibrate --k-ca ... --resolutions
