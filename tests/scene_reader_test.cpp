@@ -421,6 +421,10 @@ TEST(SceneReaderOverride, ParseOverride) {
   EXPECT_EQ(error_of([] { parse_override("=2"); }), "--set =2: expected key.path=value");
   EXPECT_EQ(error_of([] { parse_override("solids..k_ca=2"); }),
             R"(--set solids..k_ca=2: empty key in "solids..k_ca" (expected key.path=value))");
+  // The bracket form the error messages print is answered with the dotted form to type.
+  EXPECT_EQ(error_of([] { parse_override("solids[0].wetting.k_ca=0.1"); }),
+            "--set solids[0].wetting.k_ca=0.1: an element index is a path segment: write "
+            "solids.0.wetting.k_ca=0.1");
 }
 
 TEST(SceneReaderOverride, SetsObjectKeysAndArrayElements) {

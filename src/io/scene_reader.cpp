@@ -256,6 +256,15 @@ std::string set_text(const Override& o) {
 
 /// The dot-separated segments of an override's path ("solids.0.k_ca" -> solids, 0, k_ca).
 std::vector<std::string> segments_of(const Override& o) {
+  if (o.path.find('[') != std::string::npos) {  // "solids[0].k_ca", as in the error messages
+    std::string dotted;
+    for (char ch : o.path)
+      if (ch == '[')
+        dotted += '.';
+      else if (ch != ']')
+        dotted += ch;
+    set_error(o, "an element index is a path segment: write " + dotted + "=" + o.value);
+  }
   std::vector<std::string> segments;
   std::size_t begin = 0;
   while (true) {
