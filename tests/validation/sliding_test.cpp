@@ -164,10 +164,11 @@ TEST(SlidingValidation, OnsetOfTheCalibrationCase) {
 }
 
 TEST(SlidingValidation, RetentionCurveReproduces) {
-  // Remeasures calibration::kRetention: at three k_ca (given directly), the critical tilt of
-  // the 90 deg, 2 mm drop gives the retention m g sin(alpha_c) / (gamma w), against the fitted
-  // curve. Single onsets scatter by up to 14 % about it (docs/calibration.md).
-  for (float k_ca : {0.145f, 0.35f, 0.65f}) {
+  // Remeasures calibration::kRetention between its points: at three k_ca (given directly) that
+  // the fit did not use, the critical tilt of the 90 deg, 2 mm drop gives the retention
+  // m g sin(alpha_c) / (gamma w), against the fitted curve. Single onsets scatter by up to 14 %
+  // about it (docs/calibration.md).
+  for (float k_ca : {0.25f, 0.42f, 0.57f}) {
     const SceneConfig sc = calibration::incline_experiment_with_k_ca(k_ca);
     const calibration::Onset o = onset(sc);
     ASSERT_TRUE(o.bracketed);
