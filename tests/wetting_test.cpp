@@ -492,9 +492,19 @@ TEST(ContactAngleTable, HysteresisMapsToKcaByTheSlidingOnsetCurve) {
   w.hysteresis_deg = 40;
   const std::string e = calibration::resolve_degrees(w, FluidConfig{}, 4.924f, "solids[0].wetting");
   EXPECT_NE(e.find("solids[0].wetting.hysteresis_deg: 40 deg around 90 deg is more than the "
-                   "kinetic model holds; at most 33.5 deg"),
+                   "kinetic model holds; at most 33.4 deg"),
             std::string::npos)
       << e;
+  // Just beyond the most it holds, the printed most is below what was asked (rounded down):
+  // not "26 deg ... at most 26 deg".
+  for (float r : {4.924f, 5.6f, 7.0f}) {
+    w.hysteresis_deg = calibration::max_hysteresis_deg(100, r) + 0.02f;
+    w.contact_angle_deg = 100;
+    const std::string m = calibration::resolve_degrees(w, FluidConfig{}, r, "w");
+    const std::size_t at = m.find("at most ");
+    ASSERT_NE(at, std::string::npos) << r << ": " << m;
+    EXPECT_LT(std::stof(m.substr(at + 8)), w.hysteresis_deg) << m;
+  }
 }
 
 TEST(ContactAngleTable, RetentionCurvesAreInterpolatedInLogResolution) {

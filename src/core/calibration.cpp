@@ -381,8 +381,9 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
     if (!(w.k_ca >= 0))
       return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg around " +
              num(w.contact_angle_deg) + " deg is more than the kinetic model holds; at most " +
-             num(std::round(10 * max_hysteresis_deg(w.contact_angle_deg, resolution)) / 10) +
-             " deg at this resolution (R/s " + num(std::round(100 * resolution) / 100) +
+             // rounded down: 25.96 is not "at most 26" when 26 was refused
+             fixed1(std::floor(10 * max_hysteresis_deg(w.contact_angle_deg, resolution)) / 10) +
+             " deg at this resolution (R/s " + fixed1(resolution, "%.3g") +
              "; docs/calibration.md, sliding onset)" +
              (w.material.empty() ? "" : " (material '" + w.material + "')");
   }
