@@ -95,7 +95,7 @@ struct RetentionCurve {
 inline constexpr RetentionCurve kRetention{0.622f, 0.308f, 0.8f};
 /// The same k_ca holds a coarser drop more and a finer one less (docs/calibration.md, "At other
 /// resolutions"): at 4003 particles any k_ca from 0.1 to 0.8 holds the drop to 14-16 deg and no
-/// further. So the curve is measured at three resolutions, `calibrate --k-ca ... --resolutions
+/// further. So the curve is measured at four resolutions, `calibrate --k-ca ... --resolutions
 /// R` (the 4003-particle one takes about 55 min per k_ca on one core).
 struct RetentionAt {
   float resolution;  ///< R/s of the incline experiment's drop
@@ -104,6 +104,7 @@ struct RetentionAt {
 inline constexpr RetentionAt kRetentionCurves[] = {
     {3.300f, {1.215f, 0.574f, 0.5f}},  // 151 particles, 2026-12-17, rms residual 0.012
     {4.924f, kRetention},
+    {5.800f, {0.383f, 0.159f, 0.8f}},  // 817 particles, 2026-12-17, rms residual 0.017
     {9.850f, {0.215f, 0.030f, 0.8f}},  // 4003 particles, 2026-12-16, rms residual 0.008
 };
 /// The retention k_ca gives a drop of `resolution` R/s: the curves of kRetentionCurves
