@@ -125,6 +125,11 @@ TEST_F(Cli, BadCalibrationValuesAreNamed) {
       {"calibrate --k-ca 0.2 --liquid water",
        "--liquid: expected cohesive or relaxing, got 'water'"},
       {"calibrate --relaxing-betas 0.5,0.9 --liquid relaxing", "--liquid: only with --k-ca"},
+      {"calibrate --resolutions 3.3 --angle 100", "--angle: only with --k-ca"},
+      {"calibrate --k-ca 0.2 --angle 180", "--angle: must be between 0 and 180 deg, got 180"},
+      {"calibrate --k-ca 0.2 --angle 150",
+       "--angle: the incline experiment: wetting.contact_angle_deg: 150 deg is outside the "
+       "calibrated range"},
       {"calibrate --k-ca 0.2 --resolutions 3.3,4.924",
        "--resolutions: --k-ca takes one R/s, got 2"},
       {"calibrate --k-ca 0.2 --resolutions 50", "--resolutions: R/s must be from 2 to 40, got 50"},

@@ -90,6 +90,15 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
   }
   const float resolution =
       opt.resolutions_given ? opt.resolutions.front() : calibration::kInclineResolution;
+  const float angle = opt.angle > 0 ? opt.angle : calibration::kinetic_angle(liquid);
+  {  // an angle the table misses is refused before any run
+    try {
+      (void)calibration::incline_experiment_with_k_ca(0, liquid, resolution, angle);
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "shizuku: --angle: %s\n", e.what());
+      return kExitBadInput;
+    }
+  }
   for (float k : opt.k_ca)
     if (!(k >= 0.0f && k <= 10.0f)) {
       std::fprintf(stderr, "shizuku: --k-ca: must be from 0 to 10 gamma s, got %g\n", double(k));
@@ -103,7 +112,8 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int i = 0; i < total; ++i) {
     const SceneConfig sc =
-        calibration::incline_experiment_with_k_ca(opt.k_ca[std::size_t(i)], liquid, resolution);
+        calibration::incline_experiment_with_k_ca(opt.k_ca[std::size_t(i)], liquid, resolution,
+                                                   angle);
     const float k_ca = sc.solids[0].wetting.k_ca;
     onsets[std::size_t(i)] =
         calibration::sliding_onset(sc, 2.5f, 1, [&](const calibration::TiltRun& r) {
@@ -126,11 +136,10 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
     }
   }
   {
-    const SceneConfig sc = calibration::incline_experiment_with_k_ca(0, liquid, resolution);
+    const SceneConfig sc = calibration::incline_experiment_with_k_ca(0, liquid, resolution, angle);
     std::printf(
         "sliding onset of the %s liquid: a 2 mm drop at %.0f deg, R/s %.3f (%d particles)\n",
-        opt.liquid.c_str(), double(calibration::kinetic_angle(liquid)), double(resolution),
-        sc.drops[0].particles);
+        opt.liquid.c_str(), double(angle), double(resolution), sc.drops[0].particles);
   }
   std::printf("%8s %10s %10s %10s %10s\n", "k_ca", "held_deg", "slid_deg", "width_mm", "retention");
   const float gamma =
@@ -167,6 +176,9 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
     std::printf(
         "(the relaxing liquid has no retention curve: held by the kinetic term it creeps\n"
         "and slips instead of pinning; docs/calibration.md)\n");
+  else if (angle != calibration::kinetic_angle(liquid))
+    std::printf("(measured at %.0f deg; calibration::kRetentionCurves are at %.0f deg)\n",
+                double(angle), double(calibration::kinetic_angle(liquid)));
   else
     std::printf(
         "calibration::kRetentionCurves entry: {%.3ff, {%.3ff, %.3ff, %.3gf}}"
@@ -290,6 +302,17 @@ int calibrate_command(const CalibrateOptions& opt) {
   }
   if (opt.duration_given && !(opt.duration > 0)) {
     std::fprintf(stderr, "shizuku: --duration: must be > 0 s, got %g\n", opt.duration);
+    return kExitBadInput;
+  }
+  if (opt.angle_given && opt.k_ca.empty()) {
+    std::fprintf(stderr,
+                 "shizuku: --angle: only with --k-ca (the k_ift table's angles are what it "
+                 "measures; give --check to verify targets)\n");
+    return kExitBadInput;
+  }
+  if (opt.angle_given && !(opt.angle > 0.0f && opt.angle < 180.0f)) {
+    std::fprintf(stderr, "shizuku: --angle: must be between 0 and 180 deg, got %g\n",
+                 double(opt.angle));
     return kExitBadInput;
   }
   if (opt.liquid_given && opt.k_ca.empty()) {

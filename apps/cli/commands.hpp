@@ -46,6 +46,10 @@ struct CalibrateOptions {
   /// or "relaxing" (measured only: it creeps instead of pinning, docs/calibration.md).
   std::string liquid = "cohesive";
   bool liquid_given = false;  ///< --liquid was given (only with --k-ca)
+  /// With k_ca: the static angle of the incline drop [deg]; <= 0: calibration::kinetic_angle,
+  /// the angle kRetentionCurves are measured at.
+  float angle = -1;
+  bool angle_given = false;  ///< --angle was given (only with --k-ca)
   /// Given: calibrate the relaxing liquid instead (data/relaxing_angle_calibration.csv): the
   /// angle of calibration::relaxing_experiment for each beta, the mean over its two caps.
   std::vector<float> relaxing_betas;

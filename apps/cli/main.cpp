@@ -66,6 +66,9 @@ int main(int argc, char** argv) {
                    "Calibrate hysteresis instead: sliding onset for each k_ca [gamma s], at one "
                    "--resolutions R/s (default 4.924, 500 particles)")
       ->delimiter(',');
+  cal_cmd->add_option("--angle", cal.angle,
+                      "With --k-ca: the static angle of the drop [deg] (default 90 for the "
+                      "cohesive liquid, 120 for the relaxing one)");
   cal_cmd->add_option("--liquid", cal.liquid,
                       "With --k-ca: the liquid whose sliding onset to measure (cohesive, "
                       "relaxing)");
@@ -169,6 +172,7 @@ int main(int argc, char** argv) {
       cal.duration_given = cal_cmd->count("--duration") > 0;
       cal.resolutions_given = cal_cmd->count("--resolutions") > 0;
       cal.liquid_given = cal_cmd->count("--liquid") > 0;
+      cal.angle_given = cal_cmd->count("--angle") > 0;
       for (const char* o : {"--k-ift", "--beta", "--c", "--placements"})
         if (cal_cmd->count(o) > 0) cal.k_ift_table_options.push_back(o);
       return calibrate_command(cal);
