@@ -128,9 +128,12 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
       "k = 1 with the asked angles gives %.1f deg\n",
       alpha_c, double(lo.tilt), double(hi.tilt), k, alpha_f);
   char name[128];
-  std::snprintf(name, sizeof name, "R %.1f mm, %s%.0f ± %.1f deg%s", 1e3 * double(radius),
+  char count[32] = "";  // off the 500-particle incline, the drop's particles
+  if (resolution != calibration::kInclineResolution)
+    std::snprintf(count, sizeof count, ", %d p", sc.drops[0].particles);
+  std::snprintf(name, sizeof name, "R %.1f mm, %s%.0f ± %.1f deg%s%s", 1e3 * double(radius),
                 material.empty() ? "" : (material + " ").c_str(), double(theta),
-                double(hysteresis / 2), note);
+                double(hysteresis / 2), count, note);
   // Published k for sessile drops: 1 (Furmidge 1962), 4/pi (Extrand & Gent 1990),
   // 48/pi^3 = 1.55 (ElSherbini & Jacobi 2006). The reference is the middle one; the tolerance
   // spans all three and the noise of a 500-particle drop's angles (+-5 deg on each angle is
@@ -186,9 +189,10 @@ TEST(SlidingValidation, OnsetOfALargerDropWithMoreHysteresis) {
 
 TEST(SlidingValidation, OnsetOnPtfeByItsPublishedAngles) {
   // PTFE's 110 deg is above the 54-109 deg a 500-particle drop reaches, and its 26 deg of
-  // hysteresis above what k_ca holds at R/s 6.6 and finer: the case runs at R/s 5.8 (817
-  // particles), within both (docs/calibration.md, materials).
-  onset_case(0, 0, "ptfe", kRadius, ", 817 p", "sliding_ptfe.dat", 5.8f);
+  // hysteresis above what k_ca holds at R/s 5.6 and finer (the curve measured at 5.8 holds 23
+  // deg): the case runs at R/s 5.3 (624 particles), within both (docs/calibration.md,
+  // materials).
+  onset_case(0, 0, "ptfe", kRadius, "", "sliding_ptfe.dat", 5.3f);
 }
 
 TEST(SlidingValidation, KineticModelRaisesAdvancingMinusRecedingAtEverySpeed) {
