@@ -111,9 +111,8 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
   const int threads = opt.threads > 0 ? opt.threads : omp_get_max_threads();
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int i = 0; i < total; ++i) {
-    const SceneConfig sc =
-        calibration::incline_experiment_with_k_ca(opt.k_ca[std::size_t(i)], liquid, resolution,
-                                                   angle);
+    const SceneConfig sc = calibration::incline_experiment_with_k_ca(opt.k_ca[std::size_t(i)],
+                                                                     liquid, resolution, angle);
     const float k_ca = sc.solids[0].wetting.k_ca;
     onsets[std::size_t(i)] =
         calibration::sliding_onset(sc, 2.5f, 1, [&](const calibration::TiltRun& r) {
