@@ -507,6 +507,48 @@ TEST(ContactAngleTable, HysteresisMapsToKcaByTheSlidingOnsetCurve) {
   }
 }
 
+TEST(ContactAngleTable, RetentionDependsOnTheStaticAngle) {
+  const auto& at = calibration::kRetentionAtAngles;
+  ASSERT_GE(std::size(at), 1u);
+  const auto& first = at[0];
+  const auto& last = at[std::size(at) - 1];
+  for (float k : {0.1f, 0.3f, 0.6f}) {
+    // At 90 deg and below, the 90 deg curves.
+    EXPECT_EQ(calibration::retention(k, 6.0f, 90), calibration::retention(k, 6.0f));
+    EXPECT_EQ(calibration::retention(k, 6.0f, 60), calibration::retention(k, 6.0f));
+    // Each angle's curve where it was measured, the last beyond it, and continuous from 90.
+    for (const auto& e : at)
+      EXPECT_FLOAT_EQ(calibration::retention(k, e.resolution, e.angle), e.curve.at(k)) << e.angle;
+    EXPECT_FLOAT_EQ(calibration::retention(k, last.resolution, 150), last.curve.at(k));
+    EXPECT_NEAR(calibration::retention(k, first.resolution, 90.01f),
+                calibration::retention(k, first.resolution), 1e-3f);
+    // Halfway between 90 and the first angle, the mean of the two at that angle's resolution.
+    EXPECT_NEAR(calibration::retention(k, first.resolution, 0.5f * (90 + first.angle)),
+                0.5f * (calibration::retention(k, first.resolution) + first.curve.at(k)), 1e-5f);
+    // Carried to another resolution by the 90 deg curves' ratio.
+    EXPECT_NEAR(calibration::retention(k, 9.85f, first.angle),
+                first.curve.at(k) * calibration::retention(k, 9.85f) /
+                    calibration::retention(k, first.resolution),
+                1e-5f);
+  }
+  // The measured k_ca ranges: the angle's own where it alone is weighed.
+  EXPECT_FLOAT_EQ(calibration::k_ca_max(last.resolution, last.angle), last.curve.k_ca_max);
+  EXPECT_FLOAT_EQ(calibration::k_ca_max(first.resolution, 90), calibration::kRetention.k_ca_max);
+  // k_ca_for inverts it at any angle.
+  for (float theta : {95.0f, first.angle, 0.5f * (first.angle + last.angle), last.angle}) {
+    const float k = calibration::k_ca_for(theta, 10, 5.3f);
+    ASSERT_TRUE(k > 0) << theta;
+    EXPECT_NEAR(calibration::retention(k, 5.3f, theta),
+                calibration::hysteresis_retention(theta, 10), 1e-4f)
+        << theta;
+  }
+  // PTFE's 26 deg around 110 deg at R/s 5.3 (its validation case) is within the 110 deg curve:
+  // the 90 deg curves would give it k_ca 0.44, which holds a third of that.
+  const float ptfe = calibration::k_ca_for(110, 26, 5.3f);
+  EXPECT_GT(ptfe, 1.0f);
+  EXPECT_LE(ptfe, last.curve.k_ca_max);
+}
+
 TEST(ContactAngleTable, RetentionCurvesAreInterpolatedInLogResolution) {
   const auto& curves = calibration::kRetentionCurves;
   ASSERT_GE(std::size(curves), 2u) << "a curve per resolution measured";

@@ -107,12 +107,33 @@ inline constexpr RetentionAt kRetentionCurves[] = {
     {5.800f, {0.383f, 0.159f, 0.8f}},  // 817 particles, 2026-12-17, rms residual 0.017
     {9.850f, {0.215f, 0.030f, 0.8f}},  // 4003 particles, 2026-12-16, rms residual 0.008
 };
-/// The retention k_ca gives a drop of `resolution` R/s: the curves of kRetentionCurves
-/// interpolated linearly in log(R/s); the nearest one outside them; one within 1 % of
-/// `resolution` alone.
-float retention(float k_ca, float resolution);
-/// The largest k_ca measured at `resolution` (the smaller of the two curves interpolated).
-float k_ca_max(float resolution);
+/// What k_ca holds depends on the drop's static angle too (docs/calibration.md, "At other
+/// angles"): kRetentionCurves are measured on 90 deg drops, and a 110 deg drop holds a third to
+/// a half of what they promise. These curves are measured on drops of higher angles, each at one
+/// resolution, by `calibrate --k-ca ... --angle A --resolutions R`.
+struct RetentionAtAngle {
+  float angle;       ///< static angle of the incline drop [deg]; above 90, sorted
+  float resolution;  ///< R/s it was measured at
+  RetentionCurve curve;
+};
+inline constexpr RetentionAtAngle kRetentionAtAngles[] = {
+    {105.0f, 4.924f, {0.535f, 0.348f, 0.8f}},  // 500 particles, k_ift 0.63, 2026-12-17, rms 0.024
+    // 624 particles, k_ift 1.27, 2026-12-17, rms 0.023: near linear (the fit's scale is at its
+    // bound), from k_ca 0.444 / 0.8 / 1.2; 1.6 and more hold the drop at 50 deg
+    {110.0f, 5.300f, {3.742f, 10.0f, 1.2f}},
+};
+/// The retention k_ca gives a drop of `resolution` R/s and static angle `angle_deg`.
+/// At 90 deg and below: the curves of kRetentionCurves interpolated linearly in log(R/s), the
+/// nearest one outside them, one within 1 % of `resolution` alone (below 90 deg nothing is
+/// measured). Above 90 deg: linearly in angle between that and the kRetentionAtAngles about
+/// it (the last beyond them), each carried from the resolution it was measured at to
+/// `resolution` by the ratio of the 90 deg curves there (an assumption: the resolution
+/// dependence is measured at 90 deg only).
+float retention(float k_ca, float resolution, float angle_deg = 90.0f);
+/// The largest k_ca measured at `resolution` and `angle_deg`: the smallest of the measured
+/// k_ca ranges of the curves retention() weighs (the 90 deg curves only where they are weighed
+/// themselves, not where they carry another angle's curve to a resolution).
+float k_ca_max(float resolution, float angle_deg = 90.0f);
 /// The static angle of the sliding experiment of each liquid [deg]: 90 for the cohesive liquid
 /// (kRetention); 120 for the relaxing liquid, whose table starts near 101 deg. The relaxing
 /// liquid has no retention curve: held by the kinetic term it creeps and slips instead of
@@ -123,11 +144,11 @@ float kinetic_angle(LiquidModel liquid);
 /// cos th_R - cos th_A for a static angle and hysteresis (th_A,R = static +- H/2, in 0-180).
 float hysteresis_retention(float static_deg, float hysteresis_deg);
 /// k_ca for advancing/receding angles th_A = static + H/2, th_R = static - H/2 on a drop of
-/// `resolution` R/s: the inverse of retention(); NaN where the hysteresis asks for more than it
-/// holds.
+/// `resolution` R/s and that static angle: the inverse of retention(); NaN where the hysteresis
+/// asks for more than it holds.
 float k_ca_for(float static_deg, float hysteresis_deg, float resolution = kInclineResolution);
 /// The largest hysteresis [deg] around `static_deg` that k_ca can hold on a drop of `resolution`
-/// (retention() at k_ca_max()).
+/// and that static angle (retention() at k_ca_max()).
 float max_hysteresis_deg(float static_deg, float resolution = kInclineResolution);
 
 /// Resolves the angles a user gives (material, contact_angle_deg, hysteresis_deg) into model

@@ -262,36 +262,79 @@ RetentionBracket retention_bracket(float resolution) {
   return {&c[n - 1].curve, &c[n - 1].curve, 0};
 }
 
-}  // namespace
-
-float retention(float k_ca, float resolution) {
+/// The 90 deg curves blended at `resolution`.
+float retention_90(float k_ca, float resolution) {
   const RetentionBracket b = retention_bracket(resolution);
   return (1 - b.w) * b.lo->at(k_ca) + b.w * b.hi->at(k_ca);
 }
 
-float k_ca_max(float resolution) {
+float k_ca_max_90(float resolution) {
   const RetentionBracket b = retention_bracket(resolution);
   return std::min(b.lo->k_ca_max, b.hi->k_ca_max);
 }
 
+/// The kRetentionAtAngles about `angle_deg` (> 90) and the weight of the upper, linear in angle;
+/// lo is null for 90 deg (the kRetentionCurves), both are the last beyond the last.
+struct AngleBracket {
+  const RetentionAtAngle *lo, *hi;
+  float w;
+};
+
+AngleBracket angle_bracket(float angle_deg) {
+  const auto& a = kRetentionAtAngles;
+  const std::size_t n = std::size(a);
+  float below = 90.0f;
+  const RetentionAtAngle* lo = nullptr;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (angle_deg <= a[i].angle) return {lo, &a[i], (angle_deg - below) / (a[i].angle - below)};
+    below = a[i].angle;
+    lo = &a[i];
+  }
+  return {lo, lo, 1.0f};
+}
+
+/// An angle's curve carried to `resolution` by the 90 deg curves' ratio there.
+float carried(const RetentionAtAngle& e, float k_ca, float resolution) {
+  if (k_ca <= 0) return 0;
+  return e.curve.at(k_ca) * retention_90(k_ca, resolution) / retention_90(k_ca, e.resolution);
+}
+
+}  // namespace
+
+float retention(float k_ca, float resolution, float angle_deg) {
+  if (!(angle_deg > 90.0f)) return retention_90(k_ca, resolution);
+  const AngleBracket b = angle_bracket(angle_deg);
+  const float lo = b.lo ? carried(*b.lo, k_ca, resolution) : retention_90(k_ca, resolution);
+  return (1 - b.w) * lo + b.w * carried(*b.hi, k_ca, resolution);
+}
+
+float k_ca_max(float resolution, float angle_deg) {
+  if (!(angle_deg > 90.0f)) return k_ca_max_90(resolution);
+  const AngleBracket b = angle_bracket(angle_deg);
+  float most = b.hi->curve.k_ca_max;
+  if (b.w < 1) most = std::min(most, b.lo ? b.lo->curve.k_ca_max : k_ca_max_90(resolution));
+  return most;
+}
+
 float k_ca_for(float static_deg, float hysteresis_deg, float resolution) {
   const float want = hysteresis_retention(static_deg, hysteresis_deg);
-  // At a measured resolution (or outside them) one curve, inverted in closed form.
+  // At 90 deg or below and a measured resolution (or outside them): one curve, inverted in
+  // closed form.
   const RetentionBracket b = retention_bracket(resolution);
-  if (b.lo == b.hi) return b.lo->inverse(want);
+  if (b.lo == b.hi && !(static_deg > 90.0f)) return b.lo->inverse(want);
   if (want == 0) return 0;
-  float lo = 0, hi = k_ca_max(resolution);
-  if (!(want >= 0 && want <= retention(hi, resolution)))
+  float lo = 0, hi = k_ca_max(resolution, static_deg);
+  if (!(want >= 0 && want <= retention(hi, resolution, static_deg)))
     return std::numeric_limits<float>::quiet_NaN();
   for (int i = 0; i < 40; ++i) {  // retention() grows with k_ca
     const float mid = 0.5f * (lo + hi);
-    (retention(mid, resolution) < want ? lo : hi) = mid;
+    (retention(mid, resolution, static_deg) < want ? lo : hi) = mid;
   }
   return 0.5f * (lo + hi);
 }
 
 float max_hysteresis_deg(float static_deg, float resolution) {
-  const float most = retention(k_ca_max(resolution), resolution);
+  const float most = retention(k_ca_max(resolution, static_deg), resolution, static_deg);
   float lo = 0, hi = 180;
   for (int i = 0; i < 40; ++i) {
     const float mid = 0.5f * (lo + hi);

@@ -187,11 +187,18 @@ TEST(SlidingValidation, OnsetOfALargerDropWithMoreHysteresis) {
   onset_case(90, 25, "", 2.5e-3f, "", "sliding_large.dat");
 }
 
+TEST(SlidingValidation, OnsetBetweenTheAnglesItsCurvesWereMeasuredAt) {
+  // 100 deg, between the 90 deg curve and the 105 deg one (calibration::kRetentionAtAngles),
+  // neither of which was measured at 100: k_ca from the two blended in angle.
+  onset_case(100, 20, "", kRadius, "", "sliding_100.dat");
+}
+
 TEST(SlidingValidation, OnsetOnPtfeByItsPublishedAngles) {
   // PTFE's 110 deg is above the 54-109 deg a 500-particle drop reaches, and its 26 deg of
-  // hysteresis above what k_ca holds at R/s 5.6 and finer (the curve measured at 5.8 holds 23
-  // deg): the case runs at R/s 5.3 (624 particles), within both (docs/calibration.md,
-  // materials).
+  // hysteresis above what k_ca holds at R/s 5.4 and finer: the case runs at R/s 5.3 (624
+  // particles), within both (docs/calibration.md, materials). Its k_ca comes from the 110 deg
+  // curve measured on this very drop, so the critical tilt checks that curve's reproduction
+  // rather than its transfer; Furmidge's k from the drop's own angles is independent of it.
   onset_case(0, 0, "ptfe", kRadius, "", "sliding_ptfe.dat", 5.3f);
 }
 
