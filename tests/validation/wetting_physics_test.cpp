@@ -77,9 +77,9 @@ TEST(WettingValidation, FastAngleAt1200Particles) {
 // settled at 83.0 / 75.0 / 65.1 / 80.3 / 66.3 deg (sd 7.6; 2.5 at 500 particles). So the angle
 // a resolution gives is the mean over drops put down at other spots of the plate (the
 // calibration table's placements), and the row names their sd: what one drop may be off by.
-// They are placements 16 and up, spots the table (placements 0-9) was not measured at.
+// They are placements 32 and up, spots the table (placements 0-19) was not measured at.
 void same_angle_rows(float resolution, int placements) {
-  constexpr int kFirstPlacement = 16;
+  constexpr int kFirstPlacement = 32;
   for (float target : {75.0f, 90.0f}) {
     std::vector<float> angles;
     int particles = 0;
@@ -98,9 +98,12 @@ void same_angle_rows(float resolution, int placements) {
 }
 
 // ~150 and ~1200 particles: spacing 2x apart; fewer placements where runs cost more and scatter
-// less. Two tests, so that ctest runs them side by side.
+// less. At 150 particles single drops scatter by sd 3-7 deg, so the mean of twenty (standard
+// error ~1.3 deg, against a table row of twenty means) makes the 5 deg tolerance a test of the
+// calibration rather than of luck: with ten on each side the 75 deg row read 77.8 and 80.85 in
+// two runs that differed only in thread count. Two tests, so that ctest runs them side by side.
 TEST(WettingValidation, SameAngleAtTwoResolutions150Particles) {
-  same_angle_rows(3.3f, 10);
+  same_angle_rows(3.3f, 20);
 }
 TEST(WettingValidation, SameAngleAtTwoResolutions1200Particles) {
   same_angle_rows(6.6f, 3);
