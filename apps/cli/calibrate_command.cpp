@@ -91,13 +91,12 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
   const float resolution =
       opt.resolutions_given ? opt.resolutions.front() : calibration::kInclineResolution;
   const float angle = opt.angle > 0 ? opt.angle : calibration::kinetic_angle(liquid);
-  {  // an angle the table misses is refused before any run
-    try {
-      (void)calibration::incline_experiment_with_k_ca(0, liquid, resolution, angle);
-    } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "shizuku: --angle: %s\n", e.what());
-      return kExitBadInput;
-    }
+  SceneConfig probe;  // the experiment's drop: an angle the table misses is refused before any run
+  try {
+    probe = calibration::incline_experiment_with_k_ca(0, liquid, resolution, angle);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "shizuku: --angle: %s\n", e.what());
+    return kExitBadInput;
   }
   for (float k : opt.k_ca)
     if (!(k >= 0.0f && k <= 10.0f)) {
@@ -134,16 +133,10 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
       report(++done, total, std::chrono::duration<double>(Clock::now() - t0).count(), what);
     }
   }
-  {
-    const SceneConfig sc = calibration::incline_experiment_with_k_ca(0, liquid, resolution, angle);
-    std::printf(
-        "sliding onset of the %s liquid: a 2 mm drop at %.0f deg, R/s %.3f (%d particles)\n",
-        opt.liquid.c_str(), double(angle), double(resolution), sc.drops[0].particles);
-  }
+  std::printf("sliding onset of the %s liquid: a 2 mm drop at %.0f deg, R/s %.3f (%d particles)\n",
+              opt.liquid.c_str(), double(angle), double(resolution), probe.drops[0].particles);
   std::printf("%8s %10s %10s %10s %10s\n", "k_ca", "held_deg", "slid_deg", "width_mm", "retention");
-  const float gamma =
-      calibration::incline_experiment(calibration::kinetic_angle(liquid), -1.0f, 2.0e-3f, liquid)
-          .fluid.surface_tension;
+  const float gamma = probe.fluid.surface_tension;
   std::vector<std::pair<float, float>> points;
   for (std::size_t i = 0; i < onsets.size(); ++i) {
     const calibration::Onset& o = onsets[i];

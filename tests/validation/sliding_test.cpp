@@ -80,8 +80,7 @@ TEST(SlidingValidation, FastHysteresisHoldsWhatTiltRunsWithoutIt) {
 /// Finds the critical tilt of a drop by bisection between 5 and 50 deg (to 2.5 deg) and
 /// records it against Furmidge's relation. `material` overrides the angles when given.
 void onset_case(float theta, float hysteresis, const std::string& material, float radius,
-                const char* note, const std::string& data_name,
-                float resolution = calibration::kInclineResolution) {
+                const std::string& data_name, float resolution = calibration::kInclineResolution) {
   const double gamma = 0.0728;
   SceneConfig sc = incline_scene(theta, hysteresis, radius, resolution);
   if (!material.empty()) {
@@ -131,9 +130,9 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
   char count[32] = "";  // off the 500-particle incline, the drop's particles
   if (resolution != calibration::kInclineResolution)
     std::snprintf(count, sizeof count, ", %d p", sc.drops[0].particles);
-  std::snprintf(name, sizeof name, "R %.1f mm, %s%.0f ± %.1f deg%s%s", 1e3 * double(radius),
+  std::snprintf(name, sizeof name, "R %.1f mm, %s%.0f ± %.1f deg%s", 1e3 * double(radius),
                 material.empty() ? "" : (material + " ").c_str(), double(theta),
-                double(hysteresis / 2), count, note);
+                double(hysteresis / 2), count);
   // Published k for sessile drops: 1 (Furmidge 1962), 4/pi (Extrand & Gent 1990),
   // 48/pi^3 = 1.55 (ElSherbini & Jacobi 2006). The reference is the middle one; the tolerance
   // spans all three and the noise of a 500-particle drop's angles (+-5 deg on each angle is
@@ -155,7 +154,7 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
 
 TEST(SlidingValidation, OnsetOfTheCalibrationCase) {
   // The drop calibration::kRetention was measured on, with the k_ca the curve gives 20 deg.
-  onset_case(90, 20, "", kRadius, "", "sliding_onset.dat");
+  onset_case(90, 20, "", kRadius, "sliding_onset.dat");
   // Without hysteresis nothing holds the drop: it slides at the gentlest tilt.
   const TiltRun free = tilt_run(incline_scene(90, 0), 5);
   EXPECT_TRUE(free.slid) << "without hysteresis the drop should slide at 5 deg";
@@ -184,13 +183,13 @@ TEST(SlidingValidation, RetentionCurveReproduces) {
 }
 
 TEST(SlidingValidation, OnsetOfALargerDropWithMoreHysteresis) {
-  onset_case(90, 25, "", 2.5e-3f, "", "sliding_large.dat");
+  onset_case(90, 25, "", 2.5e-3f, "sliding_large.dat");
 }
 
 TEST(SlidingValidation, OnsetBetweenTheAnglesItsCurvesWereMeasuredAt) {
   // 100 deg, between the 90 deg curve and the 105 deg one (calibration::kRetentionAtAngles),
   // neither of which was measured at 100: k_ca from the two blended in angle.
-  onset_case(100, 20, "", kRadius, "", "sliding_100.dat");
+  onset_case(100, 20, "", kRadius, "sliding_100.dat");
 }
 
 TEST(SlidingValidation, OnsetOnPtfeByItsPublishedAngles) {
@@ -199,7 +198,7 @@ TEST(SlidingValidation, OnsetOnPtfeByItsPublishedAngles) {
   // particles), within both (docs/calibration.md, materials). Its k_ca comes from the 110 deg
   // curve measured on this very drop, so the critical tilt checks that curve's reproduction
   // rather than its transfer; Furmidge's k from the drop's own angles is independent of it.
-  onset_case(0, 0, "ptfe", kRadius, "", "sliding_ptfe.dat", 5.3f);
+  onset_case(0, 0, "ptfe", kRadius, "sliding_ptfe.dat", 5.3f);
 }
 
 TEST(SlidingValidation, KineticModelRaisesAdvancingMinusRecedingAtEverySpeed) {
