@@ -136,6 +136,13 @@ TEST_F(Cli, BadCalibrationValuesAreNamed) {
       {"calibrate --resolutions 3.3 --placements 0", "--placements: must be from 1 to 64, got 0"},
       {"calibrate --relaxing-betas 0.5,0.9 --placements 3",
        "--placements: only for the k_ift table, not with --relaxing-betas"},
+      {"calibrate --relaxing-colours 0.5,3.5",
+       "--relaxing-colours: colour must be from 0 to 3, got 3.5"},
+      {"calibrate --relaxing-colours 1", "--relaxing-colours: give at least two values"},
+      {"calibrate --relaxing-colours 0.5,1 --beta 0.5",
+       "--beta: only for the k_ift table, not with --relaxing-colours"},
+      {"calibrate --relaxing-colours 0.5,1 --relaxing-betas 0.5,0.9",
+       "--k-ca, --relaxing-betas and --relaxing-colours: give one calibration at a time"},
   };
   for (const auto& [args, message] : cases) {
     const Result r = run_shizuku(args);

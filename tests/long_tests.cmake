@@ -4,12 +4,13 @@
 # (scripts/sanitize.sh leaves them out under ASan, where they cost 4-5x as much) and that COST,
 # so `ctest -j` starts them first instead of ending on one of them while the other core idles.
 # CTest ignores a name that is not in the suite: after editing, check with `ctest -N -L long`
-# (14 tests).
+# (15 tests).
 set(shizuku_long_tests
   KineticContactAngle.PinsADropUnderAGentlePushThatSlidesWithoutIt 115
   Abe2009.ContactAngleGrowsWithKift 80
   RelaxingLiquid.WallHoldsTheContactLineAtRestHeight 63
   RelaxingLiquid.SettlesToItsAngleFromEitherCap 58
+  RelaxingLiquid.ColouredSolidSettlesToALowAngleFromEitherCap 60
   KineticContactAngle.ResistsHardestAtFrontAndBackAndNeverDrives 44
   KineticContactAngle.SlowsTheDropInThePushLeftExperiment 44
   ViewerHeadless.PushLeftFramesShowRedParticlesAndTheDropMovingLeft 44

@@ -200,8 +200,9 @@ TEST(SceneReader, WholeNumbersWrittenAsFloatsAreIntegers) {
 TEST(SceneReader, WettingAnglesAreRecorded) {
   SceneConfig s = parse(one_solid(
       R"("wetting": {"material": "glass", "contact_angle_deg": 60,
-                     "k_ift": -2e-6, "c": 18, "band": 1e-4, "beta": 0.5})"));
+                     "k_ift": -2e-6, "c": 18, "band": 1e-4, "beta": 0.5, "colour": 1.2})"));
   const WettingConfig& w = s.solids[0].wetting;
+  EXPECT_FLOAT_EQ(w.colour, 1.2f);
   EXPECT_EQ(w.material, "glass");
   EXPECT_FLOAT_EQ(w.contact_angle_deg, 60.0f);
   EXPECT_FLOAT_EQ(w.k_ift, -2e-6f);
@@ -260,11 +261,23 @@ TEST(SceneReaderErrors, UnknownKeyInSection) {
       << e;
 }
 
+TEST(SceneReaderErrors, ColourOutOfRangeIsNamed) {
+  for (const char* bad : {"-0.5", "3.5"}) {
+    const std::string e =
+        parse_error(one_solid(std::string(R"("wetting": {"k_ift": 0, "colour": )") + bad + "}"));
+    EXPECT_NE(e.find(std::string("solids[0].wetting.colour: expected 0 (the solid as air) to 3, "
+                                 "got ") +
+                     bad),
+              std::string::npos)
+        << e;
+  }
+}
+
 TEST(SceneReaderErrors, UnknownKeyDeepInsideAnArray) {
   std::string e = parse_error(one_solid(R"("wetting": {"k_cax": 1})"));
   EXPECT_NE(e.find("scenes/x.json: solids[0].wetting.k_cax: unknown key (expected one of: model, "
                    "contact_angle_deg, hysteresis_deg, advancing_deg, receding_deg, material, "
-                   "k_ift, c, k_ca, band, beta); did you mean \"k_ca\"?"),
+                   "k_ift, c, k_ca, band, beta, colour); did you mean \"k_ca\"?"),
             std::string::npos)
       << e;
 

@@ -339,6 +339,74 @@ TEST(ContactAngleTable, BetaTableInvertsItsFallingCurve) {
                std::invalid_argument);
 }
 
+TEST(ContactAngleTable, ColourTableCarriesItsBetaAndFallsWithColour) {
+  const calibration::Table t = calibration::parse_csv(
+      "beta=0.9\nc=15\nresolution,colour,angle_deg\n4,0,130\n4,1,70\n4,2,40\n");
+  EXPECT_EQ(t.parameter, calibration::Parameter::kColour);
+  EXPECT_FLOAT_EQ(t.beta, 0.9f);
+  const auto [lo, hi] = calibration::angle_range(t, 4);
+  EXPECT_FLOAT_EQ(lo, 40.0f);
+  EXPECT_FLOAT_EQ(hi, 130.0f);
+  EXPECT_NEAR(calibration::value_for(t, 100, 4), 0.5f, 1e-5f);
+  const calibration::Table u = calibration::parse_csv(calibration::to_csv(t, "round trip"));
+  EXPECT_EQ(u.parameter, calibration::Parameter::kColour);
+  EXPECT_FLOAT_EQ(u.beta, 0.9f) << "a colour table keeps the beta it was measured at";
+  try {
+    calibration::parse_csv("resolution,colour,angle_deg\n4,0,40\n4,1,130\n", "y.csv");
+    ADD_FAILURE() << "a rising colour curve was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("must fall as colour grows"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(calibration::parse_csv("resolution,colour,angle_deg\n4,-1,130\n4,1,40\n"),
+               std::invalid_argument);
+}
+
+TEST(ContactAngleTable, RelaxingLiquidTakesLowAnglesFromTheSolidsColour) {
+  // Above the beta table's lowest angle: beta from it, colour 0 (the Akinci normals). Below:
+  // the colour table at its fixed beta. The range is the union of the two.
+  const FluidConfig fluid = relaxing_liquid();
+  const calibration::Table& by_beta = calibration::shipped_relaxing();
+  const calibration::Table& by_colour = calibration::shipped_relaxing_colour();
+  EXPECT_EQ(by_colour.parameter, calibration::Parameter::kColour);
+  EXPECT_FLOAT_EQ(by_colour.beta, calibration::kRelaxingColourBeta);
+  for (float res : {4.924f, 9.85f}) {
+    const auto [lo, hi] = calibration::relaxing_angle_range(res);
+    EXPECT_FLOAT_EQ(lo, calibration::angle_range(by_colour, res).first);
+    EXPECT_FLOAT_EQ(hi, calibration::angle_range(by_beta, res).second);
+    EXPECT_LE(lo, 45.0f) << "the relaxing liquid reaches 45 deg at R/s " << res;
+    const float beta_lo = calibration::angle_range(by_beta, res).first;
+    EXPECT_LT(calibration::angle_range(by_colour, res).second, hi);
+    EXPECT_GT(calibration::angle_range(by_colour, res).second, beta_lo)
+        << "the two tables overlap, so every angle between their ends is reached";
+    const calibration::RelaxingWetting high = calibration::relaxing_wetting_for(120, res);
+    EXPECT_FLOAT_EQ(high.colour, 0.0f);
+    EXPECT_FLOAT_EQ(high.beta, calibration::value_for(by_beta, 120, res));
+    const calibration::RelaxingWetting low = calibration::relaxing_wetting_for(60, res);
+    EXPECT_FLOAT_EQ(low.beta, calibration::kRelaxingColourBeta);
+    EXPECT_FLOAT_EQ(low.colour, calibration::value_for(by_colour, 60, res));
+    EXPECT_GT(low.colour, 0.5f);
+    float last = 0;
+    for (float deg = 100; deg >= lo; deg -= 5) {  // lower angles, more colour
+      const calibration::RelaxingWetting m = calibration::relaxing_wetting_for(deg, res);
+      EXPECT_GE(m.colour, last) << deg;
+      last = m.colour;
+    }
+  }
+  WettingConfig w;
+  w.contact_angle_deg = 60;
+  ASSERT_EQ(calibration::resolve_degrees(w, fluid, 9.85f, "w"), "");
+  EXPECT_FLOAT_EQ(w.colour, calibration::relaxing_wetting_for(60, 9.85f).colour);
+  EXPECT_FLOAT_EQ(w.beta, calibration::kRelaxingColourBeta);
+  EXPECT_FLOAT_EQ(w.k_ift, 0.0f);
+  WettingConfig too_low;
+  too_low.contact_angle_deg = 10;
+  const std::string e = calibration::resolve_degrees(too_low, fluid, 9.85f, "w");
+  EXPECT_NE(e.find("w.contact_angle_deg: 10 deg is outside the calibrated range"),
+            std::string::npos)
+      << e;
+}
+
 TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
   const FluidConfig fluid = relaxing_liquid();
   const calibration::Table& t = calibration::shipped_relaxing();
@@ -361,9 +429,9 @@ TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
     return calibration::resolve_degrees(x, f, 6.6f, "solids[0].wetting");
   };
   WettingConfig low;
-  low.contact_angle_deg = 60;
+  low.contact_angle_deg = 10;
   std::string e = error(low, fluid);
-  EXPECT_NE(e.find("solids[0].wetting.contact_angle_deg: 60 deg is outside the calibrated range"),
+  EXPECT_NE(e.find("solids[0].wetting.contact_angle_deg: 10 deg is outside the calibrated range"),
             std::string::npos)
       << e;
   EXPECT_NE(e.find("of the relaxing liquid"), std::string::npos) << e;
@@ -419,6 +487,64 @@ TEST(RelaxingLiquid, SettlesToItsAngleFromEitherCap) {
   EXPECT_NEAR(settled[0], 120.0f, 7.5f);
   EXPECT_NEAR(settled[1], 120.0f, 7.5f);
   EXPECT_NEAR(settled[0], settled[1], 10.0f) << "the settled angle does not depend on the deposit";
+}
+
+TEST(RelaxingLiquid, SolidsColourEntersTheNormalsLinearly) {
+  // Akinci's normal n_i = h sum_j (m_j / rho_j) grad W_ij points into the liquid, and on a
+  // solid of colour 0 (fluid only) a particle resting on the plate has one as large as a free
+  // surface's. The solid's colour adds colour * h sum_b (Psi_b / rho0) grad W_ib: the normal
+  // under the middle of a drop shrinks linearly with it and changes sign near colour 0.7 (the
+  // boundary volumes over-count a flat wall's colour gradient by about 40 %: colour 1 gives
+  // -0.4 of what colour 0 gives); the free surface's normal at the apex is left as it was.
+  auto normals = [](float colour) {
+    SceneConfig sc = calibration::relaxing_experiment(4.924f, 0.9f, 45.0f, colour);
+    World w(sc);
+    w.step(1e-6f);
+    const FluidParticles& f = w.fluid();
+    const float s = sc.simulation.particle_spacing;
+    const float y0 = *std::min_element(f.y.begin(), f.y.end());
+    const float y1 = *std::max_element(f.y.begin(), f.y.end());
+    double bottom = 0, top = 0;
+    int nb = 0, nt = 0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      if (std::hypot(f.x[i], f.z[i]) > 3 * s) continue;  // under the apex
+      if (f.y[i] < y0 + 0.5f * s) bottom += f.ny[i], ++nb;
+      if (f.y[i] > y1 - 0.5f * s) top += f.ny[i], ++nt;
+    }
+    return std::pair<double, double>{bottom / std::max(nb, 1), top / std::max(nt, 1)};
+  };
+  const auto [bottom0, top0] = normals(0.0f);
+  const auto [bottom_half, top_half] = normals(0.5f);
+  const auto [bottom1, top1] = normals(1.0f);
+  std::printf("n_y under the apex: %.3f / %.3f / %.3f (colour 0 / 0.5 / 1); at the apex %.3f\n",
+              bottom0, bottom_half, bottom1, top0);
+  EXPECT_GT(bottom0, 0.5) << "colour 0: the plate is a free surface to the normals";
+  EXPECT_LT(top0, -0.5);
+  EXPECT_NEAR(bottom_half, 0.5 * (bottom0 + bottom1), 1e-4);
+  const double zero = bottom0 / (bottom0 - bottom1);  // the colour where it vanishes
+  EXPECT_GT(zero, 0.55);
+  EXPECT_LT(zero, 0.85);
+  EXPECT_NEAR(top1, top0, 1e-6) << "the apex is beyond the wall's reach";
+  EXPECT_NEAR(top_half, top0, 1e-6);
+}
+
+TEST(RelaxingLiquid, ColouredSolidSettlesToALowAngleFromEitherCap) {
+  // 60 deg asked (below the beta table: the colour table at beta 0.9), 500 particles,
+  // deposited as a 45 and as a 110 deg cap: both settle near 60, and near each other.
+  float settled[2];
+  for (int i = 0; i < 2; ++i) {
+    SceneConfig sc = calibration::relaxing_experiment(4.924f, 0.0f, calibration::kRelaxingCaps[i]);
+    sc.solids[0].wetting.contact_angle_deg = 60;
+    World w(sc);
+    ASSERT_GT(w.scene().solids[0].wetting.colour, 0.5f);
+    testing::run_until(w, sc.simulation.duration);
+    settled[i] = w.measure().contact_angle;
+    std::printf("from a %.0f deg cap: %.1f deg\n", double(calibration::kRelaxingCaps[i]),
+                double(settled[i]));
+  }
+  EXPECT_NEAR(settled[0], 60.0f, 6.0f);
+  EXPECT_NEAR(settled[1], 60.0f, 6.0f);
+  EXPECT_NEAR(settled[0], settled[1], 5.0f) << "the settled angle does not depend on the deposit";
 }
 
 TEST(RelaxingLiquid, WallHoldsTheContactLineAtRestHeight) {

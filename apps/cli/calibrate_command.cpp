@@ -3,7 +3,8 @@
 //  - default: the k_ift table (data/contact_angle_calibration.csv, calibration::experiment) for
 //    every resolution and k_ift;
 //  - --relaxing-betas: the relaxing liquid's beta table (data/relaxing_angle_calibration.csv,
-//    calibration::relaxing_experiment from both of its caps);
+//    calibration::relaxing_experiment from both of its caps); --relaxing-colours: its colour
+//    table (data/relaxing_colour_calibration.csv, the same experiment at kRelaxingColourBeta);
 //  - --k-ca: a sliding-onset curve of calibration::kRetentionCurves, at one --resolutions R/s
 //    (500 particles unless given; --liquid relaxing: the same measurement on the relaxing
 //    liquid, which has no such curve; docs/calibration.md).
@@ -180,8 +181,9 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
 }
 
 /// Settled angle of the relaxing liquid's experiment from one cap, single-threaded.
-float relaxing_angle(float resolution, float beta, float cap_deg, const CalibrateOptions& opt) {
-  SceneConfig sc = calibration::relaxing_experiment(resolution, beta, cap_deg);
+float relaxing_angle(float resolution, float beta, float cap_deg, const CalibrateOptions& opt,
+                     float colour = 0) {
+  SceneConfig sc = calibration::relaxing_experiment(resolution, beta, cap_deg, colour);
   if (opt.duration_given) sc.simulation.duration = float(opt.duration);
   World w(sc);
   w.set_threads(1);
@@ -190,19 +192,25 @@ float relaxing_angle(float resolution, float beta, float cap_deg, const Calibrat
   return w.measure().contact_angle;
 }
 
-/// The relaxing liquid's table (data/relaxing_angle_calibration.csv): for each resolution and
-/// beta, the angles settled from both caps of calibration::kRelaxingCaps, and their mean.
+/// The relaxing liquid's tables: for each resolution and beta (data/relaxing_angle_calibration.csv)
+/// or colour at kRelaxingColourBeta (data/relaxing_colour_calibration.csv), the angles settled
+/// from both caps of calibration::kRelaxingCaps, and their mean.
 int calibrate_relaxing(const CalibrateOptions& opt) {
   const std::vector<float> resolutions =
       opt.resolutions_given ? opt.resolutions : std::vector<float>{4.924f, 6.6f, 9.85f};
-  for (float b : opt.relaxing_betas)
-    if (!(b >= 0.0f && b <= 5.0f)) {
-      std::fprintf(stderr, "shizuku: --relaxing-betas: beta must be from 0 to 5, got %g\n",
-                   double(b));
+  const bool by_colour = !opt.relaxing_colours.empty();
+  const std::vector<float>& values = by_colour ? opt.relaxing_colours : opt.relaxing_betas;
+  const char* name = by_colour ? "colour" : "beta";
+  const std::string option = by_colour ? "--relaxing-colours" : "--relaxing-betas";
+  const float most = by_colour ? 3.0f : 5.0f;
+  for (float b : values)
+    if (!(b >= 0.0f && b <= most)) {
+      std::fprintf(stderr, "shizuku: %s: %s must be from 0 to %g, got %g\n", option.c_str(), name,
+                   double(most), double(b));
       return kExitBadInput;
     }
-  if (opt.relaxing_betas.size() < 2) {
-    std::fprintf(stderr, "shizuku: --relaxing-betas: give at least two values\n");
+  if (values.size() < 2) {
+    std::fprintf(stderr, "shizuku: %s: give at least two values\n", option.c_str());
     return kExitBadInput;
   }
   struct Job {
@@ -210,10 +218,16 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
     int cap;
   };
   calibration::Table table;
-  table.parameter = calibration::Parameter::kBeta;
+  table.parameter = by_colour ? calibration::Parameter::kColour : calibration::Parameter::kBeta;
+  table.beta = calibration::kRelaxingColourBeta;  // written only for the colour table
+  // the experiment at one point: beta swept, or the colour at the fixed beta
+  auto run = [&opt, by_colour](float r, float value, float cap) {
+    return by_colour ? relaxing_angle(r, calibration::kRelaxingColourBeta, cap, opt, value)
+                     : relaxing_angle(r, value, cap, opt);
+  };
   std::vector<Job> jobs;
   for (float r : resolutions)
-    for (float b : opt.relaxing_betas) {
+    for (float b : values) {
       for (int c = 0; c < 2; ++c) jobs.push_back({table.points.size(), c});
       table.points.push_back({r, b, 0});
     }
@@ -227,17 +241,17 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
     const Job& j = jobs[std::size_t(i)];
     const calibration::Point& p = table.points[j.point];
     const float cap = calibration::kRelaxingCaps[j.cap];
-    angle[std::size_t(i)] = relaxing_angle(p.resolution, p.value, cap, opt);
+    angle[std::size_t(i)] = run(p.resolution, p.value, cap);
 #pragma omp critical
     {
       char what[96];
-      std::snprintf(what, sizeof what, "R/s %.2f  beta %.3f  cap %.0f -> %.1f deg",
-                    double(p.resolution), double(p.value), double(cap),
+      std::snprintf(what, sizeof what, "R/s %.2f  %s %.3f  cap %.0f -> %.1f deg",
+                    double(p.resolution), name, double(p.value), double(cap),
                     double(angle[std::size_t(i)]));
       report(++done, total, std::chrono::duration<double>(Clock::now() - t0).count(), what);
     }
   }
-  std::printf("%10s %8s %10s %10s %10s %8s\n", "R/s", "beta", "from_45", "from_110", "angle_deg",
+  std::printf("%10s %8s %10s %10s %10s %8s\n", "R/s", name, "from_45", "from_110", "angle_deg",
               "spread");
   int spread = 0;  // points whose two deposits differ by more than 5 deg
   for (std::size_t i = 0; i < table.points.size(); ++i) {
@@ -251,12 +265,15 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
   if (spread > 0)
     std::printf("note: at %d point(s) the two deposits differ by more than 5 deg\n", spread);
   if (!opt.out.empty()) {
-    std::string command = "--relaxing-betas ", res;
-    for (float b : opt.relaxing_betas) command += std::to_string(b).substr(0, 5) + ",";
+    std::string command = option + " ", res;
+    for (float b : values) command += std::to_string(b).substr(0, 5) + ",";
     for (float r : resolutions) res += std::to_string(r).substr(0, 5) + ",";
+    const std::string against =
+        by_colour ? "against the solid's colour at beta " + std::to_string(table.beta).substr(0, 3)
+                  : std::string("against the adhesion beta");
     const std::string comment =
-        "Static contact angle of the relaxing liquid (calibration::relaxing_experiment)\n"
-        "against the adhesion beta (k_ift 0), for drops of resolution R/s: the mean of the\n"
+        "Static contact angle of the relaxing liquid (calibration::relaxing_experiment)\n" +
+        against + " (k_ift 0), for drops of resolution R/s: the mean of the\n" +
         "angles settled from caps of 45 and 110 deg. Written by `shizuku calibrate " +
         command.substr(0, command.size() - 1) + " --resolutions " + res.substr(0, res.size() - 1) +
         "`\n(" + (opt.duration_given ? std::to_string(opt.duration) + " s" : "0.2 s") +
@@ -272,9 +289,9 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
     std::printf("shizuku: wrote %s (rebuild to use it)\n", opt.out.c_str());
   }
   if (!opt.check.empty())
-    check_table(table, resolutions, opt.check, threads, [&opt](float r, float beta) {
-      return 0.5f * (relaxing_angle(r, beta, calibration::kRelaxingCaps[0], opt) +
-                     relaxing_angle(r, beta, calibration::kRelaxingCaps[1], opt));
+    check_table(table, resolutions, opt.check, threads, [&run](float r, float value) {
+      return 0.5f * (run(r, value, calibration::kRelaxingCaps[0]) +
+                     run(r, value, calibration::kRelaxingCaps[1]));
     });
   return 0;
 }
@@ -282,14 +299,20 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
 }  // namespace
 
 int calibrate_command(const CalibrateOptions& opt) {
-  if (!opt.k_ca.empty() && !opt.relaxing_betas.empty()) {
-    std::fprintf(stderr, "shizuku: --k-ca and --relaxing-betas: give one calibration at a time\n");
+  const int modes = int(!opt.k_ca.empty()) + int(!opt.relaxing_betas.empty()) +
+                    int(!opt.relaxing_colours.empty());
+  if (modes > 1) {
+    std::fprintf(stderr,
+                 "shizuku: --k-ca, --relaxing-betas and --relaxing-colours: give one calibration "
+                 "at a time\n");
     return kExitBadInput;
   }
-  if ((!opt.k_ca.empty() || !opt.relaxing_betas.empty()) && !opt.k_ift_table_options.empty()) {
+  if (modes > 0 && !opt.k_ift_table_options.empty()) {
     std::fprintf(stderr, "shizuku: %s: only for the k_ift table, not with %s\n",
                  opt.k_ift_table_options.front().c_str(),
-                 opt.k_ca.empty() ? "--relaxing-betas" : "--k-ca");
+                 !opt.k_ca.empty()            ? "--k-ca"
+                 : opt.relaxing_betas.empty() ? "--relaxing-colours"
+                                              : "--relaxing-betas");
     return kExitBadInput;
   }
   if (opt.duration_given && !(opt.duration > 0)) {
@@ -319,7 +342,7 @@ int calibrate_command(const CalibrateOptions& opt) {
       return kExitBadInput;
     }
   if (!opt.k_ca.empty()) return calibrate_kinetic(opt);
-  if (!opt.relaxing_betas.empty()) return calibrate_relaxing(opt);
+  if (!opt.relaxing_betas.empty() || !opt.relaxing_colours.empty()) return calibrate_relaxing(opt);
   if (opt.k_ift.size() < 2) {
     std::fprintf(stderr, "shizuku: --k-ift: give at least two values\n");
     return kExitBadInput;

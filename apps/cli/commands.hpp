@@ -53,6 +53,9 @@ struct CalibrateOptions {
   /// Given: calibrate the relaxing liquid instead (data/relaxing_angle_calibration.csv): the
   /// angle of calibration::relaxing_experiment for each beta, the mean over its two caps.
   std::vector<float> relaxing_betas;
+  /// Given: the relaxing liquid's colour table instead (data/relaxing_colour_calibration.csv):
+  /// the same experiment at calibration::kRelaxingColourBeta for each colour of the solid.
+  std::vector<float> relaxing_colours;
   bool duration_given = false;     ///< --duration was given (else each experiment's own)
   bool resolutions_given = false;  ///< --resolutions was given (else each table's own)
   /// Options of the k_ift table given beside --relaxing-betas or --k-ca (refused there).

@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
   auto* cal_cmd = app.add_subcommand(
       "calibrate",
       "Regenerate a calibration: angle against k_ift per resolution (default), against beta "
-      "for the relaxing liquid (--relaxing-betas), or the sliding onset per k_ca (--k-ca)");
+      "for the relaxing liquid (--relaxing-betas; below that table, against the solid's colour: "
+      "--relaxing-colours), or the sliding onset per k_ca (--k-ca)");
   cal_cmd->add_option("--resolutions", cal.resolutions, "Drop radius / spacing values")
       ->delimiter(',');
   cal_cmd->add_option("--k-ift", cal.k_ift, "k_ift values [gamma s]")->delimiter(',');
@@ -76,6 +77,11 @@ int main(int argc, char** argv) {
       ->add_option("--relaxing-betas", cal.relaxing_betas,
                    "Calibrate the relaxing liquid instead: angle for each beta (table "
                    "data/relaxing_angle_calibration.csv; resolutions 4.924,6.6,9.85 unless given)")
+      ->delimiter(',');
+  cal_cmd
+      ->add_option("--relaxing-colours", cal.relaxing_colours,
+                   "The relaxing liquid's low angles instead: angle for each colour of the "
+                   "solid at beta 0.9 (table data/relaxing_colour_calibration.csv)")
       ->delimiter(',');
 
 #ifdef SHIZUKU_HAVE_VIEWER

@@ -410,11 +410,9 @@ int run_command(const RunOptions& opt) {
       summary.update(extra);
       json targets = json::array();
       for (const SolidConfig& s : w.scene().solids) {
-        json t = {{"solid", s.name},
-                  {"k_ift", s.wetting.k_ift},
-                  {"c", s.wetting.c},
-                  {"k_ca", s.wetting.k_ca},
-                  {"beta", s.wetting.beta}};
+        json t = {{"solid", s.name},        {"k_ift", s.wetting.k_ift},
+                  {"c", s.wetting.c},       {"k_ca", s.wetting.k_ca},
+                  {"beta", s.wetting.beta}, {"colour", s.wetting.colour}};
         if (s.wetting.contact_angle_deg >= 0) {
           t["target_contact_angle"] = s.wetting.contact_angle_deg;
           t["measured_contact_angle"] = last.contact_angle;

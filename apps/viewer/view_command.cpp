@@ -444,17 +444,25 @@ class App {
         const SceneConfig& scene = session_.world().scene();
         const calibration::Table& table = calibration::shipped_for(scene.fluid.liquid);
         const float res = calibration::scene_resolution(scene);
-        const auto [lo, hi] = calibration::angle_range(table, res);
+        const bool relaxing = scene.fluid.liquid == LiquidModel::kRelaxing;
+        const auto [lo, hi] = relaxing ? calibration::relaxing_angle_range(res)
+                                       : calibration::angle_range(table, res);
         changed |= ImGui::SliderFloat("angle [deg]", &wet_ui_.angle, lo, hi, "%.0f");
-        const double value = calibration::value_for(table, wet_ui_.angle, res);
-        if (table.parameter == calibration::Parameter::kBeta)
-          ImGui::Text("-> beta %.3f (relaxing liquid, table at R/s %.1f)", value, double(res));
-        else
-          ImGui::Text("-> k_ift %.3f (table at R/s %.1f, beta %.2f, c %.0f)", value, double(res),
+        if (relaxing) {
+          const calibration::RelaxingWetting rw =
+              calibration::relaxing_wetting_for(wet_ui_.angle, res);
+          ImGui::Text("-> beta %.3f, colour %.3f (relaxing liquid, tables at R/s %.1f)",
+                      double(rw.beta), double(rw.colour), double(res));
+        } else {
+          ImGui::Text("-> k_ift %.3f (table at R/s %.1f, beta %.2f, c %.0f)",
+                      double(calibration::value_for(table, wet_ui_.angle, res)), double(res),
                       double(table.beta), double(table.c));
+        }
       } else {
         changed |= ImGui::SliderFloat("k_ift [gamma s]", &w.k_ift, -0.5f, 1.5f, "%.3f");
         changed |= ImGui::SliderFloat("c", &w.c, 0.0f, 40.0f, "%.1f");
+        if (session_.world().scene().fluid.curvature > 0)
+          changed |= ImGui::SliderFloat("colour", &w.colour, 0.0f, 2.5f, "%.2f");
       }
       changed |= ImGui::SliderFloat("beta", &w.beta, 0.0f, 1.2f, "%.2f");
       if (wet_ui_.model == 1)

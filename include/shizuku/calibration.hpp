@@ -21,8 +21,9 @@
 namespace shizuku::calibration {
 
 /// The wetting constant a table sweeps: Abe k_ift (the cohesive liquid, at a fixed beta) or the
-/// adhesion beta (the relaxing liquid, k_ift = 0).
-enum class Parameter { kKift, kBeta };
+/// adhesion beta (the relaxing liquid, k_ift = 0) or the solid's colour in the surface normals
+/// (the relaxing liquid below its beta table, at a fixed beta).
+enum class Parameter { kKift, kBeta, kColour };
 
 struct Point {
   float resolution = 0;  ///< R / s of the calibration drop
@@ -32,7 +33,7 @@ struct Point {
 
 struct Table {
   Parameter parameter = Parameter::kKift;
-  float beta = 0.9f;  ///< Akinci adhesion a k_ift table was measured with
+  float beta = 0.9f;  ///< Akinci adhesion a k_ift or colour table was measured with
   float c = 15.0f;    ///< Abe threshold
   std::vector<Point> points;
   /// The resolutions present, increasing.
@@ -43,6 +44,20 @@ struct Table {
 /// against k_ift) and relaxing_angle_calibration.csv (the relaxing liquid, angle against beta).
 const Table& shipped();
 const Table& shipped_relaxing();
+/// relaxing_colour_calibration.csv: the relaxing liquid's angles below its beta table, against
+/// the solid's colour at the table's fixed beta (docs/calibration.md).
+const Table& shipped_relaxing_colour();
+
+/// The relaxing liquid's constants for an angle: beta from its beta table where that reaches
+/// (colour 0), below it the colour table's beta and colour.
+struct RelaxingWetting {
+  float beta = 0;
+  float colour = 0;
+};
+RelaxingWetting relaxing_wetting_for(float angle_deg, float resolution);
+/// Angles the relaxing liquid reaches at `resolution`: the colour table's lowest to the beta
+/// table's highest.
+std::pair<float, float> relaxing_angle_range(float resolution);
 /// The table for a liquid.
 const Table& shipped_for(LiquidModel liquid);
 
@@ -227,7 +242,10 @@ std::pair<float, float> mean_and_sd(const std::vector<float>& angles);
 /// adhesion `beta` with k_ift = 0, deposited as a spherical cap of `cap_deg` one spacing above
 /// the plate and settled for 0.2 s. The table holds the mean over caps of 45 and 110 deg (a
 /// liquid without history settles to the same angle from both; docs/calibration.md).
-SceneConfig relaxing_experiment(float resolution, float beta, float cap_deg);
+SceneConfig relaxing_experiment(float resolution, float beta, float cap_deg, float colour = 0);
+/// The fixed beta of the relaxing liquid's colour table: its beta table's 0.9 row, so that
+/// the colour table's colour-0 row is that row's experiment.
+inline constexpr float kRelaxingColourBeta = 0.9f;
 inline constexpr float kRelaxingCaps[2] = {45.0f, 110.0f};
 
 }  // namespace shizuku::calibration

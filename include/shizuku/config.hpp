@@ -36,6 +36,13 @@ struct WettingConfig {
   /// model and the whole of the akinci model. beta = 1 is about where complete wetting begins
   /// without Abe forces; 0.9 with k_ift = 0 gives about 70 degrees (docs/models.md).
   float beta = 0.9f;
+  /// The solid's colour in the surface normals of the curvature term [-], 0-3: its particles
+  /// join the colour field with this weight (by their volume Psi_b / rho0). 0 (the default, as
+  /// in Akinci 2013) counts the solid as air, so the liquid-solid interface carries the
+  /// curvature term's share of the tension as if it were a free surface; more lowers the
+  /// angle (the normal on a flat wall vanishes near 0.7). It acts only with fluid.curvature >
+  /// 0; the relaxing liquid's angles below its beta table are set by it (docs/models.md).
+  float colour = 0.0f;
   /// Target static contact angle [deg] when given in degrees (< 0 when raw constants are used).
   float contact_angle_deg = -1.0f;
   /// Hysteresis (advancing - receding) target [deg], < 0 when not given.

@@ -23,7 +23,7 @@ std::vector<Point> curve(const Table& t, float resolution) {
   for (const Point& p : t.points)
     if (p.resolution == resolution) c.push_back(p);
   std::sort(c.begin(), c.end(), [](const Point& a, const Point& b) { return a.value < b.value; });
-  if (t.parameter == Parameter::kBeta) std::reverse(c.begin(), c.end());  // more beta, less angle
+  if (t.parameter != Parameter::kKift) std::reverse(c.begin(), c.end());  // more beta, less angle
   for (std::size_t i = 1; i < c.size(); ++i) c[i].angle = std::max(c[i].angle, c[i - 1].angle);
   return c;
 }
@@ -41,7 +41,7 @@ float invert(const std::vector<Point>& c, float angle) {
 }
 
 const char* parameter_name(Parameter p) {
-  return p == Parameter::kBeta ? "beta" : "k_ift";
+  return p == Parameter::kBeta ? "beta" : p == Parameter::kColour ? "colour" : "k_ift";
 }
 
 /// The two table resolutions around r and the weight of the upper one (log interpolation).
@@ -93,8 +93,12 @@ Table parse_csv(const std::string& text, const std::string& source) {
     if (!header) {
       if (line == "resolution,beta,angle_deg")
         t.parameter = Parameter::kBeta;
+      else if (line == "resolution,colour,angle_deg")
+        t.parameter = Parameter::kColour;
       else if (line != "resolution,k_ift,angle_deg")
-        fail("expected the header resolution,k_ift,angle_deg or resolution,beta,angle_deg");
+        fail(
+            "expected the header resolution,k_ift,angle_deg, resolution,beta,angle_deg or "
+            "resolution,colour,angle_deg");
       header = true;
       continue;
     }
@@ -104,7 +108,7 @@ Table parse_csv(const std::string& text, const std::string& source) {
     if (std::sscanf(line.c_str(), "%f,%f,%f", &p.resolution, &p.value, &p.angle) != 3)
       fail("expected three numbers " + columns + ", got '" + line + "'");
     if (!(p.resolution > 0) || !(p.angle > 0 && p.angle < 180) || !std::isfinite(p.value) ||
-        (t.parameter == Parameter::kBeta && !(p.value >= 0)))
+        (t.parameter != Parameter::kKift && !(p.value >= 0)))
       fail("values out of range in '" + line + "'");
     t.points.push_back(p);
   }
@@ -116,7 +120,9 @@ Table parse_csv(const std::string& text, const std::string& source) {
     if (c.size() < 2) fail("resolution " + std::to_string(r) + " needs two rows or more");
     if (!(c.back().angle > c.front().angle))
       fail("resolution " + std::to_string(r) + ": the angle must " +
-           (t.parameter == Parameter::kBeta ? "fall as beta grows" : "grow with k_ift"));
+           (t.parameter == Parameter::kKift
+                ? "grow with k_ift"
+                : std::string("fall as ") + parameter_name(t.parameter) + " grows"));
   }
   return t;
 }
@@ -125,7 +131,7 @@ std::string to_csv(const Table& t, const std::string& comment) {
   std::ostringstream out;
   std::istringstream c(comment);
   for (std::string line; std::getline(c, line);) out << "# " << line << "\n";
-  if (t.parameter == Parameter::kKift) out << "beta=" << t.beta << "\n";
+  if (t.parameter != Parameter::kBeta) out << "beta=" << t.beta << "\n";
   out << "c=" << t.c << "\nresolution," << parameter_name(t.parameter) << ",angle_deg\n";
   char buf[96];
   for (const Point& p : t.points) {
@@ -155,6 +161,25 @@ const Table& shipped_relaxing() {
   static const Table table = shipped_table(kRelaxingCalibrationCsv,
                                            "data/relaxing_angle_calibration.csv", Parameter::kBeta);
   return table;
+}
+
+const Table& shipped_relaxing_colour() {
+  static const Table table = shipped_table(
+      kRelaxingColourCalibrationCsv, "data/relaxing_colour_calibration.csv", Parameter::kColour);
+  return table;
+}
+
+std::pair<float, float> relaxing_angle_range(float resolution) {
+  return {angle_range(shipped_relaxing_colour(), resolution).first,
+          angle_range(shipped_relaxing(), resolution).second};
+}
+
+RelaxingWetting relaxing_wetting_for(float angle_deg, float resolution) {
+  const Table& by_beta = shipped_relaxing();
+  if (angle_deg >= angle_range(by_beta, resolution).first)
+    return {value_for(by_beta, angle_deg, resolution), 0.0f};
+  const Table& by_colour = shipped_relaxing_colour();
+  return {by_colour.beta, value_for(by_colour, angle_deg, resolution)};
 }
 
 const Table& shipped_for(LiquidModel liquid) {
@@ -401,16 +426,18 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
              " (give k_ift and beta, or \"liquid\": \"relaxing\")";
   }
   const Table& t = shipped_for(fluid.liquid);
-  const auto [lo, hi] = angle_range(t, resolution);
+  const auto [lo, hi] = relaxing ? relaxing_angle_range(resolution) : angle_range(t, resolution);
   if (w.contact_angle_deg < lo || w.contact_angle_deg > hi)
     return key + ".contact_angle_deg: " + num(w.contact_angle_deg) +
            " deg is outside the calibrated range " + fixed1(lo) + "-" + fixed1(hi) +
            " deg for drops of R/s = " + fixed1(resolution, "%.3g") +
            (relaxing ? " of the relaxing liquid" : "") +
            (w.material.empty() ? "" : " (material '" + w.material + "')") +
-           (relaxing ? " (or give beta)" : " (or give k_ift and beta)");
+           (relaxing ? " (or give beta and colour)" : " (or give k_ift and beta)");
   if (relaxing) {
-    w.beta = value_for(t, w.contact_angle_deg, resolution);
+    const RelaxingWetting rw = relaxing_wetting_for(w.contact_angle_deg, resolution);
+    w.beta = rw.beta;
+    w.colour = rw.colour;
     w.k_ift = 0;
     return {};
   }
@@ -488,8 +515,9 @@ SceneConfig experiment(float resolution, float k_ift, float beta, float c, int p
   return sc;
 }
 
-SceneConfig relaxing_experiment(float resolution, float beta, float cap_deg) {
+SceneConfig relaxing_experiment(float resolution, float beta, float cap_deg, float colour) {
   SceneConfig sc = experiment(resolution, 0.0f, beta, 15.0f);
+  sc.solids[0].wetting.colour = colour;
   sc.name = "relaxing-angle-calibration";
   sc.fluid = relaxing_liquid();
   sc.simulation.duration = 0.2f;

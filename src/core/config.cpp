@@ -108,6 +108,8 @@ std::string validate(const SceneConfig& sc) {
     if (!(w.c >= 0)) return key + ".wetting.c: must be >= 0 (0 disables), got " + num(w.c);
     if (!(w.k_ca >= 0)) return key + ".wetting.k_ca: must be >= 0, got " + num(w.k_ca);
     if (!(w.beta >= 0)) return key + ".wetting.beta: must be >= 0, got " + num(w.beta);
+    if (!(w.colour >= 0 && w.colour <= 3))
+      return key + ".wetting.colour: expected 0 (the solid as air) to 3, got " + num(w.colour);
     WettingConfig resolved = w;  // the angles in degrees must map to constants
     if (std::string msg = calibration::resolve_degrees(
             resolved, sc.fluid, calibration::scene_resolution(sc), key + ".wetting");

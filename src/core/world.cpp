@@ -58,11 +58,12 @@ constexpr float kCellFraction = 0.5f;
 /// Wetting parameters of one solid, resolved to SI.
 struct SolidWetting {
   WettingModel model = WettingModel::kNone;
-  float k_ift = 0;  // [gamma s]
-  float c = 0;      // threshold on N_i
-  float k_ca = 0;   // [gamma s]
-  float band = 0;   // [m]
-  float beta = 0;   // Akinci adhesion
+  float k_ift = 0;   // [gamma s]
+  float c = 0;       // threshold on N_i
+  float k_ca = 0;    // [gamma s]
+  float band = 0;    // [m]
+  float beta = 0;    // Akinci adhesion
+  float colour = 0;  // the solid's colour in the surface normals (0: as air)
 };
 
 /// Lattice points of a sphere of `radius` centred on `c`, or exactly `count` points closest to
@@ -414,6 +415,7 @@ void World::Impl::resolve_wetting(std::size_t si) {
   rw.k_ca = w.k_ca;
   rw.band = w.band < 0 ? k.spacing : w.band;
   rw.beta = w.model == WettingModel::kNone ? 0.0f : w.beta;
+  rw.colour = w.colour;
   if (w.contact_angle_deg >= 0 || !w.material.empty()) {  // the user's word, in degrees
     WettingConfig& used = scene.solids[si].wetting;       // what summary.json reports
     calibration::resolve_degrees(used, scene.fluid, calibration::scene_resolution(scene),
@@ -421,6 +423,7 @@ void World::Impl::resolve_wetting(std::size_t si) {
     rw.k_ift = used.k_ift;
     rw.c = used.c;
     rw.beta = used.beta;
+    rw.colour = used.colour;
     rw.k_ca = used.k_ca;
   }
 }
@@ -570,7 +573,8 @@ void World::Impl::phase_density() {
 }
 
 // ---------------------------------------------------------------------------------------------
-// 3. Akinci 2013 surface normals n_i = h sum_j (m_j / rho_j) grad W_ij (fluid only).
+// 3. Akinci 2013 surface normals n_i = h sum_j (m_j / rho_j) grad W_ij over the fluid, plus
+//    h sum_b colour_b (Psi_b / rho0) grad W_ib over the solids whose colour is not 0.
 // ---------------------------------------------------------------------------------------------
 void World::Impl::phase_normals() {
   const auto n = static_cast<std::int64_t>(f.size());
@@ -587,6 +591,11 @@ void World::Impl::phase_normals() {
   }
   normals_zero = false;
   const float hm = k.h * k.mass;
+  // boundary terms in units of the fluid's: (Psi_b / rho0) / (m / rho_j) without the 1 / rho_j
+  const float inv_rho0_m = 1.0f / (k.rho0 * k.mass);
+  bool coloured = false;
+  for (const SolidWetting& w : wetting) coloured |= w.colour != 0;
+  coloured &= b.size() > 0;
 #pragma omp parallel num_threads(thread_count())
   {
     // private copies: the vectoriser cannot analyse loads through the shared-variable block
@@ -614,7 +623,27 @@ void World::Impl::phase_normals() {
           az[l] += g * dz;
         }
       }
-      const float sx = lane_sum(ax), sy = lane_sum(ay), sz = lane_sum(az);
+      float sx = lane_sum(ax), sy = lane_sum(ay), sz = lane_sum(az);
+      if (coloured) {
+        // The solid's particles join the colour field with the weight `colour`: the normal of a
+        // particle resting on the wall shrinks (it vanishes near colour 0.7, as the boundary
+        // volumes over-count a flat wall by ~40 %), so the liquid-solid interface carries less
+        // of the curvature term's tension, and at the contact line the normal tilts towards
+        // the wall (docs/models.md, "Low angles").
+        boundary_grid.for_each_neighbour_range(xi, yi, zi, [&](uint32_t j0, uint32_t j1) {
+          for (uint32_t j = j0; j < j1; ++j) {
+            const float colour = wetting[static_cast<std::size_t>(b.solid[j])].colour;
+            const float dx = xi - b.x[j], dy = yi - b.y[j], dz = zi - b.z[j];
+            const float r2 = dx * dx + dy * dy + dz * dz;
+            if (r2 >= kernel.h2 || r2 <= 0 || colour == 0) continue;
+            const float r = std::sqrt(r2);
+            const float g = colour * b.psi[j] * inv_rho0_m * kernel.grad_factor(r);
+            sx += g * dx;
+            sy += g * dy;
+            sz += g * dz;
+          }
+        });
+      }
       f.nx[i] = hm * sx;
       f.ny[i] = hm * sy;
       f.nz[i] = hm * sz;

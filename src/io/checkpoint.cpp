@@ -23,7 +23,7 @@ constexpr std::size_t kHeaderBytes = 32;
 
 // The serialiser below writes these structs field by field; a new field must be added there.
 static_assert(sizeof(DropConfig) == 36, "DropConfig changed: update checkpoint.cpp");
-static_assert(sizeof(WettingConfig) == 32 + sizeof(std::string),
+static_assert(sizeof(WettingConfig) == 40 + sizeof(std::string),
               "WettingConfig changed: update checkpoint.cpp");
 static_assert(sizeof(Vec3) == 12);
 
@@ -149,7 +149,8 @@ Vec3 get_vec3(Reader& r, const char* what) {
 
 void put(Writer& w, const WettingConfig& c) {
   w.pod(static_cast<std::uint8_t>(c.model));
-  for (float v : {c.k_ift, c.c, c.k_ca, c.band, c.beta, c.contact_angle_deg, c.hysteresis_deg})
+  for (float v :
+       {c.k_ift, c.c, c.k_ca, c.band, c.beta, c.colour, c.contact_angle_deg, c.hysteresis_deg})
     w.pod(v);
   w.str(c.material);
 }
@@ -158,8 +159,8 @@ WettingConfig get_wetting(Reader& r) {
   const auto m = r.pod<std::uint8_t>("wetting.model");
   if (m > static_cast<std::uint8_t>(WettingModel::kNone)) r.fail("wetting.model out of range");
   c.model = static_cast<WettingModel>(m);
-  for (float* v :
-       {&c.k_ift, &c.c, &c.k_ca, &c.band, &c.beta, &c.contact_angle_deg, &c.hysteresis_deg})
+  for (float* v : {&c.k_ift, &c.c, &c.k_ca, &c.band, &c.beta, &c.colour, &c.contact_angle_deg,
+                   &c.hysteresis_deg})
     *v = r.pod<float>("wetting");
   c.material = r.str("wetting.material");
   return c;

@@ -503,7 +503,7 @@ FluidConfig read_fluid(const Node& n) {
 
 WettingConfig read_wetting(const Node& n) {
   check_keys(n, {"model", "contact_angle_deg", "hysteresis_deg", "advancing_deg", "receding_deg",
-                 "material", "k_ift", "c", "k_ca", "band", "beta"});
+                 "material", "k_ift", "c", "k_ca", "band", "beta", "colour"});
   WettingConfig w;
   get_enum(n, "model", w.model,
            {{"abe", WettingModel::kAbe},
@@ -514,6 +514,7 @@ WettingConfig read_wetting(const Node& n) {
   get(n, "k_ca", w.k_ca);
   get(n, "band", w.band);
   get(n, "beta", w.beta);
+  get(n, "colour", w.colour);
   get(n, "material", w.material);
   get(n, "contact_angle_deg", w.contact_angle_deg);
   get(n, "hysteresis_deg", w.hysteresis_deg);

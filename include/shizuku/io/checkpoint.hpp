@@ -25,7 +25,7 @@
 
 namespace shizuku::io {
 
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: wetting.colour
 
 /// A checkpoint that cannot be used. what() is one line naming the file and the problem.
 class CheckpointError : public std::runtime_error {
