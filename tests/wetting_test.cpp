@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -467,6 +468,23 @@ TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
   EXPECT_NE(error(none, fluid).find("none model"), std::string::npos);
 }
 
+/// The relaxing liquid's calibration drop (500 particles) asked for `angle_deg`, settled from
+/// each cap of calibration::kRelaxingCaps; `colour`, if given, gets the solid's resolved colour.
+std::array<float, 2> settled_from_both_caps(float angle_deg, float* colour = nullptr) {
+  std::array<float, 2> settled{};
+  for (int i = 0; i < 2; ++i) {
+    SceneConfig sc = calibration::relaxing_experiment(4.924f, 0.0f, calibration::kRelaxingCaps[i]);
+    sc.solids[0].wetting.contact_angle_deg = angle_deg;
+    World w(sc);
+    if (colour) *colour = w.scene().solids[0].wetting.colour;
+    testing::run_until(w, sc.simulation.duration);
+    settled[std::size_t(i)] = w.measure().contact_angle;
+    std::printf("from a %.0f deg cap: %.1f deg\n", double(calibration::kRelaxingCaps[i]),
+                double(settled[std::size_t(i)]));
+  }
+  return settled;
+}
+
 TEST(RelaxingLiquid, SettlesToItsAngleFromEitherCap) {
   // 500 particles (R/s 4.924), 120 deg asked: deposited as a 45 deg cap and as a 110 deg cap,
   // the relaxing liquid settles near the asked angle from both. The cohesive liquid keeps what
@@ -474,16 +492,7 @@ TEST(RelaxingLiquid, SettlesToItsAngleFromEitherCap) {
   // on the cohesive wall (78 and 99 deg on beta 0.9; docs/models.md). Single runs are chaotic
   // at the +-4 deg level (the table's beta 0.7 gives 120.9 and 121.1, beta 0.72 gives 120.8 and
   // 113.7), hence the tolerances.
-  float settled[2];
-  for (int i = 0; i < 2; ++i) {
-    SceneConfig sc = calibration::relaxing_experiment(4.924f, 0.0f, calibration::kRelaxingCaps[i]);
-    sc.solids[0].wetting.contact_angle_deg = 120;
-    World w(sc);
-    testing::run_until(w, sc.simulation.duration);
-    settled[i] = w.measure().contact_angle;
-    std::printf("from a %.0f deg cap: %.1f deg\n", double(calibration::kRelaxingCaps[i]),
-                double(settled[i]));
-  }
+  const std::array<float, 2> settled = settled_from_both_caps(120);
   EXPECT_NEAR(settled[0], 120.0f, 7.5f);
   EXPECT_NEAR(settled[1], 120.0f, 7.5f);
   EXPECT_NEAR(settled[0], settled[1], 10.0f) << "the settled angle does not depend on the deposit";
@@ -531,17 +540,9 @@ TEST(RelaxingLiquid, SolidsColourEntersTheNormalsLinearly) {
 TEST(RelaxingLiquid, ColouredSolidSettlesToALowAngleFromEitherCap) {
   // 60 deg asked (below the beta table: the colour table at beta 0.9), 500 particles,
   // deposited as a 45 and as a 110 deg cap: both settle near 60, and near each other.
-  float settled[2];
-  for (int i = 0; i < 2; ++i) {
-    SceneConfig sc = calibration::relaxing_experiment(4.924f, 0.0f, calibration::kRelaxingCaps[i]);
-    sc.solids[0].wetting.contact_angle_deg = 60;
-    World w(sc);
-    ASSERT_GT(w.scene().solids[0].wetting.colour, 0.5f);
-    testing::run_until(w, sc.simulation.duration);
-    settled[i] = w.measure().contact_angle;
-    std::printf("from a %.0f deg cap: %.1f deg\n", double(calibration::kRelaxingCaps[i]),
-                double(settled[i]));
-  }
+  float colour = 0;
+  const std::array<float, 2> settled = settled_from_both_caps(60, &colour);
+  EXPECT_GT(colour, 0.5f);
   EXPECT_NEAR(settled[0], 60.0f, 6.0f);
   EXPECT_NEAR(settled[1], 60.0f, 6.0f);
   EXPECT_NEAR(settled[0], settled[1], 5.0f) << "the settled angle does not depend on the deposit";
