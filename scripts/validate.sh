@@ -98,7 +98,7 @@ GP
 } || echo "validate: a plot failed (see above); the table is still written"
 }
 plot_shapes "" "45 75 100 125" 4 1300 validation_shapes "The cohesive liquid"
-plot_shapes relaxing_ "110 125" 2 700 validation_shapes_relaxing "The relaxing liquid"
+plot_shapes relaxing_ "45 75 110 125" 4 1300 validation_shapes_relaxing "The relaxing liquid"
 
 pass=$(grep -c '| pass |' "$rows" || true)
 total=$(grep -c '^| ' "$rows" || true)

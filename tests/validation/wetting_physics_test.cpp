@@ -158,6 +158,15 @@ TEST(WettingValidation, SettledAngleDoesNotDependOnTheDeposit) {
           settled_from_cap(rl, 110) - settled_from_cap(rl, 45), 0.0, 5.0, false});
 }
 
+TEST(RelaxingValidation, LowAngleDoesNotDependOnTheDeposit) {
+  // The relaxing liquid at 60 deg, set by the solid's colour (below its beta table).
+  SceneConfig rl = calibration::experiment(6.6f, 0.0f, 0.9f, 15.0f);
+  rl.fluid = relaxing_liquid();
+  rl.solids[0].wetting.contact_angle_deg = 60;
+  record({"liquid", "relaxing liquid, 60 deg (colour): at 110 vs 45 deg", "angle difference",
+          settled_from_cap(rl, 110) - settled_from_cap(rl, 45), 0.0, 5.0, false});
+}
+
 // The relaxing liquid in degrees (its beta table, data/relaxing_angle_calibration.csv),
 // deposited the third way, as a sphere one spacing above the plate, at R/s 4.924 and 9.85
 // (500 and 4000 particles: spacing 2x apart).
@@ -170,6 +179,17 @@ TEST(RelaxingValidation, SameAngleAtTwoResolutions) {
                     double(res), m.particles);
       record({"relaxing", name, "angle", m.contact_angle, target, 5.0, false});
     }
+  }
+}
+
+// A low angle, set by the solid's colour, at the same two resolutions.
+TEST(RelaxingValidation, LowAngleAtTwoResolutions) {
+  for (float res : {4.924f, 9.85f}) {
+    const DropMetrics m = settle(1.0e-3f, res, 60.0f, 0.3f, nullptr, relaxing_liquid());
+    char name[80];
+    std::snprintf(name, sizeof name, "relaxing, target 60 deg (colour), R/s %.2f (%d p)",
+                  double(res), m.particles);
+    record({"relaxing", name, "angle", m.contact_angle, 60.0, 5.0, false});
   }
 }
 
@@ -225,10 +245,22 @@ TEST(WettingValidation, ShapesMatchYoungLaplace) {
 }
 
 TEST(RelaxingValidation, ShapesMatchYoungLaplace) {
-  // The same Bond numbers with the relaxing liquid, at two angles of its range.
+  // The same Bond numbers with the relaxing liquid, at two angles of its beta table.
   for (float target : {110.0f, 125.0f})
     for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f})
       shape_rows(target, radius, relaxing_liquid(), "relaxing, ", "relaxing_");
+}
+
+// And at two angles below it, set by the solid's colour (data/relaxing_colour_calibration.csv);
+// one test each, so that ctest -j runs them side by side.
+TEST(RelaxingValidation, ShapesMatchYoungLaplaceAt45Deg) {
+  for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f})
+    shape_rows(45.0f, radius, relaxing_liquid(), "relaxing, ", "relaxing_");
+}
+
+TEST(RelaxingValidation, ShapesMatchYoungLaplaceAt75Deg) {
+  for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f})
+    shape_rows(75.0f, radius, relaxing_liquid(), "relaxing, ", "relaxing_");
 }
 
 }  // namespace
