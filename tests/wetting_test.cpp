@@ -505,8 +505,9 @@ TEST(RelaxingLiquid, SolidsColourEntersTheNormalsLinearly) {
   // under the middle of a drop shrinks linearly with it and changes sign near colour 0.7 (the
   // boundary volumes over-count a flat wall's colour gradient by about 40 %: colour 1 gives
   // -0.4 of what colour 0 gives); the free surface's normal at the apex is left as it was.
-  auto normals = [](float colour) {
+  auto normals = [](float colour, WettingModel model = WettingModel::kAbe) {
     SceneConfig sc = calibration::relaxing_experiment(4.924f, 0.9f, 45.0f, colour);
+    sc.solids[0].wetting.model = model;
     World w(sc);
     w.step(1e-6f);
     const FluidParticles& f = w.fluid();
@@ -535,6 +536,8 @@ TEST(RelaxingLiquid, SolidsColourEntersTheNormalsLinearly) {
   EXPECT_LT(zero, 0.85);
   EXPECT_NEAR(top1, top0, 1e-6) << "the apex is beyond the wall's reach";
   EXPECT_NEAR(top_half, top0, 1e-6);
+  // model none: the wall only repels, so its colour does not wet either
+  EXPECT_EQ(normals(1.0f, WettingModel::kNone).first, normals(0.0f, WettingModel::kNone).first);
 }
 
 TEST(RelaxingLiquid, ColouredSolidSettlesToALowAngleFromEitherCap) {

@@ -23,7 +23,8 @@ std::vector<Point> curve(const Table& t, float resolution) {
   for (const Point& p : t.points)
     if (p.resolution == resolution) c.push_back(p);
   std::sort(c.begin(), c.end(), [](const Point& a, const Point& b) { return a.value < b.value; });
-  if (t.parameter != Parameter::kKift) std::reverse(c.begin(), c.end());  // more beta, less angle
+  if (t.parameter != Parameter::kKift)
+    std::reverse(c.begin(), c.end());  // more beta/colour, less angle
   for (std::size_t i = 1; i < c.size(); ++i) c[i].angle = std::max(c[i].angle, c[i - 1].angle);
   return c;
 }

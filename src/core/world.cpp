@@ -415,9 +415,9 @@ void World::Impl::resolve_wetting(std::size_t si) {
   rw.k_ca = w.k_ca;
   rw.band = w.band < 0 ? k.spacing : w.band;
   rw.beta = w.model == WettingModel::kNone ? 0.0f : w.beta;
-  rw.colour = w.colour;
-  if (w.contact_angle_deg >= 0 || !w.material.empty()) {  // the user's word, in degrees
-    WettingConfig& used = scene.solids[si].wetting;       // what summary.json reports
+  rw.colour = w.model == WettingModel::kNone ? 0.0f : w.colour;  // none: the wall only repels
+  if (w.contact_angle_deg >= 0 || !w.material.empty()) {         // the user's word, in degrees
+    WettingConfig& used = scene.solids[si].wetting;              // what summary.json reports
     calibration::resolve_degrees(used, scene.fluid, calibration::scene_resolution(scene),
                                  "");  // validated
     rw.k_ift = used.k_ift;
