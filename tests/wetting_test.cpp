@@ -408,6 +408,26 @@ TEST(ContactAngleTable, RelaxingLiquidTakesLowAnglesFromTheSolidsColour) {
       << e;
 }
 
+TEST(ContactAngleTable, ReversingColourIsNotedWithItsHistory) {
+  // A colour above the flat-wall cancellation reverses the normal along the wall; such angles
+  // keep the deposit's history (docs/models.md), and the run says so. Nothing else is noted.
+  SceneConfig sc = calibration::relaxing_experiment(9.85f, 0.9f, 45.0f, 1.78f);
+  std::vector<std::string> notes = calibration::wetting_notes(sc);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("solids[0] (plate): colour 1.78 reverses"), std::string::npos)
+      << notes[0];
+  EXPECT_NE(notes[0].find("this scene: R/s 9.85"), std::string::npos) << notes[0];
+  EXPECT_NE(notes[0].find("Why they keep a history"), std::string::npos) << notes[0];
+  sc.solids[0].wetting.colour = calibration::kColourReversesWallNormal;  // not above it
+  EXPECT_TRUE(calibration::wetting_notes(sc).empty());
+  sc.solids[0].wetting.colour = 1.78f;
+  sc.solids[0].wetting.model = WettingModel::kNone;  // the wall only repels: colour ignored
+  EXPECT_TRUE(calibration::wetting_notes(sc).empty());
+  sc.solids[0].wetting.model = WettingModel::kAbe;
+  sc.fluid = FluidConfig{};  // the cohesive liquid has no curvature term to read the colour
+  EXPECT_TRUE(calibration::wetting_notes(sc).empty());
+}
+
 TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
   const FluidConfig fluid = relaxing_liquid();
   const calibration::Table& t = calibration::shipped_relaxing();

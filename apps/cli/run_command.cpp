@@ -301,6 +301,8 @@ int run_command(const RunOptions& opt) {
                  scene.name.c_str(), w.fluid().size(), w.boundary().size(),
                  double(w.constants().spacing), double(w.constants().sound_speed), w.next_dt(),
                  w.threads(), resuming ? ", resumed" : "");
+    for (const std::string& note : calibration::wetting_notes(w.scene()))
+      std::fprintf(stderr, "shizuku: note: %s\n", note.c_str());
     if (resuming)
       std::fprintf(stderr, "shizuku: resuming at step %lld, t = %.6g s from %s\n",
                    static_cast<long long>(w.steps()), w.time(), checkpoint_path.c_str());

@@ -247,5 +247,14 @@ SceneConfig relaxing_experiment(float resolution, float beta, float cap_deg, flo
 /// the colour table's colour-0 row is that row's experiment.
 inline constexpr float kRelaxingColourBeta = 0.9f;
 inline constexpr float kRelaxingCaps[2] = {45.0f, 110.0f};
+/// The colour that cancels the normal of a particle resting on a flat wall (0.71 measured in
+/// RelaxingLiquid.SolidsColourEntersTheNormalsLinearly). Above it the normal along the wall is
+/// reversed: that is what reaches angles below about 80 deg, and what gives them a hysteresis
+/// that grows with resolution (docs/models.md, "Why they keep a history").
+inline constexpr float kColourReversesWallNormal = 0.7f;
+/// One line per solid whose wetting keeps its deposit's history for a known reason (today: a
+/// colour above kColourReversesWallNormal on a liquid with a curvature term), naming the
+/// solid, its colour and the measured band; empty for every other scene.
+std::vector<std::string> wetting_notes(const SceneConfig& scene);
 
 }  // namespace shizuku::calibration

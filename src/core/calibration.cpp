@@ -471,6 +471,26 @@ float scene_resolution(const SceneConfig& sc) {
   return r;
 }
 
+std::vector<std::string> wetting_notes(const SceneConfig& sc) {
+  std::vector<std::string> notes;
+  if (!(sc.fluid.curvature > 0)) return notes;  // the colour only enters the curvature's normals
+  for (std::size_t i = 0; i < sc.solids.size(); ++i) {
+    const WettingConfig& w = sc.solids[i].wetting;
+    if (w.model == WettingModel::kNone || !(w.colour > kColourReversesWallNormal)) continue;
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "solids[%zu] (%s): colour %.3g reverses the normal along the wall (above %.1f), "
+                  "so its angle keeps part of the deposit's history, more at finer resolution "
+                  "(45 deg asked, from over- and under-spread caps: 46-48 deg at R/s 4.9, 40-47 "
+                  "at 6.6, 31-48 at 9.85; this scene: R/s %.3g); docs/models.md, \"Why they "
+                  "keep a history\"",
+                  i, sc.solids[i].name.c_str(), double(w.colour), double(kColourReversesWallNormal),
+                  double(scene_resolution(sc)));
+    notes.emplace_back(line);
+  }
+  return notes;
+}
+
 std::pair<float, float> placement_offset(int placement) {
   // R2: a1 = 1/g, a2 = 1/g^2 with g^3 = g + 1 (Roberts 2018); well spread for any count.
   constexpr double a1 = 0.7548776662466927, a2 = 0.5698402909980532;
