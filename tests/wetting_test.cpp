@@ -659,22 +659,32 @@ TEST(ContactAngleTable, HysteresisMapsToKcaByTheSlidingOnsetCurve) {
 
 TEST(ContactAngleTable, RetentionDependsOnTheStaticAngle) {
   const auto& at = calibration::kRetentionAtAngles;
-  ASSERT_GE(std::size(at), 1u);
-  const auto& first = at[0];
+  ASSERT_GE(std::size(at), 2u);
+  const auto& lowest = at[0];
   const auto& last = at[std::size(at) - 1];
+  ASSERT_LT(lowest.angle, 90.0f) << "a curve below 90 deg";
+  const auto* above =
+      std::find_if(std::begin(at), std::end(at), [](const auto& e) { return e.angle > 90.0f; });
+  ASSERT_NE(above, std::end(at));
+  const auto& first = *above;        // the first angle above 90
+  const auto& below = *(above - 1);  // the last below 90
   for (float k : {0.1f, 0.3f, 0.6f}) {
-    // At 90 deg and below, the 90 deg curves.
+    // At 90 deg, the 90 deg curves.
     EXPECT_EQ(calibration::retention(k, 6.0f, 90), calibration::retention(k, 6.0f));
-    EXPECT_EQ(calibration::retention(k, 6.0f, 60), calibration::retention(k, 6.0f));
-    // Each angle's curve where it was measured, the last beyond it, and continuous from 90.
+    // Each angle's curve where it was measured, the first below it, the last beyond it, and
+    // continuous through 90 from either side.
     for (const auto& e : at)
       EXPECT_FLOAT_EQ(calibration::retention(k, e.resolution, e.angle), e.curve.at(k)) << e.angle;
+    EXPECT_FLOAT_EQ(calibration::retention(k, lowest.resolution, 30), lowest.curve.at(k));
     EXPECT_FLOAT_EQ(calibration::retention(k, last.resolution, 150), last.curve.at(k));
-    EXPECT_NEAR(calibration::retention(k, first.resolution, 90.01f),
-                calibration::retention(k, first.resolution), 1e-3f);
-    // Halfway between 90 and the first angle, the mean of the two at that angle's resolution.
-    EXPECT_NEAR(calibration::retention(k, first.resolution, 0.5f * (90 + first.angle)),
-                0.5f * (calibration::retention(k, first.resolution) + first.curve.at(k)), 1e-5f);
+    for (float near_90 : {89.99f, 90.01f})
+      EXPECT_NEAR(calibration::retention(k, first.resolution, near_90),
+                  calibration::retention(k, first.resolution), 1e-3f);
+    // Halfway between 90 and an angle on either side, the mean of the two at its resolution.
+    for (const auto* e : {&first, &below})
+      EXPECT_NEAR(calibration::retention(k, e->resolution, 0.5f * (90 + e->angle)),
+                  0.5f * (calibration::retention(k, e->resolution) + e->curve.at(k)), 1e-5f)
+          << e->angle;
     // Carried to another resolution by the 90 deg curves' ratio.
     EXPECT_NEAR(calibration::retention(k, 9.85f, first.angle),
                 first.curve.at(k) * calibration::retention(k, 9.85f) /
@@ -685,7 +695,8 @@ TEST(ContactAngleTable, RetentionDependsOnTheStaticAngle) {
   EXPECT_FLOAT_EQ(calibration::k_ca_max(last.resolution, last.angle), last.curve.k_ca_max);
   EXPECT_FLOAT_EQ(calibration::k_ca_max(first.resolution, 90), calibration::kRetention.k_ca_max);
   // k_ca_for inverts it at any angle.
-  for (float theta : {95.0f, first.angle, 0.5f * (first.angle + last.angle), last.angle}) {
+  for (float theta :
+       {60.0f, 80.0f, 95.0f, first.angle, 0.5f * (first.angle + last.angle), last.angle}) {
     const float k = calibration::k_ca_for(theta, 10, 5.3f);
     ASSERT_TRUE(k > 0) << theta;
     EXPECT_NEAR(calibration::retention(k, 5.3f, theta),

@@ -124,26 +124,28 @@ inline constexpr RetentionAt kRetentionCurves[] = {
 };
 /// What k_ca holds depends on the drop's static angle too (docs/calibration.md, "At other
 /// angles"): kRetentionCurves are measured on 90 deg drops, and a 110 deg drop holds a third to
-/// a half of what they promise. These curves are measured on drops of higher angles, each at one
-/// resolution, by `calibrate --k-ca ... --angle A --resolutions R`.
+/// a half of what they promise (a 70 deg one about as much). These curves are measured on drops
+/// of other angles, each at one resolution, by `calibrate --k-ca ... --angle A --resolutions R`.
 struct RetentionAtAngle {
-  float angle;       ///< static angle of the incline drop [deg]; above 90, sorted
+  float angle;       ///< static angle of the incline drop [deg]; sorted, not 90
   float resolution;  ///< R/s it was measured at
   RetentionCurve curve;
 };
 inline constexpr RetentionAtAngle kRetentionAtAngles[] = {
+    // 500 particles, k_ift of 70 deg, 2026-12-17, rms 0.020: within 10 % of the 90 deg curve
+    {70.0f, 4.924f, {0.521f, 0.198f, 0.8f}},
     {105.0f, 4.924f, {0.535f, 0.348f, 0.8f}},  // 500 particles, k_ift 0.63, 2026-12-17, rms 0.024
     // 624 particles, k_ift 1.27, 2026-12-17, rms 0.023: near linear (the fit's scale is at its
     // bound), from k_ca 0.444 / 0.8 / 1.2; 1.6 and more hold the drop at 50 deg
     {110.0f, 5.300f, {3.742f, 10.0f, 1.2f}},
 };
 /// The retention k_ca gives a drop of `resolution` R/s and static angle `angle_deg`.
-/// At 90 deg and below: the curves of kRetentionCurves interpolated linearly in log(R/s), the
-/// nearest one outside them, one within 1 % of `resolution` alone (below 90 deg nothing is
-/// measured). Above 90 deg: linearly in angle between that and the kRetentionAtAngles about
-/// it (the last beyond them), each carried from the resolution it was measured at to
-/// `resolution` by the ratio of the 90 deg curves there (an assumption: the resolution
-/// dependence is measured at 90 deg only).
+/// At 90 deg: the curves of kRetentionCurves interpolated linearly in log(R/s), the nearest one
+/// outside them, one within 1 % of `resolution` alone. At other angles: linearly in angle
+/// between that and the kRetentionAtAngles about it (the first below them, the last beyond
+/// them), each carried from the resolution it was measured at to `resolution` by the ratio of
+/// the 90 deg curves there (an assumption: the resolution dependence is measured at 90 deg
+/// only).
 float retention(float k_ca, float resolution, float angle_deg = 90.0f);
 /// The largest k_ca measured at `resolution` and `angle_deg`: the smallest of the measured
 /// k_ca ranges of the curves retention() weighs (the 90 deg curves only where they are weighed

@@ -299,24 +299,32 @@ float k_ca_max_90(float resolution) {
   return std::min(b.lo->k_ca_max, b.hi->k_ca_max);
 }
 
-/// The kRetentionAtAngles about `angle_deg` (> 90) and the weight of the upper, linear in angle;
-/// lo is null for 90 deg (the kRetentionCurves), both are the last beyond the last.
+/// The kRetentionAtAngles about `angle_deg` and the weight of the upper, linear in angle; a null
+/// side is 90 deg (the kRetentionCurves); beyond the first or the last curve, that curve.
 struct AngleBracket {
   const RetentionAtAngle *lo, *hi;
   float w;
 };
 
 AngleBracket angle_bracket(float angle_deg) {
-  const auto& a = kRetentionAtAngles;
-  const std::size_t n = std::size(a);
-  float below = 90.0f;
-  const RetentionAtAngle* lo = nullptr;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (angle_deg <= a[i].angle) return {lo, &a[i], (angle_deg - below) / (a[i].angle - below)};
-    below = a[i].angle;
-    lo = &a[i];
+  // The measured angles in order with 90 deg (null) among them.
+  struct Node {
+    float angle;
+    const RetentionAtAngle* curve;
+  };
+  std::vector<Node> nodes;
+  for (const RetentionAtAngle& a : kRetentionAtAngles) {
+    if (a.angle > 90.0f && (nodes.empty() || nodes.back().angle < 90.0f))
+      nodes.push_back({90.0f, nullptr});
+    nodes.push_back({a.angle, &a});
   }
-  return {lo, lo, 1.0f};
+  if (nodes.back().angle < 90.0f) nodes.push_back({90.0f, nullptr});
+  if (!(angle_deg > nodes.front().angle)) return {nodes.front().curve, nodes.front().curve, 0};
+  for (std::size_t i = 1; i < nodes.size(); ++i)
+    if (angle_deg <= nodes[i].angle)
+      return {nodes[i - 1].curve, nodes[i].curve,
+              (angle_deg - nodes[i - 1].angle) / (nodes[i].angle - nodes[i - 1].angle)};
+  return {nodes.back().curve, nodes.back().curve, 1.0f};
 }
 
 /// An angle's curve carried to `resolution` by the 90 deg curves' ratio there.
@@ -328,26 +336,34 @@ float carried(const RetentionAtAngle& e, float k_ca, float resolution) {
 }  // namespace
 
 float retention(float k_ca, float resolution, float angle_deg) {
-  if (!(angle_deg > 90.0f)) return retention_90(k_ca, resolution);
   const AngleBracket b = angle_bracket(angle_deg);
-  const float lo = b.lo ? carried(*b.lo, k_ca, resolution) : retention_90(k_ca, resolution);
-  return (1 - b.w) * lo + b.w * carried(*b.hi, k_ca, resolution);
+  auto at = [&](const RetentionAtAngle* e) {
+    return e ? carried(*e, k_ca, resolution) : retention_90(k_ca, resolution);
+  };
+  if (b.w <= 0) return at(b.lo);
+  if (b.w >= 1) return at(b.hi);
+  return (1 - b.w) * at(b.lo) + b.w * at(b.hi);
 }
 
 float k_ca_max(float resolution, float angle_deg) {
-  if (!(angle_deg > 90.0f)) return k_ca_max_90(resolution);
   const AngleBracket b = angle_bracket(angle_deg);
-  float most = b.hi->curve.k_ca_max;
-  if (b.w < 1) most = std::min(most, b.lo ? b.lo->curve.k_ca_max : k_ca_max_90(resolution));
-  return most;
+  // The 90 deg curves count only where they are weighed themselves.
+  auto most = [&](const RetentionAtAngle* e) {
+    return e ? e->curve.k_ca_max : k_ca_max_90(resolution);
+  };
+  if (b.w <= 0) return most(b.lo);
+  if (b.w >= 1) return most(b.hi);
+  return std::min(most(b.lo), most(b.hi));
 }
 
 float k_ca_for(float static_deg, float hysteresis_deg, float resolution) {
   const float want = hysteresis_retention(static_deg, hysteresis_deg);
-  // At 90 deg or below and a measured resolution (or outside them): one curve, inverted in
-  // closed form.
+  // At 90 deg alone (no other angle's curve weighed) and a measured resolution (or outside
+  // them): one curve, inverted in closed form.
   const RetentionBracket b = retention_bracket(resolution);
-  if (b.lo == b.hi && !(static_deg > 90.0f)) return b.lo->inverse(want);
+  const AngleBracket a = angle_bracket(static_deg);
+  const bool only_90 = (a.w <= 0 && !a.lo) || (a.w >= 1 && !a.hi) || (!a.lo && !a.hi);
+  if (b.lo == b.hi && only_90) return b.lo->inverse(want);
   if (want == 0) return 0;
   float lo = 0, hi = k_ca_max(resolution, static_deg);
   if (!(want >= 0 && want <= retention(hi, resolution, static_deg)))
