@@ -192,6 +192,12 @@ TEST(SlidingValidation, OnsetBetweenTheAnglesItsCurvesWereMeasuredAt) {
   onset_case(100, 20, "", kRadius, "sliding_100.dat");
 }
 
+TEST(SlidingValidation, OnsetBelow90Deg) {
+  // 80 deg, between the 70 deg curve (calibration::kRetentionAtAngles) and the 90 deg one,
+  // neither measured at 80: below 90 deg, as on glass or a wet paint.
+  onset_case(80, 20, "", kRadius, "sliding_80.dat");
+}
+
 TEST(SlidingValidation, OnsetOnPtfeByItsPublishedAngles) {
   // PTFE's 110 deg is above the 54-109 deg a 500-particle drop reaches, and its 26 deg of
   // hysteresis above what k_ca holds at R/s 5.4 and finer: the case runs at R/s 5.3 (624
