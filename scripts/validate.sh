@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Installs, builds and runs the long validation tests (CTest label `validation`, about 25 min
-# on 2 cores): the kinetic contact-angle ensemble, the wetting-physics cases (angles at two
-# resolutions, shapes against Young-Laplace, puddle height, for the cohesive and the relaxing
-# liquid) and the incline cases (sliding
-# onset against Furmidge, the kinetic model's advancing - receding against speed). Writes
+# Installs, builds and runs the long validation tests (CTest label `validation`, 2 h or more
+# on 2 cores, estimated from its parts; it has not run in one go since it passed 25 min): the
+# kinetic contact-angle ensemble, the wetting-physics cases (angles at two resolutions, shapes
+# against Young-Laplace, puddle height, for the cohesive and the relaxing liquid) and the
+# incline cases (sliding onset against Furmidge, the kinetic model's advancing - receding
+# against speed). Writes
 # docs/validation.md: the table of measured against reference, and the plots (gnuplot) in
 # docs/images/validation_*.png. Exit status 1 if any case is outside its tolerance.
 # Extra arguments go to ctest (e.g. -R Sliding to run only those cases); such a subset writes
