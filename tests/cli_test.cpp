@@ -173,6 +173,7 @@ TEST_F(Cli, GoodRunWritesTheResultFiles) {
                           "advancing_angle", "receding_angle", "centroid", "centroid_velocity"})
     EXPECT_TRUE(s["drop"].contains(key)) << key;
   EXPECT_EQ(s["particles"], 60);
+  EXPECT_TRUE(s["notes"].empty()) << "the default liquid and plate have nothing to note";
   EXPECT_NEAR(s["sim_time"].get<double>(), 0.006, 1e-6);  // --set took effect
   EXPECT_FALSE(s.contains("stale"));
   // metrics.csv: header + frames at 0, 0.002, 0.004, 0.006.
@@ -184,6 +185,30 @@ TEST_F(Cli, GoodRunWritesTheResultFiles) {
   EXPECT_TRUE(fs::exists(out / "frames" / "fluid.pvd"));
   EXPECT_TRUE(fs::exists(out / "frames" / "fluid_000003.vtu"));
   EXPECT_FALSE(fs::exists(out / "frames" / "fluid_000004.vtu"));
+}
+
+TEST_F(Cli, ColourThatReversesTheWallNormalIsNoted) {
+  // The relaxing liquid at 45 deg takes its angle from the solid's colour, above the value
+  // that reverses the wall's normal: the run says its angle keeps the deposit's history, at
+  // the start and in summary.json.
+  const std::string scene = write_scene(
+      std::string("{ \"simulation\": { \"duration\": 0.0004, \"particle_spacing\": 2.0e-4 }, "
+                  "\"fluid\": { \"liquid\": \"relaxing\" }, \"output\": { \"every\": 0.0002 }, "
+                  "\"solids\": [ { \"name\": \"plate\", \"shape\": \"box\", "
+                  "\"min\": [-0.002, -0.0006, -0.002], \"max\": [0.002, 0, 0.002], "
+                  "\"wetting\": { \"contact_angle_deg\": 45 } } ], ") +
+      "\"drops\": [ { \"radius\": 0.001, \"center\": [0, 0.0002, 0], \"cap_angle_deg\": 45 } ] }");
+  const fs::path out = dir_ / "out";
+  const Result r = run_shizuku("run " + scene + " --out " + out.string() + " --quiet");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("shizuku: note: solids[0] (plate): colour "), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("keeps part of the deposit's history"), std::string::npos) << r.output;
+  std::ifstream in(out / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  ASSERT_EQ(s["notes"].size(), 1u);
+  EXPECT_NE(s["notes"][0].get<std::string>().find("solids[0] (plate)"), std::string::npos);
+  EXPECT_GT(s["wetting"][0]["colour"].get<double>(), 0.7);
 }
 
 }  // namespace

@@ -432,6 +432,7 @@ int run_command(const RunOptions& opt) {
         targets.push_back(t);
       }
       summary["wetting"] = targets;
+      summary["notes"] = calibration::wetting_notes(w.scene());  // as printed at the start
       io::write_file_atomic((out / "summary.json").string(), summary.dump(2) + "\n");
     };
 
