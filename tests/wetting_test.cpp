@@ -691,6 +691,24 @@ TEST(ContactAngleTable, RetentionDependsOnTheStaticAngle) {
                     calibration::retention(k, first.resolution),
                 1e-5f);
   }
+  // An angle measured at two resolutions (110 deg at R/s 5.3 and 5.8): between them, the two
+  // linearly in log(R/s); outside them, the nearer carried by the 90 deg curves' ratio.
+  const auto* twin =
+      std::adjacent_find(std::begin(at), std::end(at),
+                         [](const auto& a, const auto& b) { return a.angle == b.angle; });
+  ASSERT_NE(twin, std::end(at)) << "an angle measured at two resolutions";
+  const auto &r0 = twin[0], &r1 = twin[1];
+  ASSERT_LT(r0.resolution, r1.resolution);
+  for (float k : {0.3f, 0.8f}) {
+    const float mid = std::sqrt(r0.resolution * r1.resolution);
+    EXPECT_NEAR(calibration::retention(k, mid, r0.angle), 0.5f * (r0.curve.at(k) + r1.curve.at(k)),
+                1e-5f);
+    const float beyond = 1.2f * r1.resolution;
+    EXPECT_NEAR(calibration::retention(k, beyond, r0.angle),
+                r1.curve.at(k) * calibration::retention(k, beyond) /
+                    calibration::retention(k, r1.resolution),
+                1e-5f);
+  }
   // The measured k_ca ranges: the angle's own where it alone is weighed.
   EXPECT_FLOAT_EQ(calibration::k_ca_max(last.resolution, last.angle), last.curve.k_ca_max);
   EXPECT_FLOAT_EQ(calibration::k_ca_max(first.resolution, 90), calibration::kRetention.k_ca_max);

@@ -128,7 +128,7 @@ inline constexpr RetentionAt kRetentionCurves[] = {
 /// of other angles, each at one resolution, by `calibrate --k-ca ... --angle A --resolutions R`.
 struct RetentionAtAngle {
   float angle;       ///< static angle of the incline drop [deg]; sorted, not 90
-  float resolution;  ///< R/s it was measured at
+  float resolution;  ///< R/s it was measured at; sorted within an angle
   RetentionCurve curve;
 };
 inline constexpr RetentionAtAngle kRetentionAtAngles[] = {
@@ -138,14 +138,18 @@ inline constexpr RetentionAtAngle kRetentionAtAngles[] = {
     // 624 particles, k_ift 1.27, 2026-12-17, rms 0.023: near linear (the fit's scale is at its
     // bound), from k_ca 0.444 / 0.8 / 1.2; 1.6 and more hold the drop at 50 deg
     {110.0f, 5.300f, {3.742f, 10.0f, 1.2f}},
+    // 817 particles, k_ift of 110 deg, 2026-12-17, rms 0.001: 25-46 % more than the 5.3 curve
+    // carried here by the 90 deg curves' ratio gives (docs/calibration.md, "At other angles")
+    {110.0f, 5.800f, {0.595f, 1.083f, 1.2f}},
 };
 /// The retention k_ca gives a drop of `resolution` R/s and static angle `angle_deg`.
 /// At 90 deg: the curves of kRetentionCurves interpolated linearly in log(R/s), the nearest one
 /// outside them, one within 1 % of `resolution` alone. At other angles: linearly in angle
 /// between that and the kRetentionAtAngles about it (the first below them, the last beyond
-/// them), each carried from the resolution it was measured at to `resolution` by the ratio of
-/// the 90 deg curves there (an assumption: the resolution dependence is measured at 90 deg
-/// only).
+/// them). An angle measured at two resolutions or more is interpolated the same way between
+/// them; outside them (or with one resolution), its nearest curve is carried from the
+/// resolution it was measured at to `resolution` by the ratio of the 90 deg curves there (an
+/// assumption, which the 110 deg curves at R/s 5.3 and 5.8 do not bear out: docs/calibration.md).
 float retention(float k_ca, float resolution, float angle_deg = 90.0f);
 /// The largest k_ca measured at `resolution` and `angle_deg`: the smallest of the measured
 /// k_ca ranges of the curves retention() weighs (the 90 deg curves only where they are weighed

@@ -299,61 +299,87 @@ float k_ca_max_90(float resolution) {
   return std::min(b.lo->k_ca_max, b.hi->k_ca_max);
 }
 
-/// The kRetentionAtAngles about `angle_deg` and the weight of the upper, linear in angle; a null
-/// side is 90 deg (the kRetentionCurves); beyond the first or the last curve, that curve.
+/// One measured angle: its curves in kRetentionAtAngles (consecutive, by resolution); none for
+/// 90 deg, whose curves are kRetentionCurves.
+struct AngleNode {
+  float angle;
+  const RetentionAtAngle* first;
+  std::size_t count;
+};
+
+/// The angles about `angle_deg` and the weight of the upper, linear in angle; beyond the first
+/// or the last angle, that one.
 struct AngleBracket {
-  const RetentionAtAngle *lo, *hi;
+  AngleNode lo, hi;
   float w;
 };
 
 AngleBracket angle_bracket(float angle_deg) {
-  // The measured angles in order with 90 deg (null) among them.
-  struct Node {
-    float angle;
-    const RetentionAtAngle* curve;
-  };
-  std::vector<Node> nodes;
+  // The measured angles in order, with 90 deg among them.
+  std::vector<AngleNode> nodes;
   for (const RetentionAtAngle& a : kRetentionAtAngles) {
     if (a.angle > 90.0f && (nodes.empty() || nodes.back().angle < 90.0f))
-      nodes.push_back({90.0f, nullptr});
-    nodes.push_back({a.angle, &a});
+      nodes.push_back({90.0f, nullptr, 0});
+    if (!nodes.empty() && nodes.back().angle == a.angle)
+      ++nodes.back().count;
+    else
+      nodes.push_back({a.angle, &a, 1});
   }
-  if (nodes.back().angle < 90.0f) nodes.push_back({90.0f, nullptr});
-  if (!(angle_deg > nodes.front().angle)) return {nodes.front().curve, nodes.front().curve, 0};
+  if (nodes.back().angle < 90.0f) nodes.push_back({90.0f, nullptr, 0});
+  if (!(angle_deg > nodes.front().angle)) return {nodes.front(), nodes.front(), 0};
   for (std::size_t i = 1; i < nodes.size(); ++i)
     if (angle_deg <= nodes[i].angle)
-      return {nodes[i - 1].curve, nodes[i].curve,
+      return {nodes[i - 1], nodes[i],
               (angle_deg - nodes[i - 1].angle) / (nodes[i].angle - nodes[i - 1].angle)};
-  return {nodes.back().curve, nodes.back().curve, 1.0f};
+  return {nodes.back(), nodes.back(), 1.0f};
 }
 
-/// An angle's curve carried to `resolution` by the 90 deg curves' ratio there.
+/// A curve carried to `resolution` by the 90 deg curves' ratio there.
 float carried(const RetentionAtAngle& e, float k_ca, float resolution) {
   if (k_ca <= 0) return 0;
   return e.curve.at(k_ca) * retention_90(k_ca, resolution) / retention_90(k_ca, e.resolution);
+}
+
+/// An angle's curves at `resolution`: between two of its resolutions, the two linearly in
+/// log(R/s); outside them, the nearest carried by the 90 deg curves' ratio.
+float retention_at(const AngleNode& a, float k_ca, float resolution) {
+  if (!a.first) return retention_90(k_ca, resolution);
+  const RetentionAtAngle* c = a.first;
+  if (!(resolution > c[0].resolution)) return carried(c[0], k_ca, resolution);
+  for (std::size_t i = 1; i < a.count; ++i)
+    if (resolution <= c[i].resolution) {
+      const float w = std::log(resolution / c[i - 1].resolution) /
+                      std::log(c[i].resolution / c[i - 1].resolution);
+      return (1 - w) * c[i - 1].curve.at(k_ca) + w * c[i].curve.at(k_ca);
+    }
+  return carried(c[a.count - 1], k_ca, resolution);
+}
+
+/// The largest k_ca an angle's curves were measured to about `resolution`.
+float k_ca_max_at(const AngleNode& a, float resolution) {
+  if (!a.first) return k_ca_max_90(resolution);
+  const RetentionAtAngle* c = a.first;
+  for (std::size_t i = 1; i < a.count; ++i)
+    if (resolution > c[i - 1].resolution && resolution <= c[i].resolution)
+      return std::min(c[i - 1].curve.k_ca_max, c[i].curve.k_ca_max);
+  return (resolution > c[0].resolution ? c[a.count - 1] : c[0]).curve.k_ca_max;
 }
 
 }  // namespace
 
 float retention(float k_ca, float resolution, float angle_deg) {
   const AngleBracket b = angle_bracket(angle_deg);
-  auto at = [&](const RetentionAtAngle* e) {
-    return e ? carried(*e, k_ca, resolution) : retention_90(k_ca, resolution);
-  };
-  if (b.w <= 0) return at(b.lo);
-  if (b.w >= 1) return at(b.hi);
-  return (1 - b.w) * at(b.lo) + b.w * at(b.hi);
+  if (b.w <= 0) return retention_at(b.lo, k_ca, resolution);
+  if (b.w >= 1) return retention_at(b.hi, k_ca, resolution);
+  return (1 - b.w) * retention_at(b.lo, k_ca, resolution) +
+         b.w * retention_at(b.hi, k_ca, resolution);
 }
 
 float k_ca_max(float resolution, float angle_deg) {
   const AngleBracket b = angle_bracket(angle_deg);
-  // The 90 deg curves count only where they are weighed themselves.
-  auto most = [&](const RetentionAtAngle* e) {
-    return e ? e->curve.k_ca_max : k_ca_max_90(resolution);
-  };
-  if (b.w <= 0) return most(b.lo);
-  if (b.w >= 1) return most(b.hi);
-  return std::min(most(b.lo), most(b.hi));
+  if (b.w <= 0) return k_ca_max_at(b.lo, resolution);
+  if (b.w >= 1) return k_ca_max_at(b.hi, resolution);
+  return std::min(k_ca_max_at(b.lo, resolution), k_ca_max_at(b.hi, resolution));
 }
 
 float k_ca_for(float static_deg, float hysteresis_deg, float resolution) {
@@ -362,7 +388,8 @@ float k_ca_for(float static_deg, float hysteresis_deg, float resolution) {
   // them): one curve, inverted in closed form.
   const RetentionBracket b = retention_bracket(resolution);
   const AngleBracket a = angle_bracket(static_deg);
-  const bool only_90 = (a.w <= 0 && !a.lo) || (a.w >= 1 && !a.hi) || (!a.lo && !a.hi);
+  const bool only_90 =
+      (a.w <= 0 && !a.lo.first) || (a.w >= 1 && !a.hi.first) || (!a.lo.first && !a.hi.first);
   if (b.lo == b.hi && only_90) return b.lo->inverse(want);
   if (want == 0) return 0;
   float lo = 0, hi = k_ca_max(resolution, static_deg);
