@@ -198,6 +198,12 @@ TEST(SlidingValidation, OnsetBelow90Deg) {
   onset_case(80, 20, "", kRadius, "sliding_80.dat");
 }
 
+TEST(SlidingValidation, OnsetAt110DegBetweenTheCurvesResolutions) {
+  // 110 deg at R/s 5.55 (about 716 particles), between the two resolutions its k_ca curves were
+  // measured at (5.3 and 5.8), neither of them: k_ca from the two, interpolated in log(R/s).
+  onset_case(110, 20, "", kRadius, "sliding_110.dat", 5.55f);
+}
+
 TEST(SlidingValidation, OnsetOnPtfeByItsPublishedAngles) {
   // PTFE's 110 deg is above the 54-109 deg a 500-particle drop reaches, and its 26 deg of
   // hysteresis above what k_ca holds at R/s 5.4 and finer: the case runs at R/s 5.3 (624
