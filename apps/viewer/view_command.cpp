@@ -440,8 +440,8 @@ class App {
       changed |= ImGui::Checkbox("by contact angle", &wet_ui_.by_angle);
       // As `shizuku run` notes it (calibration::wetting_notes): a colour that reverses the wall's
       // normal sets a low angle that keeps part of the deposit's history.
-      auto history_note = [](float colour) {
-        if (colour > calibration::kColourReversesWallNormal)
+      auto history_note = [this](float colour) {  // model none (3) ignores the colour
+        if (wet_ui_.model != 3 && colour > calibration::kColourReversesWallNormal)
           ImGui::TextWrapped(
               "colour above %.1f: the angle keeps part of the drop's history "
               "(hysteresis, more at finer resolution; docs/models.md)",
