@@ -101,6 +101,9 @@ GP
 plot_shapes "" "45 75 100 125" 4 1300 validation_shapes "The cohesive liquid"
 plot_shapes relaxing_ "45 75 110 125" 4 1300 validation_shapes_relaxing "The relaxing liquid"
 
+bash scripts/plot_onsets.sh "$rows" "$root/docs/images/validation_onsets.png" ||
+  echo "validate: a plot failed (see above); the table is still written"
+
 pass=$(grep -c '| pass |' "$rows" || true)
 total=$(grep -c '^| ' "$rows" || true)
 tmp="$report.tmp"
@@ -117,7 +120,8 @@ tmp="$report.tmp"
   cat "$rows"
   echo
   echo "$pass of $total rows pass."
-  for img in validation_shapes validation_shapes_relaxing validation_sliding validation_kinetic; do
+  for img in validation_shapes validation_shapes_relaxing validation_sliding validation_onsets \
+    validation_kinetic; do
     [[ -s "docs/images/$img.png" ]] && { echo; echo "![$img]($images/$img.png)"; }
   done
 } > "$tmp"

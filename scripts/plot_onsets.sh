@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Plots every sliding-onset case of a validation table: the measured critical tilt against
+# Furmidge's with k = 1 and the asked angles, with the 5 deg tolerance band.
+# Usage: bash scripts/plot_onsets.sh TABLE.md OUT.png   (TABLE: docs/validation.md, or the
+# rows scripts/validate.sh collects). Labels alternate right and left of their points. Called by validate.sh; runs alone on an assembled table.
+set -euo pipefail
+if [[ $# -ne 2 ]]; then
+  echo "usage: bash scripts/plot_onsets.sh TABLE.md OUT.png" >&2
+  exit 2
+fi
+table=$1 out=$2
+if [[ ! -r "$table" ]]; then
+  echo "plot_onsets: $table: cannot read the table" >&2
+  exit 2
+fi
+points=$(mktemp)
+trap 'rm -f "$points"' EXIT
+# | sliding onset | NAME | critical tilt | MEASURED | REFERENCE | ERROR | TOL | RESULT |
+awk -F'|' '$2 ~ /sliding onset/ && $4 ~ /critical tilt/ {
+  name = $3; gsub(/^ +| +$/, "", name); gsub(/"/, "", name)
+  sub(/^R /, "", name); gsub(/ deg/, "", name)
+  pass = ($9 ~ /pass/) ? 1 : 0
+  printf "%s %s %d \"%s\"\n", $6 + 0, $5 + 0, pass, name
+}' "$table" > "$points"
+if [[ ! -s "$points" ]]; then
+  echo "plot_onsets: $table has no sliding-onset critical-tilt rows; nothing plotted" >&2
+  exit 0
+fi
+gnuplot <<GP
+set terminal pngcairo size 900,640 font ",11"
+set output "$out"
+set title "Sliding onset: measured critical tilt against Furmidge (k = 1, asked angles)"
+set xlabel "Furmidge's critical tilt [deg]"; set ylabel "measured critical tilt [deg]"
+set grid; set key top left
+set xrange [10:35]; set yrange [10:35]; set size ratio -1
+plot x + 5 with lines dt 2 lc rgb "gray50" title "tolerance, 5 deg", \
+     x - 5 with lines dt 2 lc rgb "gray50" notitle, \
+     x with lines lc rgb "black" title "measured = Furmidge", \
+     "$points" using 1:(\$3 > 0.5 ? \$2 : 1/0) with points pt 7 ps 1.5 lc rgb "#1f77b4" title "pass", \
+     "" using 1:(\$3 > 0.5 ? 1/0 : \$2) with points pt 5 ps 1.5 lc rgb "#d62728" title "fail", \
+     "" using 1:(int(\$0) % 2 ? 1/0 : \$2):4 with labels left offset 1,0 font ",9" notitle, \
+     "" using 1:(int(\$0) % 2 ? \$2 : 1/0):4 with labels right offset -1,0 font ",9" notitle
+GP
+echo "plot_onsets: wrote $out ($(wc -l < "$points") cases)"
