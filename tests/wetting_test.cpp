@@ -376,6 +376,8 @@ TEST(ContactAngleTable, RelaxingLiquidTakesLowAnglesFromTheSolidsColour) {
     EXPECT_FLOAT_EQ(lo, calibration::angle_range(by_colour, res).first);
     EXPECT_FLOAT_EQ(hi, calibration::angle_range(by_beta, res).second);
     EXPECT_LE(lo, 45.0f) << "the relaxing liquid reaches 45 deg at R/s " << res;
+    EXPECT_GE(hi, 150.0f) << "and 150 deg (beta below 0.3)";
+    EXPECT_LT(calibration::value_for(by_beta, 150, res), 0.3f);
     const float beta_lo = calibration::angle_range(by_beta, res).first;
     EXPECT_LT(calibration::angle_range(by_colour, res).second, hi);
     EXPECT_GT(calibration::angle_range(by_colour, res).second, beta_lo)

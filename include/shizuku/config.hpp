@@ -102,7 +102,8 @@ enum class LiquidModel {
   kCohesive,
   /// Half the cohesion with the central curvature term (cohesion 0.5, curvature 0.19), and a
   /// wall that balances adhesion on every particle at rest height, whatever its density: drops
-  /// relax to one angle, set by beta (its own table, about 101-147 deg).
+  /// relax to one angle, set by beta (its own table, about 101-157 deg; below, by
+  /// the solid's colour).
   kRelaxing,
 };
 
