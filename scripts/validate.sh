@@ -99,7 +99,7 @@ GP
 } || echo "validate: a plot failed (see above); the table is still written"
 }
 plot_shapes "" "45 75 100 125" 4 1300 validation_shapes "The cohesive liquid"
-plot_shapes relaxing_ "45 75 110 125" 4 1300 validation_shapes_relaxing "The relaxing liquid"
+plot_shapes relaxing_ "45 75 110 125 150" 5 1620 validation_shapes_relaxing "The relaxing liquid"
 
 bash scripts/plot_onsets.sh "$rows" "$root/docs/images/validation_onsets.png" ||
   echo "validate: a plot failed (see above); the table is still written"

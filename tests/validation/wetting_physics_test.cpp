@@ -169,15 +169,32 @@ TEST(RelaxingValidation, LowAngleDoesNotDependOnTheDeposit) {
 
 // The relaxing liquid in degrees (its beta table, data/relaxing_angle_calibration.csv),
 // deposited the third way, as a sphere one spacing above the plate, at R/s 4.924 and 9.85
-// (500 and 4000 particles: spacing 2x apart).
+// (500 and 4000 particles: spacing 2x apart). 150 deg is near the table's top (beta 0.15).
+// Single 500-particle drops scatter (150 deg, placements 0-7: 146.7-157.4 deg, sd 3.6), so
+// that row is the mean of eight placements, 32 and up as in same_angle_rows; the 4000-particle
+// row is one drop (placement 32).
 TEST(RelaxingValidation, SameAngleAtTwoResolutions) {
-  for (float target : {110.0f, 125.0f}) {
-    for (float res : {4.924f, 9.85f}) {
-      const DropMetrics m = settle(1.0e-3f, res, target, 0.3f, nullptr, relaxing_liquid());
-      char name[80];
-      std::snprintf(name, sizeof name, "relaxing, target %.0f deg, R/s %.2f (%d p)", double(target),
-                    double(res), m.particles);
-      record({"relaxing", name, "angle", m.contact_angle, target, 5.0, false});
+  constexpr int kFirstPlacement = 32;
+  for (float target : {110.0f, 125.0f, 150.0f}) {
+    for (const auto& [res, placements] : {std::pair{4.924f, 8}, std::pair{9.85f, 1}}) {
+      std::vector<float> angles;
+      int particles = 0;
+      for (int p = 0; p < placements; ++p) {
+        const DropMetrics m =
+            settle(1.0e-3f, res, target, 0.3f, nullptr, relaxing_liquid(), kFirstPlacement + p);
+        angles.push_back(m.contact_angle);
+        particles = m.particles;
+      }
+      const auto [mean, sd] = calibration::mean_and_sd(angles);
+      char name[96];
+      if (placements > 1)
+        std::snprintf(name, sizeof name,
+                      "relaxing, target %.0f deg, R/s %.2f (%d p), mean of %d, sd %.1f deg",
+                      double(target), double(res), particles, placements, double(sd));
+      else
+        std::snprintf(name, sizeof name, "relaxing, target %.0f deg, R/s %.2f (%d p)",
+                      double(target), double(res), particles);
+      record({"relaxing", name, "angle", mean, target, 5.0, false});
     }
   }
 }
@@ -218,7 +235,13 @@ void shape_rows(float target, float radius, const FluidConfig& fluid, const std:
   record({"young-laplace", name, "footprint", m.footprint_radius, yl.footprint_radius, 0.10, true});
   char q[64];
   std::snprintf(q, sizeof q, "height at %.0f deg", theta_a);
-  record({"shape", name, q, m.height, same_footprint.height, 0.10, true});
+  if (theta_a < 178.9)
+    record({"shape", name, q, m.height, same_footprint.height, 0.10, true});
+  else  // the bisection's end: no drop of this volume has so small a footprint
+    std::printf(
+        "%s: no shape row: the footprint %.3g mm is below that of every Young-Laplace "
+        "drop of this volume (1-179 deg); the footprint row says by how much\n",
+        name, 1e3 * double(m.footprint_radius));
   if (bond < 0.5) record({"spherical-cap", name, "angle", m.contact_angle, target, 5.0, false});
   if (radius > 5e-3f)  // R > 2 l_c: on the way to a puddle
     record({"puddle", name, "height", m.height, reference::puddle_height(target, kLc), 0.15, true});
@@ -261,6 +284,12 @@ TEST(RelaxingValidation, ShapesMatchYoungLaplaceAt45Deg) {
 TEST(RelaxingValidation, ShapesMatchYoungLaplaceAt75Deg) {
   for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f})
     shape_rows(75.0f, radius, relaxing_liquid(), "relaxing, ", "relaxing_");
+}
+
+// And near the top of its beta table (beta about 0.15), the end of the 45-150 deg grid.
+TEST(RelaxingValidation, ShapesMatchYoungLaplaceAt150Deg) {
+  for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f})
+    shape_rows(150.0f, radius, relaxing_liquid(), "relaxing, ", "relaxing_");
 }
 
 }  // namespace
