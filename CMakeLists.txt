@@ -22,6 +22,11 @@ add_library(shizuku_flags INTERFACE)
 target_compile_features(shizuku_flags INTERFACE cxx_std_20)
 target_compile_options(shizuku_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                -Wno-sign-conversion)
+# No fused multiply-add contraction: with it, -march=native fuses different a*b+c on different
+# CPUs, and the chaotic small-drop runs the tests check (a 150-particle drop pinned or sliding)
+# came out differently on two hosts of this project. Without it the results are the same with
+# and without -march=native (checked: the push-left speeds to the last digit).
+target_compile_options(shizuku_flags INTERFACE -ffp-contract=off)
 if(SHIZUKU_NATIVE)
   target_compile_options(shizuku_flags INTERFACE -march=native)
 endif()

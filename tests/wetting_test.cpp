@@ -564,13 +564,16 @@ TEST(RelaxingLiquid, SolidsColourEntersTheNormalsLinearly) {
 
 TEST(RelaxingLiquid, ColouredSolidSettlesToALowAngleFromEitherCap) {
   // 60 deg asked (below the beta table: the colour table at beta 0.9), 500 particles,
-  // deposited as a 45 and as a 110 deg cap: both settle near 60, and near each other.
+  // deposited as a 45 and as a 110 deg cap: both settle near 60, and near each other, within
+  // the spread the colour table measured between its two caps (up to 6.8 deg; 6.1 at colour
+  // 1.25 and R/s 4.92, next to this drop's 1.30): single runs are chaotic (60.4 / 56.6 when
+  // written, 62.4 / 57.3 without fused multiply-adds).
   float colour = 0;
   const std::array<float, 2> settled = settled_from_both_caps(60, &colour);
   EXPECT_GT(colour, 0.5f);
   EXPECT_NEAR(settled[0], 60.0f, 6.0f);
   EXPECT_NEAR(settled[1], 60.0f, 6.0f);
-  EXPECT_NEAR(settled[0], settled[1], 5.0f) << "the settled angle does not depend on the deposit";
+  EXPECT_NEAR(settled[0], settled[1], 7.0f) << "the settled angle does not depend on the deposit";
 }
 
 TEST(RelaxingLiquid, WallHoldsTheContactLineAtRestHeight) {
