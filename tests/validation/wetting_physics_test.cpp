@@ -78,30 +78,37 @@ TEST(WettingValidation, FastAngleAt1200Particles) {
 // a resolution gives is the mean over drops put down at other spots of the plate (the
 // calibration table's placements), and the row names their sd: what one drop may be off by.
 // They are placements 32 and up, spots the table (placements 0-19) was not measured at.
-void same_angle_rows(float resolution, int placements) {
+/// Mean settled angle (and its sd, and the drop's particle count) of `placements` drops put
+/// down at placements 32 and up, spots the calibration tables were not measured at.
+struct PlacementMean {
+  float mean, sd;
+  int particles;
+};
+PlacementMean placement_mean(float resolution, float target, int placements,
+                             const FluidConfig& fluid) {
   constexpr int kFirstPlacement = 32;
+  std::vector<float> angles;
+  int particles = 0;
+  for (int p = 0; p < placements; ++p) {
+    const DropMetrics m =
+        settle(1.0e-3f, resolution, target, 0.3f, nullptr, fluid, kFirstPlacement + p);
+    angles.push_back(m.contact_angle);
+    particles = m.particles;
+  }
+  const auto [mean, sd] = calibration::mean_and_sd(angles);
+  return {mean, sd, particles};
+}
+
+void same_angle_rows(float resolution, int placements) {
   for (float target : {75.0f, 90.0f}) {
-    std::vector<float> angles;
-    int particles = 0;
-    for (int p = 0; p < placements; ++p) {
-      const DropMetrics m =
-          settle(1.0e-3f, resolution, target, 0.3f, nullptr, FluidConfig{}, kFirstPlacement + p);
-      angles.push_back(m.contact_angle);
-      particles = m.particles;
-    }
-    const auto [mean, sd] = calibration::mean_and_sd(angles);
+    const PlacementMean a = placement_mean(resolution, target, placements, FluidConfig{});
     char name[96];
     std::snprintf(name, sizeof name, "target %.0f deg, R/s %.1f (%d p), mean of %d, sd %.1f deg",
-                  double(target), double(resolution), particles, placements, double(sd));
-    record({"resolution", name, "angle", mean, target, 5.0, false});
+                  double(target), double(resolution), a.particles, placements, double(a.sd));
+    record({"resolution", name, "angle", a.mean, target, 5.0, false});
   }
 }
 
-// ~150 and ~1200 particles: spacing 2x apart; fewer placements where runs cost more and scatter
-// less. At 150 particles single drops scatter by sd 3-7 deg, so the mean of twenty (standard
-// error ~1.3 deg, against a table row of twenty means) makes the 5 deg tolerance a test of the
-// calibration rather than of luck: with ten on each side the 75 deg row read 77.8 and 80.85 in
-// two runs that differed only in thread count. Two tests, so that ctest runs them side by side.
 TEST(WettingValidation, SameAngleAtTwoResolutions150Particles) {
   same_angle_rows(3.3f, 20);
 }
@@ -174,27 +181,18 @@ TEST(RelaxingValidation, LowAngleDoesNotDependOnTheDeposit) {
 // that row is the mean of eight placements, 32 and up as in same_angle_rows; the 4000-particle
 // row is one drop (placement 32).
 TEST(RelaxingValidation, SameAngleAtTwoResolutions) {
-  constexpr int kFirstPlacement = 32;
   for (float target : {110.0f, 125.0f, 150.0f}) {
     for (const auto& [res, placements] : {std::pair{4.924f, 8}, std::pair{9.85f, 1}}) {
-      std::vector<float> angles;
-      int particles = 0;
-      for (int p = 0; p < placements; ++p) {
-        const DropMetrics m =
-            settle(1.0e-3f, res, target, 0.3f, nullptr, relaxing_liquid(), kFirstPlacement + p);
-        angles.push_back(m.contact_angle);
-        particles = m.particles;
-      }
-      const auto [mean, sd] = calibration::mean_and_sd(angles);
+      const PlacementMean a = placement_mean(res, target, placements, relaxing_liquid());
       char name[96];
       if (placements > 1)
         std::snprintf(name, sizeof name,
                       "relaxing, target %.0f deg, R/s %.2f (%d p), mean of %d, sd %.1f deg",
-                      double(target), double(res), particles, placements, double(sd));
+                      double(target), double(res), a.particles, placements, double(a.sd));
       else
         std::snprintf(name, sizeof name, "relaxing, target %.0f deg, R/s %.2f (%d p)",
-                      double(target), double(res), particles);
-      record({"relaxing", name, "angle", mean, target, 5.0, false});
+                      double(target), double(res), a.particles);
+      record({"relaxing", name, "angle", a.mean, target, 5.0, false});
     }
   }
 }
