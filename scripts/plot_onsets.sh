@@ -2,7 +2,8 @@
 # Plots every sliding-onset case of a validation table: the measured critical tilt against
 # Furmidge's with k = 1 and the asked angles, with the 5 deg tolerance band.
 # Usage: bash scripts/plot_onsets.sh TABLE.md OUT.png   (TABLE: docs/validation.md, or the
-# rows scripts/validate.sh collects). Labels alternate right and left of their points. Called by validate.sh; runs alone on an assembled table.
+# rows scripts/validate.sh collects). Labels alternate right and left of their points.
+# Called by validate.sh; runs alone on an assembled table.
 set -euo pipefail
 if [[ $# -ne 2 ]]; then
   echo "usage: bash scripts/plot_onsets.sh TABLE.md OUT.png" >&2
