@@ -7,8 +7,9 @@
 # against speed). Writes
 # docs/validation.md: the table of measured against reference, and the plots (gnuplot) in
 # docs/images/validation_*.png. Exit status 1 if any case is outside its tolerance.
-# Extra arguments go to ctest (e.g. -R Sliding to run only those cases); such a subset writes
-# its table to build/validation_subset.md, leaving docs/validation.md (the whole suite's) alone.
+# Extra arguments go to ctest (e.g. -R Sliding to run only those cases, -j2 to run two side by
+# side, one OpenMP thread each); such a subset writes its table to build/validation_subset.md,
+# leaving docs/validation.md (the whole suite's) alone.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -20,9 +21,17 @@ rows="$root/build/validation-rows.md"
 data="$root/build/validation-data"
 rm -rf "$data" "$rows"
 mkdir -p "$data"
+# Tests run side by side (ctest -j N) get one OpenMP thread each: with a team of all cores in
+# each of them, the threads outnumber the cores and every OpenMP barrier waits for a
+# descheduled thread (150 particles, two threads, three other processes busy: 1.7 ms a step
+# against 0.2 quiet). Results do not depend on the thread count.
+threads=()
+for a in "$@"; do
+  [[ "$a" == -j* || "$a" == --parallel* ]] && threads=(OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive)
+done
 start=$(date +%s)
 status=0
-(cd build && SHIZUKU_VALIDATION_REPORT="$rows" SHIZUKU_VALIDATION_DATA="$data" \
+(cd build && env "${threads[@]}" SHIZUKU_VALIDATION_REPORT="$rows" SHIZUKU_VALIDATION_DATA="$data" \
   ctest -L validation --output-on-failure -V "$@" |
   grep -E "measured|offset|ensemble|critical tilt|  tilt|Passed|Failed|tests passed") || status=$?
 seconds=$(($(date +%s) - start))
