@@ -2,7 +2,9 @@
 # Plots every sliding-onset case of a validation table: the measured critical tilt against
 # Furmidge's with k = 1 and the asked angles, with the 5 deg tolerance band.
 # Usage: bash scripts/plot_onsets.sh TABLE.md OUT.png   (TABLE: docs/validation.md, or the
-# rows scripts/validate.sh collects). Labels alternate right and left of their points.
+# rows scripts/validate.sh collects). A point above the diagonal has its label on its left, one
+# on or below it on its right, so labels lie off the band where the points crowd; of two
+# points side by side, the left one's label goes left and the right one's right.
 # Called by validate.sh; runs alone on an assembled table.
 set -euo pipefail
 if [[ $# -ne 2 ]]; then
@@ -21,7 +23,17 @@ awk -F'|' '$2 ~ /sliding onset/ && $4 ~ /critical tilt/ {
   name = $3; gsub(/^ +| +$/, "", name); gsub(/"/, "", name)
   sub(/^R /, "", name); gsub(/ deg/, "", name)
   pass = ($9 ~ /pass/) ? 1 : 0
-  printf "%s %s %d \"%s\"\n", $6 + 0, $5 + 0, pass, name
+  n++; x[n] = $6 + 0; y[n] = $5 + 0; p[n] = pass; l[n] = name
+}
+END {
+  # side: 1 left, 0 right; a label that would run into a point beside it (within 1 deg in
+  # height, 6 deg across) goes to the side away from that point
+  for (i = 1; i <= n; i++) {
+    side = y[i] > x[i]
+    for (j = 1; j <= n; j++)
+      if (j != i && (y[j] - y[i]) ^ 2 < 1 && (x[j] - x[i]) ^ 2 < 36) side = x[j] > x[i]
+    printf "%s %s %d \"%s\" %d\n", x[i], y[i], p[i], l[i], side
+  }
 }' "$table" > "$points"
 if [[ ! -s "$points" ]]; then
   echo "plot_onsets: $table has no sliding-onset critical-tilt rows; nothing plotted" >&2
@@ -39,7 +51,7 @@ plot x + 5 with lines dt 2 lc rgb "gray50" title "tolerance, 5 deg", \
      x with lines lc rgb "black" title "measured = Furmidge", \
      "$points" using 1:(\$3 > 0.5 ? \$2 : 1/0) with points pt 7 ps 1.5 lc rgb "#1f77b4" title "pass", \
      "" using 1:(\$3 > 0.5 ? 1/0 : \$2) with points pt 5 ps 1.5 lc rgb "#d62728" title "fail", \
-     "" using 1:(int(\$0) % 2 ? 1/0 : \$2):4 with labels left offset 1,0 font ",9" notitle, \
-     "" using 1:(int(\$0) % 2 ? \$2 : 1/0):4 with labels right offset -1,0 font ",9" notitle
+     "" using 1:(\$5 > 0.5 ? 1/0 : \$2):4 with labels left offset 1,0 font ",9" notitle, \
+     "" using 1:(\$5 > 0.5 ? \$2 : 1/0):4 with labels right offset -1,0 font ",9" notitle
 GP
 echo "plot_onsets: wrote $out ($(wc -l < "$points") cases)"
