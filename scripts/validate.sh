@@ -85,9 +85,15 @@ GP
 fi
 
 # Settled outlines against Young-Laplace: plot_shapes PREFIX "TARGETS" ROWS HEIGHT OUT TITLE
+# A plot is drawn only when every one of its drops was run, so a subset run (-R) redraws the
+# plots it has all the data for and leaves the others as they are.
 plot_shapes() {
-  local prefix=$1 targets=$2 rows=$3 height=$4 out=$5 title=$6
-  ls "$data/${prefix}"profile_*.dat >/dev/null 2>&1 || return 0
+  local prefix=$1 targets=$2 rows=$3 height=$4 out=$5 title=$6 t r
+  for t in $targets; do
+    for r in 10 27 61; do
+      [[ -s "$data/${prefix}profile_${t}_${r}.dat" ]] || return 0
+    done
+  done
   { gnuplot <<GP
 set terminal pngcairo size 1200,$height font ",10"
 set output "$root/docs/images/$out.png"
@@ -108,7 +114,10 @@ GP
 } || echo "validate: a plot failed (see above); the table is still written"
 }
 plot_shapes "" "45 75 100 125" 4 1300 validation_shapes "The cohesive liquid"
-plot_shapes relaxing_ "45 75 110 125 150" 5 1620 validation_shapes_relaxing "The relaxing liquid"
+plot_shapes relaxing_ "110 125" 2 760 validation_shapes_relaxing "The relaxing liquid"
+plot_shapes relaxing_ "45 75" 2 700 validation_shapes_relaxing_low \
+  "The relaxing liquid below its beta table (colour)"
+plot_shapes relaxing_ "150" 1 420 validation_shapes_relaxing_150 "The relaxing liquid at 150 deg"
 
 bash scripts/plot_onsets.sh "$rows" "$root/docs/images/validation_onsets.png" ||
   echo "validate: a plot failed (see above); the table is still written"
