@@ -30,8 +30,11 @@ SessileDrop young_laplace(double volume, double theta_deg, double capillary_leng
 /// Bond number of a drop: rho g R^2 / gamma with R the radius of the sphere of the same volume.
 double bond_number(double volume, double capillary_length);
 
+/// The range angle_for_footprint searches [deg]: a footprint outside what these angles give
+/// returns an end of it.
+inline constexpr double kFootprintAngleMinDeg = 1.0, kFootprintAngleMaxDeg = 179.0;
 /// The contact angle [deg] of the Young–Laplace drop of `volume` whose footprint has radius
-/// `footprint_radius` (bisection; clamped to 1-179 deg).
+/// `footprint_radius` (bisection; clamped to kFootprintAngleMinDeg-kFootprintAngleMaxDeg).
 double angle_for_footprint(double volume, double footprint_radius, double capillary_length);
 
 /// Limit of a large puddle: height 2 l_c sin(theta / 2).

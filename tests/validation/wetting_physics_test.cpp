@@ -77,9 +77,9 @@ TEST(WettingValidation, FastAngleAt1200Particles) {
 // settled at 83.0 / 75.0 / 65.1 / 80.3 / 66.3 deg (sd 7.6; 2.5 at 500 particles). So the angle
 // a resolution gives is the mean over drops put down at other spots of the plate (the
 // calibration table's placements), and the row names their sd: what one drop may be off by.
-// They are placements 32 and up, spots the table (placements 0-19) was not measured at.
 /// Mean settled angle (and its sd, and the drop's particle count) of `placements` drops put
-/// down at placements 32 and up, spots the calibration tables were not measured at.
+/// down at placements 32 and up, spots the calibration tables (placements 0-19) were not
+/// measured at.
 struct PlacementMean {
   float mean, sd;
   int particles;
@@ -109,6 +109,11 @@ void same_angle_rows(float resolution, int placements) {
   }
 }
 
+// ~150 and ~1200 particles: spacing 2x apart; fewer placements where runs cost more and scatter
+// less. At 150 particles single drops scatter by sd 3-7 deg, so the mean of twenty (standard
+// error ~1.3 deg, against a table row of twenty means) makes the 5 deg tolerance a test of the
+// calibration rather than of luck: with ten on each side the 75 deg row read 77.8 and 80.85 in
+// two runs that differed only in thread count. Two tests, so that ctest runs them side by side.
 TEST(WettingValidation, SameAngleAtTwoResolutions150Particles) {
   same_angle_rows(3.3f, 20);
 }
@@ -233,13 +238,13 @@ void shape_rows(float target, float radius, const FluidConfig& fluid, const std:
   record({"young-laplace", name, "footprint", m.footprint_radius, yl.footprint_radius, 0.10, true});
   char q[64];
   std::snprintf(q, sizeof q, "height at %.0f deg", theta_a);
-  if (theta_a < 178.9)
+  if (theta_a < reference::kFootprintAngleMaxDeg - 0.1)
     record({"shape", name, q, m.height, same_footprint.height, 0.10, true});
   else  // the bisection's end: no drop of this volume has so small a footprint
     std::printf(
         "%s: no shape row: the footprint %.3g mm is below that of every Young-Laplace "
-        "drop of this volume (1-179 deg); the footprint row says by how much\n",
-        name, 1e3 * double(m.footprint_radius));
+        "drop of this volume (up to %.0f deg); the footprint row says by how much\n",
+        name, 1e3 * double(m.footprint_radius), reference::kFootprintAngleMaxDeg);
   if (bond < 0.5) record({"spherical-cap", name, "angle", m.contact_angle, target, 5.0, false});
   if (radius > 5e-3f)  // R > 2 l_c: on the way to a puddle
     record({"puddle", name, "height", m.height, reference::puddle_height(target, kLc), 0.15, true});

@@ -126,7 +126,7 @@ double puddle_height(double theta_deg, double capillary_length) {
 
 double angle_for_footprint(double volume, double footprint_radius, double capillary_length) {
   // The footprint of a drop of fixed volume shrinks as the angle grows: bisect on theta.
-  double lo = 1.0, hi = 179.0;
+  double lo = kFootprintAngleMinDeg, hi = kFootprintAngleMaxDeg;
   for (int i = 0; i < 40; ++i) {
     const double mid = 0.5 * (lo + hi);
     (young_laplace(volume, mid, capillary_length).footprint_radius > footprint_radius ? lo : hi) =
