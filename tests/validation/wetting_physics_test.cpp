@@ -25,13 +25,24 @@ namespace {
 
 using validation::record;
 
+/// How a drop is put down. Both start as a sphere one spacing above the plate:
+///  - kDropped: it falls and spreads freely, inertia and all (the cohesive liquid's tables
+///    were measured so);
+///  - kGentle: for the first half of the run its velocities are damped with a time of half
+///    its capillary time, sqrt(rho R^3 / gamma) / 2 (1.9 ms for 1 mm, 28 ms for 6.1 mm), then it
+///    moves freely. A dropped drop spreads past its footprint by inertia; where the contact
+///    line has a hysteresis (the relaxing liquid at colour-set angles, at fine resolution:
+///    calibration.md) it stops at the receding end of it instead of at the static angle.
+enum class Deposit { kDropped, kGentle };
+
 /// A water drop of radius R at resolution R/s with a target static angle, settled on a plate.
 /// With `profile`, also its outline: (distance from the axis, height of the top particle + s)
 /// in bins one spacing wide. `placement` puts it at another spot of the plate's boundary
 /// lattice (calibration::placement_offset).
 DropMetrics settle(float radius, float resolution, float angle_deg, float duration,
                    std::vector<std::pair<double, double>>* profile = nullptr,
-                   const FluidConfig& fluid = FluidConfig{}, int placement = 0) {
+                   const FluidConfig& fluid = FluidConfig{}, int placement = 0,
+                   Deposit deposit = Deposit::kDropped) {
   SceneConfig sc = calibration::experiment(resolution, 0.0f, 0.9f, 15.0f);
   sc.fluid = fluid;
   const float s = radius / resolution;
@@ -44,7 +55,13 @@ DropMetrics settle(float radius, float resolution, float angle_deg, float durati
   const auto [ox, oz] = calibration::placement_offset(placement);
   sc.drops[0].center = {ox * s, r + s, oz * s};
   World w(sc);
-  testing::run_until(w, duration);
+  if (deposit == Deposit::kGentle) {
+    const double capillary_time =
+        std::sqrt(double(fluid.density) * std::pow(double(radius), 3) / fluid.surface_tension);
+    testing::run_until_damped(w, duration, 0.5 * duration, 0.5 * capillary_time);
+  } else {
+    testing::run_until(w, duration);
+  }
   const DropMetrics m = w.measure();
   if (profile) {
     const FluidParticles& f = w.fluid();
@@ -202,12 +219,17 @@ TEST(RelaxingValidation, SameAngleAtTwoResolutions) {
   }
 }
 
-// A low angle, set by the solid's colour, at the same two resolutions.
+// A low angle, set by the solid's colour, at the same two resolutions, deposited gently: at
+// fine resolution a colour-set angle has a hysteresis (at 4000 particles, 45 deg asked, the
+// drop stays anywhere from 30.6 to 47.7 deg: calibration.md), and a dropped drop, carried past
+// its footprint by inertia, stops at its receding end (60 deg asked: 51.7 deg at 4003
+// particles, 54.5 at 500).
 TEST(RelaxingValidation, LowAngleAtTwoResolutions) {
   for (float res : {4.924f, 9.85f}) {
-    const DropMetrics m = settle(1.0e-3f, res, 60.0f, 0.3f, nullptr, relaxing_liquid());
+    const DropMetrics m =
+        settle(1.0e-3f, res, 60.0f, 0.3f, nullptr, relaxing_liquid(), 0, Deposit::kGentle);
     char name[80];
-    std::snprintf(name, sizeof name, "relaxing, target 60 deg (colour), R/s %.2f (%d p)",
+    std::snprintf(name, sizeof name, "relaxing (gentle), target 60 deg (colour), R/s %.2f (%d p)",
                   double(res), m.particles);
     record({"relaxing", name, "angle", m.contact_angle, 60.0, 5.0, false});
   }
@@ -221,11 +243,11 @@ TEST(RelaxingValidation, LowAngleAtTwoResolutions) {
 /// The sphere-fit angle is compared with the target only for small drops, where the drop is
 /// a spherical cap; a flattened drop is not, and its cap-fit angle means nothing. Writes the
 /// outline to <prefix>profile_<target>_<10 R in mm>.dat for the plots.
-void shape_rows(float target, float radius, const FluidConfig& fluid, const std::string& tag,
-                const std::string& prefix) {
+void shape_rows(float target, float radius, const FluidConfig& fluid, Deposit deposit,
+                const std::string& tag, const std::string& prefix) {
   const float duration = radius < 2e-3f ? 0.3f : 0.5f;
   std::vector<std::pair<double, double>> outline;
-  const DropMetrics m = settle(radius, 9.85f, target, duration, &outline, fluid);
+  const DropMetrics m = settle(radius, 9.85f, target, duration, &outline, fluid, 0, deposit);
   const double v = m.volume;
   const double bond = reference::bond_number(v, kLc);
   const reference::SessileDrop yl = reference::young_laplace(v, target, kLc);
@@ -267,32 +289,40 @@ TEST(WettingValidation, ShapesMatchYoungLaplace) {
   // Bond numbers 0.14, 1 and 5 (R = 1, 2.7, 6.1 mm) at four angles (45-125 deg, within the
   // range the table reaches at 4000 particles), the cohesive liquid.
   for (float target : {45.0f, 75.0f, 100.0f, 125.0f})
-    for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f}) shape_rows(target, radius, {}, "", "");
+    for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f})
+      shape_rows(target, radius, {}, Deposit::kDropped, "", "");
 }
 
 TEST(RelaxingValidation, ShapesMatchYoungLaplace) {
-  // The same Bond numbers with the relaxing liquid, at two angles of its beta table.
+  // The same Bond numbers with the relaxing liquid, at two angles of its beta table. Its
+  // drops are deposited gently (Deposit): its tables were measured from caps, not from a
+  // dropped sphere, and below the beta table a dropped drop ends at the receding end of the
+  // colour-set angles' hysteresis (LowAngleAtTwoResolutions).
   for (float target : {110.0f, 125.0f})
     for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f})
-      shape_rows(target, radius, relaxing_liquid(), "relaxing, ", "relaxing_");
+      shape_rows(target, radius, relaxing_liquid(), Deposit::kGentle, "relaxing (gentle), ",
+                 "relaxing_");
 }
 
 // And at two angles below it, set by the solid's colour (data/relaxing_colour_calibration.csv);
 // one test each, so that ctest -j runs them side by side.
 TEST(RelaxingValidation, ShapesMatchYoungLaplaceAt45Deg) {
   for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f})
-    shape_rows(45.0f, radius, relaxing_liquid(), "relaxing, ", "relaxing_");
+    shape_rows(45.0f, radius, relaxing_liquid(), Deposit::kGentle, "relaxing (gentle), ",
+               "relaxing_");
 }
 
 TEST(RelaxingValidation, ShapesMatchYoungLaplaceAt75Deg) {
   for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f})
-    shape_rows(75.0f, radius, relaxing_liquid(), "relaxing, ", "relaxing_");
+    shape_rows(75.0f, radius, relaxing_liquid(), Deposit::kGentle, "relaxing (gentle), ",
+               "relaxing_");
 }
 
 // And near the top of its beta table (beta about 0.15), the end of the 45-150 deg grid.
 TEST(RelaxingValidation, ShapesMatchYoungLaplaceAt150Deg) {
   for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f})
-    shape_rows(150.0f, radius, relaxing_liquid(), "relaxing, ", "relaxing_");
+    shape_rows(150.0f, radius, relaxing_liquid(), Deposit::kGentle, "relaxing (gentle), ",
+               "relaxing_");
 }
 
 }  // namespace
