@@ -146,6 +146,31 @@ TEST(SceneReader, NumbersOrAuto) {
   EXPECT_FLOAT_EQ(s.fluid.sound_speed, 3.0f);
 }
 
+TEST(SceneReader, SettleTimeAndDamping) {
+  SceneConfig s =
+      parse(with_drop(R"("simulation": {"settle_time": 0.1, "settle_damping": 0.002})"));
+  EXPECT_FLOAT_EQ(s.simulation.settle_time, 0.1f);
+  EXPECT_FLOAT_EQ(s.simulation.settle_damping, 0.002f);
+  s = parse(with_drop(R"("simulation": {"settle_time": 0.1, "settle_damping": "auto"})"));
+  EXPECT_EQ(s.simulation.settle_damping, 0.0f);
+  EXPECT_EQ(parse(with_drop(R"("name": "x")")).simulation.settle_time, 0.0f);  // off by default
+}
+
+TEST(SceneReaderErrors, SettleValuesAreChecked) {
+  std::string e = parse_error(with_drop(R"("simulation": {"settle_time": -1})"));
+  EXPECT_NE(e.find("simulation.settle_time: must be >= 0 s, got -1"), std::string::npos) << e;
+  e = parse_error(with_drop(R"("simulation": {"settle_time": 0.1, "settle_damping": -2})"));
+  EXPECT_NE(e.find("simulation.settle_damping: must be \"auto\" or a positive time in s"),
+            std::string::npos)
+      << e;
+  e = parse_error(
+      with_drop(R"("simulation": {"settle_time": 0.1}, "fluid": {"surface_tension": 0})"));
+  EXPECT_NE(e.find("simulation.settle_damping: \"auto\" is half the largest drop's capillary "
+                   "time, which needs fluid.surface_tension > 0"),
+            std::string::npos)
+      << e;
+}
+
 TEST(SceneReader, FluidSection) {
   const SceneConfig s = parse(with_drop(R"("fluid": {"density": 998, "surface_tension": 0.07,
       "viscosity": 0.002, "artificial_viscosity": 0.1, "cohesion": 0.5, "curvature": 0.5})"));
@@ -256,7 +281,8 @@ TEST(SceneReaderErrors, UnknownKeyAtTopLevel) {
 TEST(SceneReaderErrors, UnknownKeyInSection) {
   const std::string e = parse_error(with_drop(R"("simulation": {"partcle_spacing": 1e-4})"));
   EXPECT_NE(e.find("scenes/x.json: simulation.partcle_spacing: unknown key (expected one of: "
-                   "particle_spacing, duration, time_step, cfl, gravity, threads)"),
+                   "particle_spacing, duration, time_step, cfl, gravity, threads, settle_time, "
+                   "settle_damping)"),
             std::string::npos)
       << e;
 }

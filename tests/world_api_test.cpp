@@ -57,6 +57,38 @@ TEST(WorldApi, SetWettingValidatesAndResolvesDegrees) {
   EXPECT_GT(w.scene().solids[0].wetting.k_ift, 0.0f);  // 85 deg needs an inward pull
 }
 
+// simulation.settle_time: until then every step multiplies the velocities by exp(-dt / tau), so
+// a free drop's momentum decays as exp(-t / tau); afterwards it is left alone.
+TEST(WorldApi, SettleDampsTheVelocitiesUntilItsTime) {
+  DropOnPlate setup;
+  setup.particles = 150;
+  setup.gap = 10;
+  SceneConfig sc = setup.scene();
+  sc.simulation.gravity = {0, 0, 0};
+  sc.drops[0].velocity = {0.1f, 0, 0};
+  sc.simulation.settle_time = 0.004f;
+  sc.simulation.settle_damping = 0.002f;
+  World w(sc);
+  EXPECT_FLOAT_EQ(w.constants().settle_damping, 0.002f);
+  const auto mean_vx = [&w] {
+    double m = 0;
+    for (float v : w.fluid().vx) m += v;
+    return m / double(w.fluid().size());
+  };
+  testing::run_until(w, 0.002);
+  EXPECT_NEAR(mean_vx(), 0.1 * std::exp(-1.0), 2e-4);  // one damping time
+  testing::run_until(w, 0.004);
+  const double settled = mean_vx();
+  EXPECT_NEAR(settled, 0.1 * std::exp(-2.0), 2e-4);
+  testing::run_until(w, 0.006);  // free again: no force on the drop, momentum kept
+  EXPECT_NEAR(mean_vx(), settled, 1e-6);
+  // "auto": half the capillary time sqrt(rho R^3 / gamma) of the largest drop.
+  sc.simulation.settle_damping = 0;
+  const float r = setup.drop_radius();
+  EXPECT_NEAR(World(sc).constants().settle_damping, 0.5f * std::sqrt(1000 * r * r * r / 0.0728f),
+              1e-7f);
+}
+
 TEST(WorldApi, GravityAndDomainChangeTheMotion) {
   DropOnPlate setup;
   setup.particles = 150;

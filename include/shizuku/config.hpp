@@ -151,6 +151,13 @@ struct SimulationConfig {
   float cfl = 0.4f;                  ///< CFL number for the automatic time step
   Vec3 gravity{0, -9.81f, 0};        ///< [m/s^2]
   int threads = 0;                   ///< 0 = all hardware threads
+  /// A gentle deposit: until this time the fluid's velocities are multiplied by
+  /// exp(-dt / settle_damping) after each step, so a drop spreads onto its solid without the
+  /// inertia that would carry it past its footprint; then it moves freely [s]. 0 = off.
+  float settle_time = 0.0f;
+  /// Damping time of the settle [s]; <= 0 means "auto": half the capillary time
+  /// sqrt(rho R^3 / gamma) of the scene's largest drop.
+  float settle_damping = 0.0f;
 };
 
 /// Surface-mesh files written per output frame.

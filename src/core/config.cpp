@@ -75,6 +75,14 @@ std::string validate(const SceneConfig& sc) {
     return "simulation.cfl: must be in (0, 1], got " + num(sim.cfl);
   if (!finite(sim.gravity)) return "simulation.gravity: must be finite";
   if (sim.threads < 0) return "simulation.threads: must be >= 0, got " + num(float(sim.threads));
+  if (!(sim.settle_time >= 0) || !std::isfinite(sim.settle_time))
+    return "simulation.settle_time: must be >= 0 s, got " + num(sim.settle_time);
+  if (!(sim.settle_damping >= 0) || !std::isfinite(sim.settle_damping))
+    return "simulation.settle_damping: must be \"auto\" or a positive time in s, got " +
+           num(sim.settle_damping);
+  if (sim.settle_time > 0 && !(sim.settle_damping > 0) && !(sc.fluid.surface_tension > 0))
+    return "simulation.settle_damping: \"auto\" is half the largest drop's capillary time, "
+           "which needs fluid.surface_tension > 0; give a time in s";
 
   const auto& fl = sc.fluid;
   if (!(fl.density > 0)) return "fluid.density: must be > 0 kg/m^3, got " + num(fl.density);

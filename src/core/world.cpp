@@ -372,11 +372,15 @@ World::Impl::Impl(const SceneConfig& sc) : scene(sc) {
 
   // --- speed of sound and time-step limits (docs/models.md) ---
   const float gamma = sc.fluid.surface_tension;
-  float r_min = 1e30f;
-  for (const DropConfig& d : sc.drops)
-    r_min = std::min(r_min, d.particles > 0 ? s * std::cbrt(3.0f * float(d.particles) /
-                                                            (4.0f * std::numbers::pi_v<float>))
-                                            : d.radius);
+  float r_min = 1e30f, r_max = 0;
+  for (const DropConfig& d : sc.drops) {
+    const float r =
+        d.particles > 0
+            ? s * std::cbrt(3.0f * float(d.particles) / (4.0f * std::numbers::pi_v<float>))
+            : d.radius;
+    r_min = std::min(r_min, r);
+    r_max = std::max(r_max, r);
+  }
   // Capillary velocity and the Laplace pressure of the smallest drop; gravity over the drop's
   // size. c_s >= 10 v keeps density variations ~1 %; the Laplace term keeps the compression
   // from surface tension near 0.5 %.
@@ -399,6 +403,12 @@ World::Impl::Impl(const SceneConfig& sc) : scene(sc) {
       sc.fluid.viscosity / k.rho0 +
       wcsph::artificial_kinematic_viscosity(sc.fluid.artificial_viscosity, k.sound_speed, k.h);
   k.viscous_dt = nu > 0 ? 0.125f * s * s / nu : 1e30f;
+  // The settle's damping: "auto" is half the largest drop's capillary time sqrt(rho R^3 / gamma)
+  // (validate() refuses "auto" without surface tension).
+  if (sim.settle_time > 0)
+    k.settle_damping = sim.settle_damping > 0
+                           ? sim.settle_damping
+                           : 0.5f * std::sqrt(k.rho0 * r_max * r_max * r_max / gamma);
 
   nearest.assign(f.size(), -1);
   max_accel = length(body_acceleration(0));
@@ -997,6 +1007,13 @@ void World::step(double max_dt) {
   w.last_dt = dt;
   ++w.steps;
   ++w.profile.steps;
+  // simulation.settle_time: a gentle deposit. The step's own speed limit (max_speed) is the
+  // undamped one, so the next dt is, if anything, a little conservative.
+  if (w.t <= w.scene.simulation.settle_time) {
+    const auto damp = static_cast<float>(std::exp(-dt / double(w.k.settle_damping)));
+    for (std::vector<float>* v : {&w.f.vx, &w.f.vy, &w.f.vz})
+      for (float& c : *v) c *= damp;
+  }
 }
 
 void World::refresh() {

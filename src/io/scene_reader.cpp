@@ -472,7 +472,8 @@ void for_each_element(const Node& n, std::string_view key, Read&& read) {
 // --- sections ------------------------------------------------------------------------------
 
 SimulationConfig read_simulation(const Node& n) {
-  check_keys(n, {"particle_spacing", "duration", "time_step", "cfl", "gravity", "threads"});
+  check_keys(n, {"particle_spacing", "duration", "time_step", "cfl", "gravity", "threads",
+                 "settle_time", "settle_damping"});
   SimulationConfig s;
   get(n, "particle_spacing", s.particle_spacing);
   get(n, "duration", s.duration);
@@ -480,6 +481,8 @@ SimulationConfig read_simulation(const Node& n) {
   get(n, "cfl", s.cfl);
   get(n, "gravity", s.gravity);
   get_count(n, "threads", s.threads);
+  get(n, "settle_time", s.settle_time);
+  get_or_auto(n, "settle_damping", s.settle_damping);
   return s;
 }
 
