@@ -83,21 +83,4 @@ inline void run_until(World& w, double t) {
   while (w.time() < t) w.step(t - w.time());
 }
 
-/// run_until, but until `damp_until` each step also multiplies the fluid's velocities by
-/// exp(-dt / tau): a gentle deposit. The drop spreads without building up the inertia that
-/// would carry it past its equilibrium footprint; after `damp_until` it moves freely. Damping
-/// changes the path to a static shape, not the shape: an equilibrium has no velocity.
-inline void run_until_damped(World& w, double t, double damp_until, double tau) {
-  WorldState state;
-  while (w.time() < t) {
-    w.step(t - w.time());
-    if (w.time() > damp_until) continue;
-    w.save_state(state);
-    const float f = float(std::exp(-w.last_dt() / tau));
-    for (std::vector<float>* v : {&state.vx, &state.vy, &state.vz})
-      for (float& c : *v) c *= f;
-    w.restore_state(state);
-  }
-}
-
 }  // namespace shizuku::testing

@@ -30,9 +30,10 @@ using validation::record;
 ///    were measured so);
 ///  - kGentle: for the first half of the run its velocities are damped with a time of half
 ///    its capillary time, sqrt(rho R^3 / gamma) / 2 (1.9 ms for 1 mm, 28 ms for 6.1 mm), then it
-///    moves freely. A dropped drop spreads past its footprint by inertia; where the contact
-///    line has a hysteresis (the relaxing liquid at colour-set angles, at fine resolution:
-///    calibration.md) it stops at the receding end of it instead of at the static angle.
+///    moves freely (simulation.settle_time, with settle_damping "auto"). A dropped drop spreads
+///    past its footprint by inertia; where the contact line has a hysteresis (the relaxing liquid
+///    at colour-set angles, at fine resolution: calibration.md) it stops at the receding end of it
+///    instead of at the static angle.
 enum class Deposit { kDropped, kGentle };
 
 /// A water drop of radius R at resolution R/s with a target static angle, settled on a plate.
@@ -54,14 +55,9 @@ DropMetrics settle(float radius, float resolution, float angle_deg, float durati
   const float r = s * std::cbrt(3.0f * float(sc.drops[0].particles) / (4.0f * 3.14159265f));
   const auto [ox, oz] = calibration::placement_offset(placement);
   sc.drops[0].center = {ox * s, r + s, oz * s};
+  if (deposit == Deposit::kGentle) sc.simulation.settle_time = 0.5f * duration;  // damping "auto"
   World w(sc);
-  if (deposit == Deposit::kGentle) {
-    const double capillary_time =
-        std::sqrt(double(fluid.density) * std::pow(double(radius), 3) / fluid.surface_tension);
-    testing::run_until_damped(w, duration, 0.5 * duration, 0.5 * capillary_time);
-  } else {
-    testing::run_until(w, duration);
-  }
+  testing::run_until(w, duration);
   const DropMetrics m = w.measure();
   if (profile) {
     const FluidParticles& f = w.fluid();
