@@ -420,6 +420,13 @@ TEST(ContactAngleTable, ReversingColourIsNotedWithItsHistory) {
       << notes[0];
   EXPECT_NE(notes[0].find("this scene: R/s 9.85"), std::string::npos) << notes[0];
   EXPECT_NE(notes[0].find("Why they keep a history"), std::string::npos) << notes[0];
+  EXPECT_NE(notes[0].find("simulation.settle_time puts it down gently"), std::string::npos)
+      << notes[0];
+  sc.simulation.settle_time = 0.1f;  // already put down gently: no advice
+  notes = calibration::wetting_notes(sc);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_EQ(notes[0].find("settle_time"), std::string::npos) << notes[0];
+  sc.simulation.settle_time = 0;
   sc.solids[0].wetting.colour = calibration::kColourReversesWallNormal;  // not above it
   EXPECT_TRUE(calibration::wetting_notes(sc).empty());
   sc.solids[0].wetting.colour = 1.78f;

@@ -520,15 +520,19 @@ std::vector<std::string> wetting_notes(const SceneConfig& sc) {
   for (std::size_t i = 0; i < sc.solids.size(); ++i) {
     const WettingConfig& w = sc.solids[i].wetting;
     if (w.model == WettingModel::kNone || !(w.colour > kColourReversesWallNormal)) continue;
-    char line[512];
+    char line[768];
     std::snprintf(line, sizeof line,
                   "solids[%zu] (%s): colour %.3g reverses the normal along the wall (above %.1f), "
                   "so its angle keeps part of the deposit's history, more at finer resolution "
                   "(45 deg asked, from over- and under-spread caps: 46-48 deg at R/s 4.9, 40-47 "
                   "at 6.6, 31-48 at 9.85; this scene: R/s %.3g); docs/models.md, \"Why they "
-                  "keep a history\"",
+                  "keep a history\"%s",
                   i, sc.solids[i].name.c_str(), double(w.colour), double(kColourReversesWallNormal),
-                  double(scene_resolution(sc)));
+                  double(scene_resolution(sc)),
+                  sc.simulation.settle_time > 0
+                      ? ""
+                      : ". A drop that falls onto it over-spreads and stays so; "
+                        "simulation.settle_time puts it down gently (docs/scene_format.md)");
     notes.emplace_back(line);
   }
   return notes;
