@@ -155,8 +155,8 @@ struct SimulationConfig {
   /// exp(-dt / settle_damping) after each step, so a drop spreads onto its solid without the
   /// inertia that would carry it past its footprint; then it moves freely [s]. 0 = off.
   float settle_time = 0.0f;
-  /// Damping time of the settle [s]; <= 0 means "auto": half the capillary time
-  /// sqrt(rho R^3 / gamma) of the scene's largest drop.
+  /// Damping time of the settle [s]; 0 means "auto": half the capillary time
+  /// sqrt(rho R^3 / gamma) of the scene's largest drop (negative values are refused).
   float settle_damping = 0.0f;
 };
 

@@ -83,7 +83,7 @@ struct Constants {
   float adhesion_pressure = 0;  ///< wall background balancing adhesion, per unit beta [Pa]
   float capillary_dt = 0;       ///< sqrt(rho s^3 / (2 pi gamma)) [s] (Brackbill et al. 1992)
   float viscous_dt = 0;         ///< 0.125 h^2 / nu [s]
-  float settle_damping = 0;     ///< damping time of simulation.settle_time, resolved [s]
+  float settle_damping = 0;     ///< damping time of simulation.settle_time, resolved [s]; 0 if off
 };
 
 /// The full dynamic state of a World: everything a step reads that a step or the live-editing
