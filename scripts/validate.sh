@@ -8,15 +8,21 @@
 # docs/validation.md: the table of measured against reference, and the plots (gnuplot) in
 # docs/images/validation_*.png. Exit status 1 if any case is outside its tolerance.
 # Extra arguments go to ctest (e.g. -R Sliding to run only those cases, -j2 to run two side by
-# side, one OpenMP thread each); such a subset writes its table to build/validation_subset.md,
-# leaving docs/validation.md (the whole suite's) alone.
+# side, one OpenMP thread each); a subset (-R, -E, -I, -L or their long forms) writes its table
+# to build/validation_subset.md, leaving docs/validation.md (the whole suite's) alone.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 root="$PWD"
 report="$root/docs/validation.md"
 images="images"  # the plots, relative to the report
-[[ $# -gt 0 ]] && report="$root/build/validation_subset.md" && images="../docs/images"
+for a in "$@"; do
+  case "$a" in
+    -R* | -E* | -I* | -L* | --tests-regex* | --exclude-regex* | --tests-information* | \
+      --label-regex* | --label-exclude*)
+      report="$root/build/validation_subset.md" images="../docs/images" ;;
+  esac
+done
 rows="$root/build/validation-rows.md"
 data="$root/build/validation-data"
 rm -rf "$data" "$rows"
@@ -135,11 +141,26 @@ tmp="$report.tmp"
   echo
   echo "| group | case | quantity | measured | reference | error | tolerance | result |"
   echo "|---|---|---|---|---|---|---|---|"
-  cat "$rows"
+  # Rows grouped as the cases are listed in calibration.md, whatever order the tests finished
+  # in (ctest -j): a drop's Young-Laplace, shape, cap and puddle rows stay together, the
+  # cohesive liquid's before the relaxing one's, by target angle and then Bond number.
+  awk -F' [|] ' -v OFS='\t' '
+    BEGIN { split("resolution liquid young-laplace relaxing sliding k_ca", order, " ")
+            for (i in order) rank[order[i]] = i }
+    { g = substr($1, 3); r = rank[g]; if (g == "shape" || g == "spherical-cap" || g == "puddle") r = rank["young-laplace"]
+      if (g ~ /^sliding/) r = rank["sliding"]; if (g ~ /^k_ca/) r = rank["k_ca"]; if (r == "") r = 9
+      liquid = 0; angle = 0; bo = 0
+      if (r == rank["young-laplace"]) {
+        liquid = ($2 ~ /^relaxing/)
+        if (match($2, /target [0-9.]+ deg/)) angle = substr($2, RSTART + 7, RLENGTH - 11) + 0
+        if (match($2, /Bo [0-9.]+/)) bo = substr($2, RSTART + 3, RLENGTH - 3) + 0
+      }
+      print r, liquid, angle, bo, NR, $0 }' "$rows" |
+    sort -t$'\t' -k1,1n -k2,2n -k3,3n -k4,4n -k5,5n | cut -f6-
   echo
   echo "$pass of $total rows pass."
-  for img in validation_shapes validation_shapes_relaxing validation_sliding validation_onsets \
-    validation_kinetic; do
+  for img in validation_shapes validation_shapes_relaxing validation_shapes_relaxing_low \
+    validation_shapes_relaxing_150 validation_sliding validation_onsets validation_kinetic; do
     [[ -s "docs/images/$img.png" ]] && { echo; echo "![$img]($images/$img.png)"; }
   done
 } > "$tmp"
