@@ -38,9 +38,15 @@ done
 start=$(date +%s)
 status=0
 (cd build && env "${threads[@]}" SHIZUKU_VALIDATION_REPORT="$rows" SHIZUKU_VALIDATION_DATA="$data" \
-  ctest -L validation --output-on-failure -V "$@" |
-  grep -E "measured|offset|ensemble|critical tilt|  tilt|Passed|Failed|tests passed") || status=$?
+  ctest -L validation --output-on-failure -V "$@" | tee "$root/build/validation-ctest.log" |
+  grep --line-buffered -E \
+    "measured|offset|ensemble|critical tilt|  tilt|Passed|Failed|Timeout|SEGFAULT|aborted|Exception|Not Run|tests passed") ||
+  status=$?
 seconds=$(($(date +%s) - start))
+# Tests that stopped before writing their rows (a time limit, a crash): their rows are missing
+# from the table, which says so.
+incomplete=$(grep -E '^[[:space:]]*[0-9]+ - .* \((Timeout|SEGFAULT|Subprocess aborted|Exception|Not Run|Child aborted|ILLEGAL|BUS|OTHER_FAULT|Failed to start)' \
+  "$root/build/validation-ctest.log" | sed -E 's/^[[:space:]]*[0-9]+ - //' | paste -sd ';' - || true)
 # The tree that was measured: HEAD, and whether tracked files differed from it.
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 if [[ -n "$(git status --porcelain --untracked-files=no -- src include tests data 2>/dev/null)" ]]; then
@@ -145,10 +151,11 @@ tmp="$report.tmp"
   # in (ctest -j): a drop's Young-Laplace, shape, cap and puddle rows stay together, the
   # cohesive liquid's before the relaxing one's, by target angle and then Bond number.
   awk -F' [|] ' -v OFS='\t' '
-    BEGIN { split("resolution liquid young-laplace relaxing sliding k_ca", order, " ")
+    BEGIN { split("resolution liquid young-laplace relaxing sliding k_ca kinetic", order, " ")
             for (i in order) rank[order[i]] = i }
     { g = substr($1, 3); r = rank[g]; if (g == "shape" || g == "spherical-cap" || g == "puddle") r = rank["young-laplace"]
-      if (g ~ /^sliding/) r = rank["sliding"]; if (g ~ /^k_ca/) r = rank["k_ca"]; if (r == "") r = 9
+      if (g ~ /^sliding/) r = rank["sliding"]; if (g ~ /^k_ca/) r = rank["k_ca"]
+      if (g ~ /^kinetic/) r = rank["kinetic"]; if (r == "") r = 9
       liquid = 0; angle = 0; bo = 0
       if (r == rank["young-laplace"]) {
         liquid = ($2 ~ /^relaxing/)
@@ -159,6 +166,7 @@ tmp="$report.tmp"
     sort -t$'\t' -k1,1n -k2,2n -k3,3n -k4,4n -k5,5n | cut -f6-
   echo
   echo "$pass of $total rows pass."
+  [[ -n "$incomplete" ]] && { echo; echo "**Incomplete:** these tests stopped before writing their rows: ${incomplete//;/, }."; }
   for img in validation_shapes validation_shapes_relaxing validation_shapes_relaxing_low \
     validation_shapes_relaxing_150 validation_sliding validation_onsets validation_kinetic; do
     [[ -s "docs/images/$img.png" ]] && { echo; echo "![$img]($images/$img.png)"; }
@@ -166,4 +174,4 @@ tmp="$report.tmp"
 } > "$tmp"
 mv "$tmp" "$report"
 echo "validate: wrote $report ($pass of $total rows pass, ${seconds} s)"
-exit $status
+exit $((status != 0))  # 1: a case outside its tolerance, or a test that did not finish
