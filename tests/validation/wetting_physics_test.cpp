@@ -281,12 +281,25 @@ void shape_rows(float target, float radius, const FluidConfig& fluid, Deposit de
   }
 }
 
-TEST(WettingValidation, ShapesMatchYoungLaplace) {
-  // Bond numbers 0.14, 1 and 5 (R = 1, 2.7, 6.1 mm) at four angles (45-125 deg, within the
-  // range the table reaches at 4000 particles), the cohesive liquid.
-  for (float target : {45.0f, 75.0f, 100.0f, 125.0f})
-    for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f})
-      shape_rows(target, radius, {}, Deposit::kDropped, "", "");
+// Bond numbers 0.14, 1 and 5 (R = 1, 2.7, 6.1 mm) at four angles (45-125 deg, within the
+// range the table reaches at 4000 particles), the cohesive liquid. One test per angle (about
+// 10 min each on one core), so that ctest -j runs them side by side and none nears the
+// validation tests' one-hour time limit.
+void cohesive_shapes(float target) {
+  for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f})
+    shape_rows(target, radius, {}, Deposit::kDropped, "", "");
+}
+TEST(WettingValidation, ShapesMatchYoungLaplaceAt45Deg) {
+  cohesive_shapes(45.0f);
+}
+TEST(WettingValidation, ShapesMatchYoungLaplaceAt75Deg) {
+  cohesive_shapes(75.0f);
+}
+TEST(WettingValidation, ShapesMatchYoungLaplaceAt100Deg) {
+  cohesive_shapes(100.0f);
+}
+TEST(WettingValidation, ShapesMatchYoungLaplaceAt125Deg) {
+  cohesive_shapes(125.0f);
 }
 
 TEST(RelaxingValidation, ShapesMatchYoungLaplace) {
