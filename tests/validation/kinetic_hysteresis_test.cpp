@@ -1,4 +1,4 @@
-// Long validation (not in CI; `bash scripts/validate.sh`, about 8 minutes on 2 cores):
+// Long validation (not in CI; `bash scripts/validate.sh`, 657 s on one thread on 2026-12-18):
 // the paper's claim that the kinetic contact-angle term makes the advancing angle of a pushed
 // drop exceed its receding one, tested on an ensemble.
 //
@@ -6,12 +6,14 @@
 // friction into an asymmetric shape, and two runs that differ only in the order of float sums
 // (or in a start offset of a fraction of a spacing) differ by tens of degrees; a two-run
 // comparison passed in one build and failed in the next (docs/models.md). Six starting
-// positions at 1000 particles average that scatter down.
+// positions at 1000 particles average that scatter down; the ensemble's two means are rows of
+// the validation table (one-sided: at least 5 deg more with the term).
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
 #include "drop_fixture.hpp"
+#include "report.hpp"
 #include "shizuku/io/scene_reader.hpp"
 
 namespace shizuku {
@@ -73,8 +75,13 @@ TEST(KineticHysteresisValidation, PushLeftEnsembleAdvancingExceedsRecedingWithKc
       "ensemble of 6: adv - rec while sliding %.1f with k_ca, %.1f without; change from "
       "before the push %.1f with, %.1f without\n",
       with_moving, without_moving, with_change, without_change);
-  EXPECT_GT(with_moving, without_moving + 5.0);
-  EXPECT_GT(with_change, without_change + 5.0);
+  // One-sided rows: the term must raise adv - rec by at least 5 deg on the ensemble's mean.
+  validation::record({"kinetic ensemble", "push-left, 1000 p, 6 starts, k_ca 0.15 vs 0",
+                      "adv - rec sliding, with - without", with_moving - without_moving, 5.0, 0.0,
+                      false, "°", true});
+  validation::record({"kinetic ensemble", "push-left, 1000 p, 6 starts, k_ca 0.15 vs 0",
+                      "change from before push, with - without", with_change - without_change, 5.0,
+                      0.0, false, "°", true});
 }
 
 }  // namespace

@@ -20,8 +20,17 @@ struct Row {
   double measured, reference, tolerance;  // tolerance: absolute, or relative when `relative`
   bool relative;
   std::string unit = "°";  ///< unit of an absolute error
+  bool at_least = false;   ///< one-sided: passes when measured >= reference (tolerance unused)
   double error() const { return relative ? measured / reference - 1 : measured - reference; }
-  bool pass() const { return std::fabs(error()) <= tolerance; }
+  bool pass() const { return at_least ? measured >= reference : std::fabs(error()) <= tolerance; }
+  /// The tolerance column: "5°", "10 %", or "at least" for a one-sided row.
+  std::string tolerance_text() const {
+    if (at_least) return "at least";
+    char t[32];
+    std::snprintf(t, sizeof t, "%g%s", (relative ? 100 : 1) * tolerance,
+                  relative ? " %" : unit.c_str());
+    return t;
+  }
 };
 
 inline std::vector<Row>& rows() {
@@ -33,9 +42,9 @@ inline void record(const Row& r) {
   rows().push_back(r);
   const double scale = r.relative ? 100 : 1;
   const char* unit = r.relative ? " %" : r.unit.c_str();
-  std::printf("%-13s %-38s %-12s measured %9.4g  reference %9.4g  error %+7.2f%s (tol %g%s) %s\n",
+  std::printf("%-13s %-38s %-12s measured %9.4g  reference %9.4g  error %+7.2f%s (tol %s) %s\n",
               r.group.c_str(), r.case_name.c_str(), r.quantity.c_str(), r.measured, r.reference,
-              scale * r.error(), unit, scale * r.tolerance, unit, r.pass() ? "ok" : "FAIL");
+              scale * r.error(), unit, r.tolerance_text().c_str(), r.pass() ? "ok" : "FAIL");
   EXPECT_TRUE(r.pass()) << r.group << " " << r.case_name << " " << r.quantity;
 }
 
@@ -56,9 +65,9 @@ class ReportWriter : public ::testing::Environment {
       const double scale = r.relative ? 100 : 1;
       const char* unit = r.relative ? " %" : r.unit.c_str();
       char line[320];
-      std::snprintf(line, sizeof line, "| %s | %s | %s | %.4g | %.4g | %+.2f%s | %g%s | %s |\n",
+      std::snprintf(line, sizeof line, "| %s | %s | %s | %.4g | %.4g | %+.2f%s | %s | %s |\n",
                     r.group.c_str(), r.case_name.c_str(), r.quantity.c_str(), r.measured,
-                    r.reference, scale * r.error(), unit, scale * r.tolerance, unit,
+                    r.reference, scale * r.error(), unit, r.tolerance_text().c_str(),
                     r.pass() ? "pass" : "**fail**");
       out << line;
     }
