@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Installs, builds and runs the long validation tests (CTest label `validation`, 2 h or more
-# on 2 cores, estimated from its parts; it has not run in one go since it passed 25 min): the
+# Installs, builds and runs the long validation tests (CTest label `validation`; with -j2, 87
+# min on 2 cores in one go on 2026-12-18, docs/calibration.md#validation): the
 # kinetic contact-angle ensemble, the wetting-physics cases (angles at two resolutions, shapes
 # against Young-Laplace, puddle height, for the cohesive and the relaxing liquid) and the
 # incline cases (sliding onset against Furmidge, the kinetic model's advancing - receding
