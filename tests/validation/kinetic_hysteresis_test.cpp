@@ -6,8 +6,10 @@
 // friction into an asymmetric shape, and two runs that differ only in the order of float sums
 // (or in a start offset of a fraction of a spacing) differ by tens of degrees; a two-run
 // comparison passed in one build and failed in the next (docs/models.md). Six starting
-// positions at 1000 particles average that scatter down; the ensemble's two means are rows of
-// the validation table (one-sided: at least 5 deg more with the term).
+// positions at 1000 particles average that scatter down, to about +-6 deg (sd 15 deg per start);
+// the ensemble's two means are rows of the validation table (one-sided: at least 5 deg more
+// with the term). It fails since the -ffp-contract=off build (+0.0 / +2.3 deg; 18 starts give
+// +2.6 +- 3.5 deg): the effect on a flat plate is smaller than the chaos (docs/models.md).
 #include <gtest/gtest.h>
 
 #include <cstdio>
