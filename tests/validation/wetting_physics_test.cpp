@@ -281,13 +281,19 @@ void shape_rows(float target, float radius, const FluidConfig& fluid, Deposit de
   }
 }
 
-// Bond numbers 0.14, 1 and 5 (R = 1, 2.7, 6.1 mm) at four angles (45-125 deg, within the
-// range the table reaches at 4000 particles), the cohesive liquid. One test per angle (about
-// 10 min each on one core), so that ctest -j runs them side by side and none nears the
-// validation tests' one-hour time limit.
-void cohesive_shapes(float target) {
+// The shape rows of one target angle at Bond numbers 0.14, 1 and 5 (R = 1, 2.7, 6.1 mm).
+void shapes_at(float target, const FluidConfig& fluid, Deposit deposit, const std::string& tag,
+               const std::string& prefix) {
   for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f})
-    shape_rows(target, radius, {}, Deposit::kDropped, "", "");
+    shape_rows(target, radius, fluid, deposit, tag, prefix);
+}
+
+// The cohesive liquid at four angles (45-125 deg, within the range its table reaches at 4000
+// particles), dropped as a sphere, the protocol its table was measured with. One test per
+// angle (about 7 min each on one core), so that ctest -j runs them side by side and none nears
+// the validation tests' one-hour time limit.
+void cohesive_shapes(float target) {
+  shapes_at(target, {}, Deposit::kDropped, "", "");
 }
 TEST(WettingValidation, ShapesMatchYoungLaplaceAt45Deg) {
   cohesive_shapes(45.0f);
@@ -302,36 +308,31 @@ TEST(WettingValidation, ShapesMatchYoungLaplaceAt125Deg) {
   cohesive_shapes(125.0f);
 }
 
+// The relaxing liquid. Its drops are deposited gently (Deposit): its tables were measured from
+// caps, not from a dropped sphere, and below the beta table a dropped drop ends at the receding
+// end of the colour-set angles' hysteresis (LowAngleAtTwoResolutions).
+void relaxing_shapes(float target) {
+  shapes_at(target, relaxing_liquid(), Deposit::kGentle, "relaxing (gentle), ", "relaxing_");
+}
+
+// At two angles of its beta table.
 TEST(RelaxingValidation, ShapesMatchYoungLaplace) {
-  // The same Bond numbers with the relaxing liquid, at two angles of its beta table. Its
-  // drops are deposited gently (Deposit): its tables were measured from caps, not from a
-  // dropped sphere, and below the beta table a dropped drop ends at the receding end of the
-  // colour-set angles' hysteresis (LowAngleAtTwoResolutions).
-  for (float target : {110.0f, 125.0f})
-    for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f})
-      shape_rows(target, radius, relaxing_liquid(), Deposit::kGentle, "relaxing (gentle), ",
-                 "relaxing_");
+  relaxing_shapes(110.0f);
+  relaxing_shapes(125.0f);
 }
 
 // And at two angles below it, set by the solid's colour (data/relaxing_colour_calibration.csv);
 // one test each, so that ctest -j runs them side by side.
 TEST(RelaxingValidation, ShapesMatchYoungLaplaceAt45Deg) {
-  for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f})
-    shape_rows(45.0f, radius, relaxing_liquid(), Deposit::kGentle, "relaxing (gentle), ",
-               "relaxing_");
+  relaxing_shapes(45.0f);
 }
-
 TEST(RelaxingValidation, ShapesMatchYoungLaplaceAt75Deg) {
-  for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f})
-    shape_rows(75.0f, radius, relaxing_liquid(), Deposit::kGentle, "relaxing (gentle), ",
-               "relaxing_");
+  relaxing_shapes(75.0f);
 }
 
 // And near the top of its beta table (beta about 0.15), the end of the 45-150 deg grid.
 TEST(RelaxingValidation, ShapesMatchYoungLaplaceAt150Deg) {
-  for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f})
-    shape_rows(150.0f, radius, relaxing_liquid(), Deposit::kGentle, "relaxing (gentle), ",
-               "relaxing_");
+  relaxing_shapes(150.0f);
 }
 
 }  // namespace
