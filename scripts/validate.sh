@@ -156,7 +156,8 @@ tmp="$report.tmp"
     { g = substr($1, 3); r = rank[g]; if (g == "shape" || g == "spherical-cap" || g == "puddle") r = rank["young-laplace"]
       if (g ~ /^sliding/) r = rank["sliding"]; if (g ~ /^k_ca/) r = rank["k_ca"]
       if (g ~ /^kinetic/) r = rank["kinetic"]; if (r == "") r = 9
-      liquid = 0; angle = 0; bo = 0
+      liquid = (r == rank["kinetic"] && g ~ /ensemble/)  # the incline sweep first
+      angle = 0; bo = 0
       if (r == rank["young-laplace"]) {
         liquid = ($2 ~ /^relaxing/)
         if (match($2, /target [0-9.]+ deg/)) angle = substr($2, RSTART + 7, RLENGTH - 11) + 0

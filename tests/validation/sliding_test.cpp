@@ -235,8 +235,9 @@ TEST(SlidingValidation, KineticModelRaisesAdvancingMinusRecedingAtEverySpeed) {
       out << "\n\n";
     }
   }
-  // At each tilt, every sliding drop with k_ca > 0 shows more advancing - receding than the
-  // drop without the kinetic term, and more k_ca slows the drop.
+  // At each tilt, every sliding drop with k_ca > 0 shows at least 5 deg more advancing -
+  // receding than the drop without the kinetic term (one-sided rows of the table, the case
+  // naming both speeds), and more k_ca slows the drop.
   int compared = 0;
   for (std::size_t ti = 0; ti < nt; ++ti) {
     const TiltRun& none = runs[ti];
@@ -245,7 +246,13 @@ TEST(SlidingValidation, KineticModelRaisesAdvancingMinusRecedingAtEverySpeed) {
       const TiltRun& r = runs[nt * hi + ti];
       if (!r.slid) continue;
       ++compared;
-      EXPECT_GT(r.adv - r.rec, none.adv - none.rec + 5.0) << "k_ca " << r.k_ca << " at " << r.tilt;
+      char name[160];
+      std::snprintf(name, sizeof name,
+                    "R 2.0 mm, 90 deg, k_ca %.2f (%.0f deg), tilt %.0f deg: %.1f vs %.1f mm/s",
+                    r.k_ca, double(hysteresis[hi]), double(r.tilt), 1e3 * r.speed,
+                    1e3 * none.speed);
+      validation::record({"kinetic sweep", name, "adv - rec, with - without",
+                          (r.adv - r.rec) - (none.adv - none.rec), 5.0, 0.0, false, "°", true});
       EXPECT_LT(r.speed, none.speed) << "k_ca " << r.k_ca << " at " << r.tilt;
     }
   }
