@@ -28,3 +28,44 @@ foreach(i RANGE 0 ${last} 2)
   list(GET shizuku_long_tests ${j} cost)
   set_tests_properties("${name}" PROPERTIES LABELS long COST ${cost})
 endforeach()
+
+# The validation cases (label `validation`, scripts/validate.sh): their seconds in the whole
+# suite run with `-j2` of 2026-12-18 (commit 314165d; the two ensembles on 2 threads beside
+# another test), as COST only, so that a fresh build directory, which has no cost data yet,
+# also starts the longest first. Check with `ctest -N -L validation` (27 tests).
+set(shizuku_validation_costs
+  RelaxingValidation.SameAngleAtTwoResolutions 1521
+  RelaxingValidation.ShapesMatchYoungLaplace 1273
+  KineticHysteresisValidation.PushLeftEnsembleOnTheRelaxingLiquid 833
+  RelaxingValidation.ShapesMatchYoungLaplaceAt45Deg 688
+  RelaxingValidation.ShapesMatchYoungLaplaceAt75Deg 672
+  KineticHysteresisValidation.PushLeftEnsembleAdvancingExceedsRecedingWithKca 647
+  RelaxingValidation.ShapesMatchYoungLaplaceAt150Deg 573
+  WettingValidation.ShapesMatchYoungLaplaceAt45Deg 434
+  WettingValidation.ShapesMatchYoungLaplaceAt125Deg 428
+  WettingValidation.ShapesMatchYoungLaplaceAt100Deg 420
+  WettingValidation.ShapesMatchYoungLaplaceAt75Deg 418
+  RelaxingValidation.LowAngleAtTwoResolutions 398
+  WettingValidation.SameAngleAtTwoResolutions1200Particles 312
+  SlidingValidation.RetentionCurveReproduces 260
+  SlidingValidation.KineticModelRaisesAdvancingMinusRecedingAtEverySpeed 252
+  WettingValidation.SettledAngleDoesNotDependOnTheDeposit 245
+  RelaxingValidation.LowAngleDoesNotDependOnTheDeposit 147
+  SlidingValidation.OnsetAt110DegBetweenTheCurvesResolutions 139
+  SlidingValidation.OnsetOnPtfeByItsPublishedAngles 119
+  WettingValidation.SameAngleAtTwoResolutions150Particles 116
+  SlidingValidation.OnsetOfTheCalibrationCase 100
+  SlidingValidation.OnsetBetweenTheAnglesItsCurvesWereMeasuredAt 88
+  SlidingValidation.OnsetBelow90Deg 88
+  SlidingValidation.OnsetOfALargerDropWithMoreHysteresis 63
+  WettingValidation.FastAngleAt1200Particles 52
+  WettingValidation.FreeHemisphereRoundsUpIntoASphere 37
+  SlidingValidation.FastHysteresisHoldsWhatTiltRunsWithoutIt 25)
+list(LENGTH shizuku_validation_costs n)
+math(EXPR last "${n} - 1")
+foreach(i RANGE 0 ${last} 2)
+  math(EXPR j "${i} + 1")
+  list(GET shizuku_validation_costs ${i} name)
+  list(GET shizuku_validation_costs ${j} cost)
+  set_tests_properties("${name}" PROPERTIES COST ${cost})
+endforeach()
