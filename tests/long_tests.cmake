@@ -1,4 +1,17 @@
 # Read by CTest after the discovered GoogleTest cases (TEST_INCLUDE_FILES, CMakeLists.txt).
+
+# Sets COST (and the properties given after the list's name) on each "name cost" pair of a list.
+function(shizuku_apply_costs list)
+  list(LENGTH ${list} n)
+  math(EXPR last "${n} - 1")
+  foreach(i RANGE 0 ${last} 2)
+    math(EXPR j "${i} + 1")
+    list(GET ${list} ${i} name)
+    list(GET ${list} ${j} cost)
+    set_tests_properties("${name}" PROPERTIES COST ${cost} ${ARGN})
+  endforeach()
+endfunction()
+
 # The suite's long physics runs, with their one-thread seconds on this 2-core machine
 # (2026-12-16; validation_fast, 183 s, is labelled in CMakeLists.txt): label `long`
 # (scripts/sanitize.sh leaves them out under ASan, where they cost 4-5x as much) and that COST,
@@ -20,14 +33,7 @@ set(shizuku_long_tests
   FreeDrop.RelaxingLiquidRoundsAHemisphereIntoASphere 24
   ViewerHeadless.SkippingBuriedParticlesChangesAlmostNoPixel 24
   FreeDrop.RelaxingLiquidRoundsTheMergedDropUp 15)
-list(LENGTH shizuku_long_tests n)
-math(EXPR last "${n} - 1")
-foreach(i RANGE 0 ${last} 2)
-  math(EXPR j "${i} + 1")
-  list(GET shizuku_long_tests ${i} name)
-  list(GET shizuku_long_tests ${j} cost)
-  set_tests_properties("${name}" PROPERTIES LABELS long COST ${cost})
-endforeach()
+shizuku_apply_costs(shizuku_long_tests LABELS long)
 
 # The validation cases (label `validation`, scripts/validate.sh): their seconds in the whole
 # suite run with `-j2` of 2026-12-18 (commit 314165d; the two ensembles on 2 threads beside
@@ -61,11 +67,4 @@ set(shizuku_validation_costs
   WettingValidation.FastAngleAt1200Particles 52
   WettingValidation.FreeHemisphereRoundsUpIntoASphere 37
   SlidingValidation.FastHysteresisHoldsWhatTiltRunsWithoutIt 25)
-list(LENGTH shizuku_validation_costs n)
-math(EXPR last "${n} - 1")
-foreach(i RANGE 0 ${last} 2)
-  math(EXPR j "${i} + 1")
-  list(GET shizuku_validation_costs ${i} name)
-  list(GET shizuku_validation_costs ${j} cost)
-  set_tests_properties("${name}" PROPERTIES COST ${cost})
-endforeach()
+shizuku_apply_costs(shizuku_validation_costs)
