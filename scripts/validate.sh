@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs, builds and runs the long validation tests (CTest label `validation`; with -j2, 87
+# Installs, builds and runs the long validation tests (CTest label `validation`; with -j2, 88
 # min on 2 cores in one go on 2026-12-18, docs/calibration.md#validation): the
 # kinetic contact-angle ensemble, the wetting-physics cases (angles at two resolutions, shapes
 # against Young-Laplace, puddle height, for the cohesive and the relaxing liquid) and the

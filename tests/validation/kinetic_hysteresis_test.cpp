@@ -1,4 +1,5 @@
-// Long validation (not in CI; `bash scripts/validate.sh`, 657 s on one thread on 2026-12-18):
+// Long validation (not in CI; `bash scripts/validate.sh`; 647 s and 833 s on 2 threads beside
+// another test in the whole suite of 2026-12-18):
 // the paper's claim that the kinetic contact-angle term makes the advancing angle of a pushed
 // drop exceed its receding one, tested on an ensemble.
 //

@@ -23,6 +23,13 @@ struct Row {
   bool at_least = false;   ///< one-sided: passes when measured >= reference (tolerance unused)
   double error() const { return relative ? measured / reference - 1 : measured - reference; }
   bool pass() const { return at_least ? measured >= reference : std::fabs(error()) <= tolerance; }
+  /// The error column: "+0.32°" (absolute) or "-5.53 %" (relative).
+  std::string error_text() const {
+    char t[32];
+    std::snprintf(t, sizeof t, "%+.2f%s", (relative ? 100 : 1) * error(),
+                  relative ? " %" : unit.c_str());
+    return t;
+  }
   /// The tolerance column: "5°", "10 %", or "at least" for a one-sided row.
   std::string tolerance_text() const {
     if (at_least) return "at least";
@@ -40,11 +47,9 @@ inline std::vector<Row>& rows() {
 
 inline void record(const Row& r) {
   rows().push_back(r);
-  const double scale = r.relative ? 100 : 1;
-  const char* unit = r.relative ? " %" : r.unit.c_str();
-  std::printf("%-13s %-38s %-12s measured %9.4g  reference %9.4g  error %+7.2f%s (tol %s) %s\n",
+  std::printf("%-13s %-38s %-12s measured %9.4g  reference %9.4g  error %9s (tol %s) %s\n",
               r.group.c_str(), r.case_name.c_str(), r.quantity.c_str(), r.measured, r.reference,
-              scale * r.error(), unit, r.tolerance_text().c_str(), r.pass() ? "ok" : "FAIL");
+              r.error_text().c_str(), r.tolerance_text().c_str(), r.pass() ? "ok" : "FAIL");
   EXPECT_TRUE(r.pass()) << r.group << " " << r.case_name << " " << r.quantity;
 }
 
@@ -62,12 +67,10 @@ class ReportWriter : public ::testing::Environment {
     if (!path || rows().empty()) return;
     std::ofstream out(path, std::ios::app);
     for (const Row& r : rows()) {
-      const double scale = r.relative ? 100 : 1;
-      const char* unit = r.relative ? " %" : r.unit.c_str();
       char line[320];
-      std::snprintf(line, sizeof line, "| %s | %s | %s | %.4g | %.4g | %+.2f%s | %s | %s |\n",
+      std::snprintf(line, sizeof line, "| %s | %s | %s | %.4g | %.4g | %s | %s | %s |\n",
                     r.group.c_str(), r.case_name.c_str(), r.quantity.c_str(), r.measured,
-                    r.reference, scale * r.error(), unit, r.tolerance_text().c_str(),
+                    r.reference, r.error_text().c_str(), r.tolerance_text().c_str(),
                     r.pass() ? "pass" : "**fail**");
       out << line;
     }
