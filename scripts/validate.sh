@@ -131,6 +131,33 @@ plot_shapes relaxing_ "45 75" 2 700 validation_shapes_relaxing_low \
   "The relaxing liquid below its beta table (colour)"
 plot_shapes relaxing_ "150" 1 420 validation_shapes_relaxing_150 "The relaxing liquid at 150 deg"
 
+# The 2 mm drop on PTFE: both liquids at R/s 5.3 and 9.85 (a 2 x 2 grid), drawn when all four ran.
+ptfe_plot() {
+  local l r
+  for l in cohesive relaxing; do
+    for r in 53 985; do [[ -s "$data/ptfe_${l}_${r}_profile_110_20.dat" ]] || return 0; done
+  done
+  { gnuplot <<GP
+set terminal pngcairo size 1000,800 font ",10"
+set output "$root/docs/images/validation_ptfe.png"
+set multiplot layout 2,2 title "A 2 mm drop on PTFE (110 deg): settled outline (top particle of each radial bin + s) against Young-Laplace"
+set xlabel "r [mm]"; set ylabel "height [mm]"; set grid; set key top right font ",8"
+do for [l in "cohesive relaxing"] {
+  do for [r in "53 985"] {
+    f = sprintf("$data/ptfe_%s_%s_profile_110_20.dat", l, r)
+    set title sprintf("%s liquid, R/s %s", l, r eq "53" ? "5.3" : "9.85")
+    set size ratio -1
+    plot [0:3.5] [0:3] f index 0 using 1:2 with points pt 7 ps 0.6 title "particles", \
+         f index 1 using 1:2 with lines lw 2 title "YL, 110 deg", \
+         f index 2 using 1:2 with lines dt 2 lw 2 title "YL, same footprint"
+  }
+}
+unset multiplot
+GP
+} || echo "validate: a plot failed (see above); the table is still written"
+}
+ptfe_plot
+
 bash scripts/plot_onsets.sh "$rows" "$root/docs/images/validation_onsets.png" ||
   echo "validate: a plot failed (see above); the table is still written"
 
@@ -151,12 +178,13 @@ tmp="$report.tmp"
   # in (ctest -j): a drop's Young-Laplace, shape, cap and puddle rows stay together, the
   # cohesive liquid's before the relaxing one's, by target angle and then Bond number.
   awk -F' [|] ' -v OFS='\t' '
-    BEGIN { split("resolution liquid young-laplace relaxing sliding k_ca kinetic", order, " ")
+    BEGIN { split("resolution liquid young-laplace relaxing material sliding k_ca kinetic", order, " ")
             for (i in order) rank[order[i]] = i }
     { g = substr($1, 3); r = rank[g]; if (g == "shape" || g == "spherical-cap" || g == "puddle") r = rank["young-laplace"]
-      if (g ~ /^sliding/) r = rank["sliding"]; if (g ~ /^k_ca/) r = rank["k_ca"]
+      if (g ~ /^material/) r = rank["material"]; if (g ~ /^sliding/) r = rank["sliding"]; if (g ~ /^k_ca/) r = rank["k_ca"]
       if (g ~ /^kinetic/) r = rank["kinetic"]; if (r == "") r = 9
       liquid = (r == rank["kinetic"] && g ~ /ensemble/)  # the incline sweep first
+      if (r == rank["material"]) liquid = ($2 ~ /^relaxing/)
       angle = 0; bo = 0
       if (r == rank["young-laplace"]) {
         liquid = ($2 ~ /^relaxing/)
@@ -169,7 +197,7 @@ tmp="$report.tmp"
   echo "$pass of $total rows pass."
   [[ -n "$incomplete" ]] && { echo; echo "**Incomplete:** these tests stopped before writing their rows: ${incomplete//;/, }."; }
   for img in validation_shapes validation_shapes_relaxing validation_shapes_relaxing_low \
-    validation_shapes_relaxing_150 validation_sliding validation_onsets validation_kinetic; do
+    validation_shapes_relaxing_150 validation_ptfe validation_sliding validation_onsets validation_kinetic; do
     [[ -s "docs/images/$img.png" ]] && { echo; echo "![$img]($images/$img.png)"; }
   done
 } > "$tmp"

@@ -19,6 +19,7 @@
 #include "report.hpp"
 #include "shizuku/calibration.hpp"
 #include "shizuku/young_laplace.hpp"
+#include "wetting/materials.hpp"
 
 namespace shizuku {
 namespace {
@@ -39,11 +40,12 @@ enum class Deposit { kDropped, kGentle };
 /// A water drop of radius R at resolution R/s with a target static angle, settled on a plate.
 /// With `profile`, also its outline: (distance from the axis, height of the top particle + s)
 /// in bins one spacing wide. `placement` puts it at another spot of the plate's boundary
-/// lattice (calibration::placement_offset).
+/// lattice (calibration::placement_offset). With `material`, the solid is that preset (its
+/// published static angle and hysteresis) instead of `angle_deg`.
 DropMetrics settle(float radius, float resolution, float angle_deg, float duration,
                    std::vector<std::pair<double, double>>* profile = nullptr,
                    const FluidConfig& fluid = FluidConfig{}, int placement = 0,
-                   Deposit deposit = Deposit::kDropped) {
+                   Deposit deposit = Deposit::kDropped, const std::string& material = {}) {
   SceneConfig sc = calibration::experiment(resolution, 0.0f, 0.9f, 15.0f);
   sc.fluid = fluid;
   const float s = radius / resolution;
@@ -51,7 +53,8 @@ DropMetrics settle(float radius, float resolution, float angle_deg, float durati
   sc.simulation.duration = duration;
   sc.solids[0].min = {-4 * radius, -std::max(3 * s, 6e-4f), -4 * radius};
   sc.solids[0].max = {4 * radius, 0, 4 * radius};
-  sc.solids[0].wetting.contact_angle_deg = angle_deg;
+  sc.solids[0].wetting.contact_angle_deg = material.empty() ? angle_deg : -1.0f;
+  sc.solids[0].wetting.material = material;
   const float r = s * std::cbrt(3.0f * float(sc.drops[0].particles) / (4.0f * 3.14159265f));
   const auto [ox, oz] = calibration::placement_offset(placement);
   sc.drops[0].center = {ox * s, r + s, oz * s};
@@ -238,12 +241,20 @@ TEST(RelaxingValidation, LowAngleAtTwoResolutions) {
 ///    gravity and surface tension give a drop of that footprint is right, whatever its angle.
 /// The sphere-fit angle is compared with the target only for small drops, where the drop is
 /// a spherical cap; a flattened drop is not, and its cap-fit angle means nothing. Writes the
-/// outline to <prefix>profile_<target>_<10 R in mm>.dat for the plots.
+/// outline to <prefix>profile_<target>_<10 R in mm>.dat for the plots. `where` is the drop's
+/// resolution R/s, the solid's material (none: `target` through the liquid's table) and the
+/// group its young-laplace and shape rows are filed under.
+struct Where {
+  float resolution = 9.85f;
+  std::string material;
+  std::string group = "young-laplace", shape_group = "shape";
+};
 void shape_rows(float target, float radius, const FluidConfig& fluid, Deposit deposit,
-                const std::string& tag, const std::string& prefix) {
+                const std::string& tag, const std::string& prefix, const Where& where = {}) {
   const float duration = radius < 2e-3f ? 0.3f : 0.5f;
   std::vector<std::pair<double, double>> outline;
-  const DropMetrics m = settle(radius, 9.85f, target, duration, &outline, fluid, 0, deposit);
+  const DropMetrics m = settle(radius, where.resolution, target, duration, &outline, fluid, 0,
+                               deposit, where.material);
   const double v = m.volume;
   const double bond = reference::bond_number(v, kLc);
   const reference::SessileDrop yl = reference::young_laplace(v, target, kLc);
@@ -252,12 +263,12 @@ void shape_rows(float target, float radius, const FluidConfig& fluid, Deposit de
   char name[96];
   std::snprintf(name, sizeof name, "%sBo %.2f, target %.0f deg (%d p)", tag.c_str(), bond,
                 double(target), m.particles);
-  record({"young-laplace", name, "height", m.height, yl.height, 0.10, true});
-  record({"young-laplace", name, "footprint", m.footprint_radius, yl.footprint_radius, 0.10, true});
+  record({where.group, name, "height", m.height, yl.height, 0.10, true});
+  record({where.group, name, "footprint", m.footprint_radius, yl.footprint_radius, 0.10, true});
   char q[64];
   std::snprintf(q, sizeof q, "height at %.0f deg", theta_a);
   if (theta_a < reference::kFootprintAngleMaxDeg - 0.1)
-    record({"shape", name, q, m.height, same_footprint.height, 0.10, true});
+    record({where.shape_group, name, q, m.height, same_footprint.height, 0.10, true});
   else  // the bisection's end: no drop of this volume has so small a footprint
     std::printf(
         "%s: no shape row: the footprint %.3g mm is below that of every Young-Laplace "
@@ -333,6 +344,33 @@ TEST(RelaxingValidation, ShapesMatchYoungLaplaceAt75Deg) {
 // And near the top of its beta table (beta about 0.15), the end of the issue's 45-150 deg grid.
 TEST(RelaxingValidation, ShapesMatchYoungLaplaceAt150Deg) {
   relaxing_shapes(150.0f);
+}
+
+// "A 2 mm water drop on PTFE set by its published angle behaves like one" (issue 3): the drop
+// of the sliding-onset rows (R 2 mm, Bond number 0.54) against the Young-Laplace drop of its
+// volume at PTFE's static 110 deg, at the resolution those rows use (R/s 5.3, 624 p, the
+// coarsest that reaches 110 deg with PTFE's 26 deg of hysteresis) and at the shape grid's (9.85,
+// 4003 p). The paper's liquid by the preset ("material": "ptfe": k_ift and, for the
+// hysteresis, k_ca) at 5.3, where the table holds that hysteresis, and by the static angle at
+// 9.85, where it does not; dropped, as its tables were measured. The relaxing liquid by the
+// static angle (it takes no hysteresis in degrees), put down gently, as its shape rows are.
+TEST(WettingValidation, PtfeDropHasItsPublishedShape) {
+  const materials::Material* ptfe = materials::find("ptfe");
+  ASSERT_NE(ptfe, nullptr);
+  const float theta = ptfe->static_deg;
+  for (float res : {5.3f, 9.85f}) {
+    const bool preset = res < 6;
+    const std::string how = preset ? "ptfe (preset)" : "ptfe's static angle";
+    char tag[96];
+    std::snprintf(tag, sizeof tag, "R 2.0 mm, %s, R/s %.3g, ", how.c_str(), double(res));
+    const std::string r10 = preset ? "53" : "985";  // the plot's file names
+    shape_rows(theta, 2.0e-3f, {}, Deposit::kDropped, tag, "ptfe_cohesive_" + r10 + "_",
+               {res, preset ? "ptfe" : "", "material", "material shape"});
+    std::snprintf(tag, sizeof tag, "relaxing (gentle), R 2.0 mm, ptfe's static angle, R/s %.3g, ",
+                  double(res));
+    shape_rows(theta, 2.0e-3f, relaxing_liquid(), Deposit::kGentle, tag,
+               "ptfe_relaxing_" + r10 + "_", {res, "", "material", "material shape"});
+  }
 }
 
 }  // namespace
