@@ -73,6 +73,25 @@ TEST(YoungLaplace, AngleForFootprintInvertsTheProfile) {
   }
 }
 
+// The fit's path (measure: young_laplace_angle): the drop of a given apex radius, in one
+// integration, is the drop of the angle that apex radius was solved for; the fast step agrees
+// with the reference one to ~1e-4; an apex too small to hold the volume is refused.
+TEST(YoungLaplace, DropForApexRadiusInvertsTheProfile) {
+  const double v = 8.2e-8;  // Bond number ~1
+  for (double theta : {20.0, 45.0, 90.0, 150.0, 175.0}) {
+    const SessileDrop d = young_laplace(v, theta, kLc);
+    const SessileDrop e = young_laplace_for_apex(v, d.apex_radius, kLc, kReferenceStep);
+    EXPECT_NEAR(e.contact_angle_deg, theta, 1e-3) << theta;
+    EXPECT_NEAR(e.height, d.height, 1e-6 * d.height) << theta;
+    EXPECT_NEAR(e.volume, v, 1e-9 * v) << theta;
+    const SessileDrop fast = young_laplace(v, theta, kLc, 1e-2);
+    EXPECT_NEAR(fast.height, d.height, 1e-4 * d.height) << theta;
+    EXPECT_NEAR(fast.footprint_radius, d.footprint_radius, 1e-4 * d.footprint_radius) << theta;
+  }
+  const double r_sphere = std::cbrt(3 * v / (4 * 3.14159265358979));
+  EXPECT_THROW(young_laplace_for_apex(v, 0.9 * r_sphere, kLc, 1e-2), std::runtime_error);
+}
+
 TEST(YoungLaplace, RefusesImpossibleInput) {
   EXPECT_THROW(young_laplace(-1, 90, kLc), std::invalid_argument);
   EXPECT_THROW(young_laplace(1e-9, 0, kLc), std::invalid_argument);

@@ -8,10 +8,11 @@ namespace shizuku::reference {
 
 /// An axisymmetric sessile drop resting on a horizontal plane, lengths in metres.
 struct SessileDrop {
-  double height = 0;            ///< apex above the plane
-  double footprint_radius = 0;  ///< radius of the wetted disc
-  double volume = 0;            ///< [m^3]
-  double apex_radius = 0;       ///< radius of curvature at the apex, b
+  double height = 0;             ///< apex above the plane
+  double footprint_radius = 0;   ///< radius of the wetted disc
+  double volume = 0;             ///< [m^3]
+  double apex_radius = 0;        ///< radius of curvature at the apex, b
+  double contact_angle_deg = 0;  ///< where the profile ends (young_laplace: the angle asked)
   /// Profile from apex to contact line: (r, z) with z the depth below the apex.
   std::vector<double> r, z;
 };
@@ -26,6 +27,20 @@ SessileDrop spherical_cap(double volume, double theta_deg);
 /// from the apex to phi = theta, and finds the apex radius b that gives the volume by
 /// bisection. Relative accuracy ~1e-6 in height and footprint.
 SessileDrop young_laplace(double volume, double theta_deg, double capillary_length);
+
+/// The arc-length step of young_laplace above, in units of min(b, l_c).
+inline constexpr double kReferenceStep = 2e-4;
+/// The same with another step: 1e-2 is ~50x faster, with a relative accuracy of ~1e-4 (for a
+/// fit to particles, whose surface is known to a fraction of a spacing). The profile keeps a
+/// point about every 0.01 min(b, l_c) of arc whatever the step.
+SessileDrop young_laplace(double volume, double theta_deg, double capillary_length, double step);
+
+/// The Young–Laplace drop of `volume` whose apex radius is `apex_radius` [m]: one integration
+/// from the apex until the profile holds the volume; its angle is where it ends (the angle falls
+/// as the apex radius grows). Throws where the profile closes first (the angle would pass 179.5
+/// deg). For fits, which search the apex radius instead of bisecting it at every angle.
+SessileDrop young_laplace_for_apex(double volume, double apex_radius, double capillary_length,
+                                   double step);
 
 /// Bond number of a drop: rho g R^2 / gamma with R the radius of the sphere of the same volume.
 double bond_number(double volume, double capillary_length);
