@@ -127,6 +127,42 @@ TEST_P(MeasureCap, RecoversAngleHeightFootprintVolume) {
   EXPECT_EQ(m.motion_direction.x, 1);
 }
 
+// Drops flattened by gravity: the Young–Laplace drop of the angle and volume sampled on the
+// lattice (~4000 particles). The cap fit reads them low, increasingly so with the Bond number;
+// the Young–Laplace fit recovers the angle. The printed rows are docs/measurements.md's table.
+TEST(MeasureYoungLaplace, FitRecoversTheAngleOfAFlattenedDrop) {
+  const double lc = std::sqrt(0.0728 / (1000 * 9.81));  // water [m]
+  std::printf("| R [mm] | Bo | R/s | theta | particles | cap fit | Young-Laplace fit |\n");
+  for (double resolution : {10.0, 5.0})  // as the validation's 9.85 and the incline's 4.92
+    for (double radius : {1.0e-3, 2.0e-3, 4.0e-3}) {
+      const double volume = 4.0 / 3.0 * kPi * radius * radius * radius;
+      const auto s = static_cast<float>(radius / resolution);
+      for (float theta : {45.f, 75.f, 110.f, 150.f}) {
+        const CapSample c =
+            sample_young_laplace_drop(theta, static_cast<float>(volume), s, static_cast<float>(lc));
+        ASSERT_NEAR(double(c.x.size()), 4.0 / 3.0 * kPi * std::pow(resolution, 3),
+                    0.05 * std::pow(resolution, 3) * 4);
+        MeasureInput in = input_of(cloud_of(c));
+        in.x = c.x.data(), in.y = c.y.data(), in.z = c.z.data();
+        in.spacing = s;
+        in.particle_volume = s * s * s;
+        in.capillary_length = static_cast<float>(lc);
+        const DropMetrics m = measure_drop(in);
+        std::printf("| %.0f | %.2f | %.0f | %.0f | %zu | %.2f | %.2f |\n", 1e3 * radius,
+                    radius * radius / (lc * lc), resolution, theta, c.x.size(), m.contact_angle,
+                    m.young_laplace_angle);
+        EXPECT_NEAR(m.young_laplace_angle, theta, resolution > 6 ? 2.0 : 7.0)
+            << "R " << radius << ", " << theta;
+        EXPECT_NEAR(m.height, c.height, s);
+        if (radius > 3e-3 && theta > 60) {  // Bo 2.2: the cap fit is off by more than 5 deg
+          EXPECT_GT(std::fabs(m.contact_angle - theta), 5.0) << theta;
+        }
+        in.capillary_length = 0;  // no gravity: the gravity-free drop is the cap
+        EXPECT_EQ(measure_drop(in).young_laplace_angle, measure_drop(in).contact_angle);
+      }
+    }
+}
+
 TEST(MeasureCapSweep, AnglesHoldAcrossResolutions) {
   // The lattice cuts each cap differently; 12 sizes from 3,000 to 9,000 particles sample that.
   for (float theta : {30.f, 90.f, 150.f}) {

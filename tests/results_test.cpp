@@ -96,6 +96,7 @@ TEST_F(ResultsCsv, HasHeaderAndFullPrecisionRows) {
   m.particles = 150;
   m.height = 1.23456789e-3f;
   m.contact_angle = 91.5f;
+  m.young_laplace_angle = 97.25f;
   m.centroid = {0.0f, 5e-4f, 0.0f};
   m.centroid_velocity = {-0.25f, 0.0f, 0.0f};
   csv.append(0.0, 0, m, 12, 0.005f, 1.5e-9f);
@@ -111,10 +112,10 @@ TEST_F(ResultsCsv, HasHeaderAndFullPrecisionRows) {
   EXPECT_EQ(lines[0],
             "time,step,particles,height,footprint_radius,volume,contact_angle,advancing_angle,"
             "receding_angle,centroid_x,centroid_y,centroid_z,velocity_x,velocity_y,velocity_z,"
-            "ift_particles,max_density_error,kinetic_energy");
+            "ift_particles,max_density_error,kinetic_energy,young_laplace_angle");
   EXPECT_EQ(lines[1],
             "0,0,150,0.00123456784,0,0,91.5,0,0,0,0.000500000024,0,-0.25,0,0,12,"
-            "0.00499999989,1.50000001e-09");
+            "0.00499999989,1.50000001e-09,97.25");
   EXPECT_EQ(lines[2].substr(0, 9), "0.01,420,");
   // %.9g round-trips a float: the height reads back bit for bit.
   EXPECT_EQ(std::stof(lines[1].substr(lines[1].find("150,") + 4)), m.height);

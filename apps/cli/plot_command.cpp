@@ -82,7 +82,12 @@ int plot_command(const PlotOptions& opt) {
           data +
           " using 'time':'advancing_angle' with lines lw 2 title 'advancing', \\\n"
           "     '' using 'time':'receding_angle' with lines lw 2 title 'receding', \\\n"
-          "     '' using 'time':'contact_angle' with lines lw 1 dt 2 title 'static (cap fit)'\n";
+          "     '' using 'time':'contact_angle' with lines lw 1 dt 2 title 'static (cap fit)'" +
+          // runs from before the Young–Laplace fit have no such column
+          std::string(columns.find(",young_laplace_angle,") == std::string::npos
+                          ? "\n"
+                          : ", \\\n     '' using 'time':'young_laplace_angle' with lines lw 1 "
+                            "title 'static (Young-Laplace fit)'\n");
     gp += "set output 'shape.png'\nset title " + quoted(title + ": drop shape") + " noenhanced" +
           "\nset ylabel 'length [mm]'\n"
           "plot " +

@@ -58,6 +58,7 @@ json drop_json(const DropMetrics& m) {
           {"footprint_radius", m.footprint_radius},
           {"volume", m.volume},
           {"contact_angle", m.contact_angle},
+          {"young_laplace_angle", m.young_laplace_angle},
           {"advancing_angle", m.advancing_angle},
           {"receding_angle", m.receding_angle},
           {"centroid", vec(m.centroid)},
@@ -418,6 +419,7 @@ int run_command(const RunOptions& opt) {
         if (s.wetting.contact_angle_deg >= 0) {
           t["target_contact_angle"] = s.wetting.contact_angle_deg;
           t["measured_contact_angle"] = last.contact_angle;
+          t["measured_young_laplace_angle"] = last.young_laplace_angle;
           t["resolution"] = calibration::scene_resolution(w.scene());
         }
         if (!s.wetting.material.empty()) t["material"] = s.wetting.material;
@@ -534,11 +536,13 @@ int run_command(const RunOptions& opt) {
     csv->finish();
     write_summary("completed", json::object());
     std::fprintf(stderr,
-                 "shizuku: drop: contact %.1f deg, advancing %.1f, receding %.1f, height %.3g m, "
-                 "footprint %.3g m; density error %.2f %%; results in %s\n",
-                 double(last.contact_angle), double(last.advancing_angle),
-                 double(last.receding_angle), double(last.height), double(last.footprint_radius),
-                 100.0 * loop.worst_mean_error, out.string().c_str());
+                 "shizuku: drop: contact %.1f deg (Young-Laplace fit %.1f), advancing %.1f, "
+                 "receding %.1f, height %.3g m, footprint %.3g m; density error %.2f %%; "
+                 "results in %s\n",
+                 double(last.contact_angle), double(last.young_laplace_angle),
+                 double(last.advancing_angle), double(last.receding_angle), double(last.height),
+                 double(last.footprint_radius), 100.0 * loop.worst_mean_error,
+                 out.string().c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nshizuku: run failed: %s\n", e.what());
     return kExitFailure;

@@ -17,11 +17,15 @@ struct SurfacePlane {
 };
 
 struct DropMetrics {
-  int particles = 0;               ///< particles in the measured (largest connected) drop
-  float height = 0;                ///< apex height above the liquid's base plane [m]
-  float footprint_radius = 0;      ///< radius of the wetted area (contact-line radius) [m]
-  float volume = 0;                ///< particles x particle volume [m^3]
-  float contact_angle = 0;         ///< static angle from a spherical-cap fit [deg]
+  int particles = 0;           ///< particles in the measured (largest connected) drop
+  float height = 0;            ///< apex height above the liquid's base plane [m]
+  float footprint_radius = 0;  ///< radius of the wetted area (contact-line radius) [m]
+  float volume = 0;            ///< particles x particle volume [m^3]
+  float contact_angle = 0;     ///< static angle from a spherical-cap fit [deg]
+  /// Static angle of the Young–Laplace drop of this volume that fits the surface, under the
+  /// gravity along the plane's normal (MeasureInput::capillary_length); the cap fit's angle
+  /// where there is none [deg]
+  float young_laplace_angle = 0;
   float advancing_angle = 0;       ///< front angle along the direction of motion [deg]
   float receding_angle = 0;        ///< back angle along the direction of motion [deg]
   Vec3 centroid;                   ///< [m]
@@ -40,6 +44,9 @@ struct MeasureInput {
   float spacing = 0;          ///< particle spacing s [m]
   float particle_volume = 0;  ///< volume per particle [m^3] (mass / rest density)
   SurfacePlane plane;
+  /// sqrt(gamma / (rho g_n)) [m], g_n the gravity towards the plane along its normal; 0 (no
+  /// gravity towards it) makes young_laplace_angle the cap fit's angle.
+  float capillary_length = 0;
   /// Direction of motion to use for advancing/receding when the drop is (nearly) at rest or
   /// the caller knows better (e.g. the push direction). Zero = derive from centroid velocity.
   Vec3 motion_hint{0, 0, 0};
@@ -58,5 +65,10 @@ struct CapSample {
   float footprint = 0;      ///< analytic contact-line radius
 };
 CapSample sample_spherical_cap(float theta_deg, float volume, float spacing);
+
+/// The same for the Young–Laplace drop of that angle and volume under capillary length
+/// `capillary_length` (reference::young_laplace); sphere_radius is its apex radius.
+CapSample sample_young_laplace_drop(float theta_deg, float volume, float spacing,
+                                    float capillary_length);
 
 }  // namespace shizuku

@@ -1149,6 +1149,9 @@ DropMetrics World::measure(Vec3 motion_hint) const {
   in.particle_volume = w.k.mass / w.k.rho0;
   in.plane = contact_plane();
   in.motion_hint = motion_hint;
+  // Gravity towards the plane sets the Young–Laplace shape the angle is fitted with.
+  const float g_n = -dot(w.scene.simulation.gravity, normalized(in.plane.normal));
+  if (g_n > 0) in.capillary_length = std::sqrt(w.scene.fluid.surface_tension / (w.k.rho0 * g_n));
   return measure_drop(in);
 }
 

@@ -84,7 +84,7 @@ namespace {
 constexpr const char* kMetricsHeader =
     "time,step,particles,height,footprint_radius,volume,contact_angle,advancing_angle,"
     "receding_angle,centroid_x,centroid_y,centroid_z,velocity_x,velocity_y,velocity_z,"
-    "ift_particles,max_density_error,kinetic_energy\n";
+    "ift_particles,max_density_error,kinetic_energy,young_laplace_angle\n";
 }  // namespace
 
 MetricsCsv::MetricsCsv(const std::string& path) : MetricsCsv(path, kMetricsHeader) {}
@@ -116,7 +116,8 @@ void MetricsCsv::append(double time, std::int64_t step, const DropMetrics& m, in
       << g(m.advancing_angle) << ',' << g(m.receding_angle) << ',' << g(m.centroid.x) << ','
       << g(m.centroid.y) << ',' << g(m.centroid.z) << ',' << g(m.centroid_velocity.x) << ','
       << g(m.centroid_velocity.y) << ',' << g(m.centroid_velocity.z) << ',' << ift_particles << ','
-      << g(max_density_error) << ',' << g(kinetic_energy) << '\n';
+      << g(max_density_error) << ',' << g(kinetic_energy) << ',' << g(m.young_laplace_angle)
+      << '\n';
   write(row.str());
 }
 

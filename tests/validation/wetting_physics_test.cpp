@@ -274,6 +274,10 @@ void shape_rows(float target, float radius, const FluidConfig& fluid, Deposit de
         "%s: no shape row: the footprint %.3g mm is below that of every Young-Laplace "
         "drop of this volume (up to %.0f deg); the footprint row says by how much\n",
         name, 1e3 * double(m.footprint_radius), reference::kFootprintAngleMaxDeg);
+  // The angle of the Young–Laplace drop that fits the surface particles, at every size (the
+  // cap fit reads a drop flattened by gravity low: measure_test.cpp, docs/measurements.md).
+  record(
+      {where.group, name, "angle (Young-Laplace fit)", m.young_laplace_angle, target, 5.0, false});
   if (bond < 0.5) record({"spherical-cap", name, "angle", m.contact_angle, target, 5.0, false});
   if (radius > 5e-3f)  // R > 2 l_c: on the way to a puddle
     record({"puddle", name, "height", m.height, reference::puddle_height(target, kLc), 0.15, true});

@@ -25,7 +25,8 @@
 
 namespace shizuku::io {
 
-inline constexpr std::uint32_t kCheckpointVersion = 2;  // 2: wetting.colour
+// 2: wetting.colour; 3: metrics.csv's young_laplace_angle column
+inline constexpr std::uint32_t kCheckpointVersion = 3;
 
 /// A checkpoint that cannot be used. what() is one line naming the file and the problem.
 class CheckpointError : public std::runtime_error {

@@ -6,10 +6,12 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <limits>
 #include <vector>
 
 #include "shizuku/measure.hpp"
+#include "shizuku/young_laplace.hpp"
 
 namespace shizuku {
 namespace {
@@ -301,6 +303,110 @@ double cap_angle_from_height(double V, double h) {
   return angle_deg(V / (kPi * h * h) + h / 3 - h, V / (kPi * h * h) + h / 3);
 }
 
+/// Signed distance [m] of the point (rho, y) (distance from the axis, height above the base
+/// plane) from the profile `d` (apex to contact line), positive inside the drop.
+double signed_distance(const reference::SessileDrop& d, double rho, double y) {
+  const std::size_t n = d.r.size();
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const double x0 = d.r[k], y0 = d.height - d.z[k];
+    const double ex = d.r[k + 1] - x0, ey = (d.height - d.z[k + 1]) - y0;
+    const double len2 = ex * ex + ey * ey;
+    const double t =
+        len2 > 0 ? std::clamp(((rho - x0) * ex + (y - y0) * ey) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, std::hypot(rho - x0 - t * ex, y - y0 - t * ey));
+  }
+  // Inside: below the apex and nearer the axis than the profile at that height (the depth z
+  // grows monotonically along the profile, so each height has one profile radius).
+  bool inside = false;
+  if (y < d.height) {
+    double r_at = d.footprint_radius;  // below the contact line's height: the contact line
+    for (std::size_t k = 0; k + 1 < n; ++k) {
+      const double ya = d.height - d.z[k], yb = d.height - d.z[k + 1];
+      if (y <= ya && y >= yb) {
+        r_at = ya > yb ? d.r[k + 1] + (d.r[k] - d.r[k + 1]) * (y - yb) / (ya - yb) : d.r[k];
+        break;
+      }
+    }
+    inside = rho < r_at;
+  }
+  return inside ? best : -best;
+}
+
+/// The contact angle [deg] of the Young–Laplace drop of volume V (capillary length lc) that
+/// fits the liquid–air surface particles `pts` (distance from the axis, height above the base)
+/// best, with their inset below the liquid surface free: the least-squares residual of the
+/// signed distances about their mean, minimised by golden section over the apex radius (one
+/// profile integration each; the angle falls as it grows), twice: the second time without the
+/// points more than one spacing off the first fit, over the apex radii of +-8 deg about it.
+/// The first search spans 20 deg below `guess` (the cap fit's angle, which gravity biases
+/// low: by 60 deg for a 150 deg drop of Bond number 2) to 178 deg. NaN if no profile fits.
+double fit_young_laplace(const Points<2>& pts, double V, double lc, double s, double guess) {
+  constexpr double kStep = 1e-2;  // the fast profile: ~1e-4 relative, a small part of a spacing
+  std::vector<char> keep(pts.size(), 1);
+  const double inf = std::numeric_limits<double>::infinity();
+  auto drop_for_apex = [&](double log_b, reference::SessileDrop& d) {
+    try {
+      d = reference::young_laplace_for_apex(V, std::exp(log_b), lc, kStep);
+      return true;
+    } catch (const std::exception&) {
+      return false;
+    }
+  };
+  auto cost = [&](double log_b, double* inset, double* theta) {
+    reference::SessileDrop d;
+    if (!drop_for_apex(log_b, d)) return inf;
+    double sum = 0, sum2 = 0;
+    int count = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      if (!keep[i]) continue;
+      const double dist = signed_distance(d, pts[i][0], pts[i][1]);
+      sum += dist, sum2 += dist * dist, ++count;
+    }
+    if (count == 0) return inf;
+    if (inset) *inset = sum / count;
+    if (theta) *theta = d.contact_angle_deg;
+    return sum2 - sum * sum / count;
+  };
+  auto golden = [&](double lo, double hi, double tol) {
+    const double g = 0.5 * (std::sqrt(5.0) - 1);
+    double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+    double fa = cost(a, nullptr, nullptr), fb = cost(b, nullptr, nullptr);
+    while (hi - lo > tol) {
+      if (fa < fb) {
+        hi = b, b = a, fb = fa, a = hi - g * (hi - lo), fa = cost(a, nullptr, nullptr);
+      } else {
+        lo = a, a = b, fa = fb, b = lo + g * (hi - lo), fb = cost(b, nullptr, nullptr);
+      }
+    }
+    return 0.5 * (lo + hi);
+  };
+  // log of the apex radius of the drop of angle theta (the apex radius falls as theta grows)
+  auto log_apex = [&](double theta) {
+    return std::log(reference::young_laplace(V, theta, lc, kStep).apex_radius);
+  };
+  double log_b = 0, inset = 0, theta = 0;
+  try {
+    log_b = golden(log_apex(178.0), log_apex(std::clamp(guess - 20, 2.0, 170.0)), 1e-4);
+    if (!std::isfinite(cost(log_b, &inset, &theta)))
+      return std::numeric_limits<double>::quiet_NaN();
+    reference::SessileDrop d;
+    if (!drop_for_apex(log_b, d)) return std::numeric_limits<double>::quiet_NaN();
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      keep[i] = std::fabs(signed_distance(d, pts[i][0], pts[i][1]) - inset) <= s;
+      kept += keep[i];
+    }
+    if (kept < 10) return theta;
+    log_b = golden(log_apex(std::min(178.5, theta + 8)), log_apex(std::max(1.5, theta - 8)), 1e-4);
+    if (!std::isfinite(cost(log_b, &inset, &theta)))
+      return std::numeric_limits<double>::quiet_NaN();
+  } catch (const std::exception&) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return theta;
+}
+
 /// Integral of the weight w(d) = (1 - d^2/r^2)^2 over the part of the ball of radius r that
 /// lies more than h below its centre: the "virtual neighbours" of the solid half-space.
 /// Slab by slab it is pi r^3/3 * int_{h/r}^1 (1 - u^2)^3 du; the whole ball gives 32 pi r^3/105.
@@ -449,6 +555,22 @@ DropMetrics measure_drop(const MeasureInput& in) {
   const double bias = fit_ok ? R_vol - R_fit : 0;
   m.contact_angle = static_cast<float>(theta_static);
 
+  // ---- 6b. Young–Laplace angle: the profile under gravity that fits the surface particles ----
+  // A drop flattened by gravity is no cap: the cap fit reads its angle low (a 2 mm drop that
+  // matches the 110 deg Young–Laplace drop in height and footprint reads about 97 deg), so the
+  // Young–Laplace drop of the measured volume is fitted to the same surface particles, about
+  // the sphere fit's axis (docs/measurements.md). Without gravity along the plane's normal the
+  // gravity-free drop is the cap, and this is the cap fit's angle.
+  double theta_yl = theta_static;
+  if (fit_ok && in.capillary_length > 0) {
+    Points<2> profile;
+    for (const auto& p : shell)
+      profile.push_back({std::hypot(p[0] - sc[0], p[2] - sc[2]), p[1] - z_b});
+    const double t = fit_young_laplace(profile, V, in.capillary_length, s, theta_static);
+    if (std::isfinite(t)) theta_yl = t;
+  }
+  m.young_laplace_angle = static_cast<float>(theta_yl);
+
   // ---- 7. Advancing / receding: circle fits to the front and back profiles ----
   const Vec3 v_in = m.centroid_velocity - frame.n * dot(m.centroid_velocity, frame.n);
   const Vec3 hint_in = in.motion_hint - frame.n * dot(in.motion_hint, frame.n);
@@ -557,6 +679,39 @@ CapSample sample_spherical_cap(float theta_deg, float volume, float spacing) {
         out.y.push_back(static_cast<float>(y));
         out.z.push_back(static_cast<float>(z));
       }
+  return out;
+}
+
+CapSample sample_young_laplace_drop(float theta_deg, float volume, float spacing,
+                                    float capillary_length) {
+  CapSample out;
+  if (!(spacing > 0) || !(volume > 0) || !(capillary_length > 0) ||
+      !(theta_deg > 1 && theta_deg < 179))
+    return out;
+  const reference::SessileDrop d = reference::young_laplace(volume, theta_deg, capillary_length);
+  const double s = spacing;
+  out.sphere_radius = static_cast<float>(d.apex_radius);
+  out.height = static_cast<float>(d.height);
+  out.footprint = static_cast<float>(d.footprint_radius);
+  const double widest = *std::max_element(d.r.begin(), d.r.end());
+  const int nxz = static_cast<int>(std::ceil(widest / s));
+  // The profile's segment at the current height: the depth below the apex grows along the
+  // profile, and the layers go up, so the segment moves back from the contact line.
+  std::size_t k = d.z.size() - 2;
+  for (int j = 0; (j + 0.5) * s <= d.height; ++j) {
+    const double y = (j + 0.5) * s, depth = d.height - y;
+    while (k > 0 && d.z[k] > depth) --k;
+    const double f = std::clamp((depth - d.z[k]) / (d.z[k + 1] - d.z[k]), 0.0, 1.0);
+    const double r = d.r[k] + f * (d.r[k + 1] - d.r[k]);
+    for (int i = -nxz; i <= nxz; ++i)
+      for (int l = -nxz; l <= nxz; ++l) {
+        const double x = i * s, z = l * s;
+        if (x * x + z * z > r * r) continue;
+        out.x.push_back(static_cast<float>(x));
+        out.y.push_back(static_cast<float>(y));
+        out.z.push_back(static_cast<float>(z));
+      }
+  }
   return out;
 }
 
