@@ -38,7 +38,8 @@ shizuku_apply_costs(shizuku_long_tests LABELS long)
 # The validation cases (label `validation`, scripts/validate.sh): their seconds in the whole
 # suite run with `-j2` of 2026-12-18 (commit 314165d; the two ensembles on 2 threads beside
 # another test), as COST only, so that a fresh build directory, which has no cost data yet,
-# also starts the longest first. Check with `ctest -N -L validation` (27 tests).
+# also starts the longest first. Check with `ctest -N -L validation` (28 tests; the PTFE drop's
+# cost is from its own run of 2026-12-18, alone).
 set(shizuku_validation_costs
   RelaxingValidation.SameAngleAtTwoResolutions 1521
   RelaxingValidation.ShapesMatchYoungLaplace 1273
@@ -61,6 +62,7 @@ set(shizuku_validation_costs
   SlidingValidation.OnsetOnPtfeByItsPublishedAngles 119
   WettingValidation.SameAngleAtTwoResolutions150Particles 116
   SlidingValidation.OnsetOfTheCalibrationCase 100
+  WettingValidation.PtfeDropHasItsPublishedShape 90
   SlidingValidation.OnsetBetweenTheAnglesItsCurvesWereMeasuredAt 88
   SlidingValidation.OnsetBelow90Deg 88
   SlidingValidation.OnsetOfALargerDropWithMoreHysteresis 63
