@@ -142,8 +142,8 @@ TEST(MeasureYoungLaplace, FitRecoversTheAngleOfAFlattenedDrop) {
             sample_young_laplace_drop(theta, static_cast<float>(volume), s, static_cast<float>(lc));
         ASSERT_NEAR(double(c.x.size()), 4.0 / 3.0 * kPi * std::pow(resolution, 3),
                     0.05 * std::pow(resolution, 3) * 4);
-        MeasureInput in = input_of(cloud_of(c));
-        in.x = c.x.data(), in.y = c.y.data(), in.z = c.z.data();
+        const Cloud cl = cloud_of(c);
+        MeasureInput in = input_of(cl);
         in.spacing = s;
         in.particle_volume = s * s * s;
         in.capillary_length = static_cast<float>(lc);
@@ -157,8 +157,15 @@ TEST(MeasureYoungLaplace, FitRecoversTheAngleOfAFlattenedDrop) {
         if (radius > 3e-3 && theta > 60) {  // Bo 2.2: the cap fit is off by more than 5 deg
           EXPECT_GT(std::fabs(m.contact_angle - theta), 5.0) << theta;
         }
-        in.capillary_length = 0;  // no gravity: the gravity-free drop is the cap
-        EXPECT_EQ(measure_drop(in).young_laplace_angle, measure_drop(in).contact_angle);
+        // The fit leaves the cap fit alone; without gravity towards the plane the gravity-free
+        // drop is the cap; turned off, it reads NaN.
+        in.capillary_length = 0;
+        const DropMetrics flat = measure_drop(in);
+        EXPECT_EQ(flat.contact_angle, m.contact_angle);
+        EXPECT_EQ(flat.young_laplace_angle, flat.contact_angle);
+        in.capillary_length = static_cast<float>(lc);
+        in.fit_young_laplace = false;
+        EXPECT_TRUE(std::isnan(measure_drop(in).young_laplace_angle));
       }
     }
 }

@@ -83,13 +83,15 @@ TEST(YoungLaplace, DropForApexRadiusInvertsTheProfile) {
     const SessileDrop e = young_laplace_for_apex(v, d.apex_radius, kLc, kReferenceStep);
     EXPECT_NEAR(e.contact_angle_deg, theta, 1e-3) << theta;
     EXPECT_NEAR(e.height, d.height, 1e-6 * d.height) << theta;
-    EXPECT_NEAR(e.volume, v, 1e-9 * v) << theta;
+    EXPECT_NEAR(e.footprint_radius, d.footprint_radius, 1e-6 * d.footprint_radius) << theta;
     const SessileDrop fast = young_laplace(v, theta, kLc, 1e-2);
     EXPECT_NEAR(fast.height, d.height, 1e-4 * d.height) << theta;
     EXPECT_NEAR(fast.footprint_radius, d.footprint_radius, 1e-4 * d.footprint_radius) << theta;
   }
   const double r_sphere = std::cbrt(3 * v / (4 * 3.14159265358979));
   EXPECT_THROW(young_laplace_for_apex(v, 0.9 * r_sphere, kLc, 1e-2), std::runtime_error);
+  EXPECT_THROW(young_laplace(v, 90, kLc, 0.0), std::invalid_argument);  // would never end
+  EXPECT_THROW(young_laplace_for_apex(v, r_sphere, kLc, 0.5), std::invalid_argument);
 }
 
 TEST(YoungLaplace, RefusesImpossibleInput) {

@@ -535,14 +535,16 @@ int run_command(const RunOptions& opt) {
     progress.finish(w.time(), w.steps(), session_particle_steps);
     csv->finish();
     write_summary("completed", json::object());
+    char yl[32] = "none";  // no profile fits the drop
+    if (std::isfinite(last.young_laplace_angle))
+      std::snprintf(yl, sizeof yl, "%.1f", double(last.young_laplace_angle));
     std::fprintf(stderr,
-                 "shizuku: drop: contact %.1f deg (Young-Laplace fit %.1f), advancing %.1f, "
+                 "shizuku: drop: contact %.1f deg (Young-Laplace fit %s), advancing %.1f, "
                  "receding %.1f, height %.3g m, footprint %.3g m; density error %.2f %%; "
                  "results in %s\n",
-                 double(last.contact_angle), double(last.young_laplace_angle),
-                 double(last.advancing_angle), double(last.receding_angle), double(last.height),
-                 double(last.footprint_radius), 100.0 * loop.worst_mean_error,
-                 out.string().c_str());
+                 double(last.contact_angle), yl, double(last.advancing_angle),
+                 double(last.receding_angle), double(last.height), double(last.footprint_radius),
+                 100.0 * loop.worst_mean_error, out.string().c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nshizuku: run failed: %s\n", e.what());
     return kExitFailure;

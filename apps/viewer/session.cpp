@@ -98,7 +98,7 @@ void Session::apply_inputs() {
 void Session::maybe_measure() {
   if (world_->time() + 1e-12 < next_measure_) return;
   Vec3 hint = key_accel + drag_accel;
-  last_metrics = world_->measure(hint);
+  last_metrics = world_->measure(hint, false);  // the viewer shows no Young–Laplace angle
   history.add(float(world_->time()), last_metrics);
   next_measure_ = world_->time() + measure_every;
 }

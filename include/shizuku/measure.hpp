@@ -24,7 +24,8 @@ struct DropMetrics {
   float contact_angle = 0;     ///< static angle from a spherical-cap fit [deg]
   /// Static angle of the Young–Laplace drop of this volume that fits the surface, under the
   /// gravity along the plane's normal (MeasureInput::capillary_length); the cap fit's angle
-  /// where there is none [deg]
+  /// where there is none; NaN where no profile fits or MeasureInput::fit_young_laplace is off
+  /// [deg]
   float young_laplace_angle = 0;
   float advancing_angle = 0;       ///< front angle along the direction of motion [deg]
   float receding_angle = 0;        ///< back angle along the direction of motion [deg]
@@ -47,6 +48,9 @@ struct MeasureInput {
   /// sqrt(gamma / (rho g_n)) [m], g_n the gravity towards the plane along its normal; 0 (no
   /// gravity towards it) makes young_laplace_angle the cap fit's angle.
   float capillary_length = 0;
+  /// The Young–Laplace fit costs ~40x the rest (7 ms for 150 particles): callers that do not
+  /// read young_laplace_angle (the viewer, the calibrations) may turn it off.
+  bool fit_young_laplace = true;
   /// Direction of motion to use for advancing/receding when the drop is (nearly) at rest or
   /// the caller knows better (e.g. the push direction). Zero = derive from centroid velocity.
   Vec3 motion_hint{0, 0, 0};

@@ -187,8 +187,9 @@ class World {
   /// The plane of the solid the drop rests on (the solid with most fluid particles in its band;
   /// the first solid if none). For measurements.
   SurfacePlane contact_plane() const;
-  /// Measures the largest drop on its contact plane (see measure.hpp).
-  DropMetrics measure(Vec3 motion_hint = {}) const;
+  /// Measures the largest drop on its contact plane (see measure.hpp); without
+  /// `fit_young_laplace` its young_laplace_angle is NaN, and the measurement ~40x cheaper.
+  DropMetrics measure(Vec3 motion_hint = {}, bool fit_young_laplace = true) const;
 
  private:
   struct Impl;

@@ -28,11 +28,13 @@ SessileDrop spherical_cap(double volume, double theta_deg);
 /// bisection. Relative accuracy ~1e-6 in height and footprint.
 SessileDrop young_laplace(double volume, double theta_deg, double capillary_length);
 
-/// The arc-length step of young_laplace above, in units of min(b, l_c).
-inline constexpr double kReferenceStep = 2e-4;
-/// The same with another step: 1e-2 is ~50x faster, with a relative accuracy of ~1e-4 (for a
-/// fit to particles, whose surface is known to a fraction of a spacing). The profile keeps a
-/// point about every 0.01 min(b, l_c) of arc whatever the step.
+/// The arc-length step of young_laplace above, in units of min(b, l_c), and the largest one
+/// the variants below take.
+inline constexpr double kReferenceStep = 2e-4, kMaxStep = 0.1;
+/// The same with another step (0 < step <= kMaxStep, else std::invalid_argument): 1e-2 is
+/// ~50x faster, with a relative accuracy of ~1e-4 (for a fit to particles, whose surface is
+/// known to a fraction of a spacing). The profile keeps a point about every 0.01 min(b, l_c)
+/// of arc, or every step where the step is longer.
 SessileDrop young_laplace(double volume, double theta_deg, double capillary_length, double step);
 
 /// The Young–Laplace drop of `volume` whose apex radius is `apex_radius` [m]: one integration

@@ -1135,7 +1135,7 @@ SurfacePlane World::contact_plane() const {
   return {p / float(count), normalized(nrm)};
 }
 
-DropMetrics World::measure(Vec3 motion_hint) const {
+DropMetrics World::measure(Vec3 motion_hint, bool fit_young_laplace) const {
   const Impl& w = *impl_;
   MeasureInput in;
   in.x = w.f.x.data();
@@ -1149,6 +1149,7 @@ DropMetrics World::measure(Vec3 motion_hint) const {
   in.particle_volume = w.k.mass / w.k.rho0;
   in.plane = contact_plane();
   in.motion_hint = motion_hint;
+  in.fit_young_laplace = fit_young_laplace;
   // Gravity towards the plane sets the Young–Laplace shape the angle is fitted with.
   const float g_n = -dot(w.scene.simulation.gravity, normalized(in.plane.normal));
   if (g_n > 0) in.capillary_length = std::sqrt(w.scene.fluid.surface_tension / (w.k.rho0 * g_n));

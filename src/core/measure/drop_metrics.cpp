@@ -340,7 +340,8 @@ double signed_distance(const reference::SessileDrop& d, double rho, double y) {
 /// profile integration each; the angle falls as it grows), twice: the second time without the
 /// points more than one spacing off the first fit, over the apex radii of +-8 deg about it.
 /// The first search spans 20 deg below `guess` (the cap fit's angle, which gravity biases
-/// low: by 60 deg for a 150 deg drop of Bond number 2) to 178 deg. NaN if no profile fits.
+/// low: by 60 deg for a 150 deg drop of Bond number 2) to 178 deg, and from 2 deg if its best
+/// is that lower end (a drop far from any Young–Laplace shape). NaN if no profile fits.
 double fit_young_laplace(const Points<2>& pts, double V, double lc, double s, double guess) {
   constexpr double kStep = 1e-2;  // the fast profile: ~1e-4 relative, a small part of a spacing
   std::vector<char> keep(pts.size(), 1);
@@ -387,7 +388,10 @@ double fit_young_laplace(const Points<2>& pts, double V, double lc, double s, do
   };
   double log_b = 0, inset = 0, theta = 0;
   try {
-    log_b = golden(log_apex(178.0), log_apex(std::clamp(guess - 20, 2.0, 170.0)), 1e-4);
+    const double lowest = std::clamp(guess - 20, 2.0, 170.0), log_b_low = log_apex(lowest);
+    log_b = golden(log_apex(178.0), log_b_low, 1e-4);
+    if (log_b > log_b_low - 1e-3 && lowest > 2.0)
+      log_b = golden(log_apex(178.0), log_apex(2.0), 1e-4);
     if (!std::isfinite(cost(log_b, &inset, &theta)))
       return std::numeric_limits<double>::quiet_NaN();
     reference::SessileDrop d;
@@ -560,14 +564,17 @@ DropMetrics measure_drop(const MeasureInput& in) {
   // matches the 110 deg Young–Laplace drop in height and footprint reads about 97 deg), so the
   // Young–Laplace drop of the measured volume is fitted to the same surface particles, about
   // the sphere fit's axis (docs/measurements.md). Without gravity along the plane's normal the
-  // gravity-free drop is the cap, and this is the cap fit's angle.
-  double theta_yl = theta_static;
-  if (fit_ok && in.capillary_length > 0) {
+  // gravity-free drop is the cap, and this is the cap fit's angle; NaN where the fit was not
+  // asked for, or where no sphere or no profile fits.
+  double theta_yl = std::numeric_limits<double>::quiet_NaN();
+  if (!in.fit_young_laplace) {
+  } else if (!(in.capillary_length > 0)) {
+    theta_yl = theta_static;
+  } else if (fit_ok) {
     Points<2> profile;
     for (const auto& p : shell)
       profile.push_back({std::hypot(p[0] - sc[0], p[2] - sc[2]), p[1] - z_b});
-    const double t = fit_young_laplace(profile, V, in.capillary_length, s, theta_static);
-    if (std::isfinite(t)) theta_yl = t;
+    theta_yl = fit_young_laplace(profile, V, in.capillary_length, s, theta_static);
   }
   m.young_laplace_angle = static_cast<float>(theta_yl);
 

@@ -93,6 +93,7 @@ SessileDrop spherical_cap(double volume, double theta_deg) {
   const double R = std::cbrt(3.0 * volume / (kPi * (1 - c) * (1 - c) * (2 + c)));
   SessileDrop d;
   d.apex_radius = R;
+  d.contact_angle_deg = theta_deg;
   d.height = R * (1 - c);
   d.footprint_radius = R * std::sin(th);
   d.volume = volume;
@@ -106,6 +107,8 @@ SessileDrop young_laplace(double volume, double theta_deg, double capillary_leng
 SessileDrop young_laplace(double volume, double theta_deg, double capillary_length, double step) {
   if (!(volume > 0) || !(capillary_length > 0) || !(theta_deg > 0.5 && theta_deg < 179.5))
     throw std::invalid_argument("young_laplace: need volume > 0, l_c > 0, 0.5 < theta < 179.5");
+  if (!(step > 0 && step <= kMaxStep))
+    throw std::invalid_argument("young_laplace: need 0 < step <= 0.1");
   const double lc = capillary_length;
   const double v = volume / (lc * lc * lc);  // dimensionless volume
   const double theta = radians(theta_deg);
@@ -135,6 +138,8 @@ SessileDrop young_laplace_for_apex(double volume, double apex_radius, double cap
                                    double step) {
   if (!(volume > 0) || !(capillary_length > 0) || !(apex_radius > 0))
     throw std::invalid_argument("young_laplace_for_apex: need volume, apex radius and l_c > 0");
+  if (!(step > 0 && step <= kMaxStep))
+    throw std::invalid_argument("young_laplace_for_apex: need 0 < step <= 0.1");
   const double lc = capillary_length;
   // Up to 179.5 deg: a profile that closes before it holds the volume has no such drop.
   SessileDrop d =
