@@ -36,37 +36,37 @@ set(shizuku_long_tests
 shizuku_apply_costs(shizuku_long_tests LABELS long)
 
 # The validation cases (label `validation`, scripts/validate.sh): their seconds in the whole
-# suite run with `-j2` of 2026-12-18 (commit 314165d; the two ensembles on 2 threads beside
-# another test), as COST only, so that a fresh build directory, which has no cost data yet,
-# also starts the longest first. Check with `ctest -N -L validation` (28 tests; the PTFE drop's
-# cost is from its own run of 2026-12-18, alone).
+# suite run with `-j2` of 2026-12-19 (commit 6887d8f, 2235 s on the 2-core AMD EPYC host; the
+# two ensembles on 2 threads beside another test), as COST only, so that a fresh build
+# directory, which has no cost data yet, also starts the longest first. Check with
+# `ctest -N -L validation` (28 tests).
 set(shizuku_validation_costs
-  RelaxingValidation.SameAngleAtTwoResolutions 1521
-  RelaxingValidation.ShapesMatchYoungLaplace 1273
-  KineticHysteresisValidation.PushLeftEnsembleOnTheRelaxingLiquid 833
-  RelaxingValidation.ShapesMatchYoungLaplaceAt45Deg 688
-  RelaxingValidation.ShapesMatchYoungLaplaceAt75Deg 672
-  KineticHysteresisValidation.PushLeftEnsembleAdvancingExceedsRecedingWithKca 647
-  RelaxingValidation.ShapesMatchYoungLaplaceAt150Deg 573
-  WettingValidation.ShapesMatchYoungLaplaceAt45Deg 434
-  WettingValidation.ShapesMatchYoungLaplaceAt125Deg 428
-  WettingValidation.ShapesMatchYoungLaplaceAt100Deg 420
-  WettingValidation.ShapesMatchYoungLaplaceAt75Deg 418
-  RelaxingValidation.LowAngleAtTwoResolutions 398
-  WettingValidation.SameAngleAtTwoResolutions1200Particles 312
-  SlidingValidation.RetentionCurveReproduces 260
-  SlidingValidation.KineticModelRaisesAdvancingMinusRecedingAtEverySpeed 252
-  WettingValidation.SettledAngleDoesNotDependOnTheDeposit 245
-  RelaxingValidation.LowAngleDoesNotDependOnTheDeposit 147
-  SlidingValidation.OnsetAt110DegBetweenTheCurvesResolutions 139
-  SlidingValidation.OnsetOnPtfeByItsPublishedAngles 119
-  WettingValidation.SameAngleAtTwoResolutions150Particles 116
-  SlidingValidation.OnsetOfTheCalibrationCase 100
-  WettingValidation.PtfeDropHasItsPublishedShape 90
-  SlidingValidation.OnsetBetweenTheAnglesItsCurvesWereMeasuredAt 88
-  SlidingValidation.OnsetBelow90Deg 88
-  SlidingValidation.OnsetOfALargerDropWithMoreHysteresis 63
-  WettingValidation.FastAngleAt1200Particles 52
-  WettingValidation.FreeHemisphereRoundsUpIntoASphere 37
-  SlidingValidation.FastHysteresisHoldsWhatTiltRunsWithoutIt 25)
+  RelaxingValidation.SameAngleAtTwoResolutions 604
+  RelaxingValidation.ShapesMatchYoungLaplace 493
+  KineticHysteresisValidation.PushLeftEnsembleOnTheRelaxingLiquid 377
+  KineticHysteresisValidation.PushLeftEnsembleAdvancingExceedsRecedingWithKca 296
+  RelaxingValidation.ShapesMatchYoungLaplaceAt45Deg 267
+  RelaxingValidation.ShapesMatchYoungLaplaceAt75Deg 258
+  RelaxingValidation.ShapesMatchYoungLaplaceAt150Deg 219
+  WettingValidation.ShapesMatchYoungLaplaceAt45Deg 204
+  WettingValidation.ShapesMatchYoungLaplaceAt75Deg 179
+  RelaxingValidation.LowAngleAtTwoResolutions 169
+  WettingValidation.ShapesMatchYoungLaplaceAt100Deg 169
+  WettingValidation.ShapesMatchYoungLaplaceAt125Deg 163
+  WettingValidation.PtfeDropHasItsPublishedShape 161
+  SlidingValidation.KineticModelRaisesAdvancingMinusRecedingAtEverySpeed 130
+  WettingValidation.SameAngleAtTwoResolutions1200Particles 124
+  SlidingValidation.RetentionCurveReproduces 115
+  WettingValidation.SettledAngleDoesNotDependOnTheDeposit 95
+  SlidingValidation.OnsetAt110DegBetweenTheCurvesResolutions 67
+  WettingValidation.SameAngleAtTwoResolutions150Particles 63
+  RelaxingValidation.LowAngleDoesNotDependOnTheDeposit 62
+  SlidingValidation.OnsetOnPtfeByItsPublishedAngles 49
+  SlidingValidation.OnsetOfTheCalibrationCase 46
+  SlidingValidation.OnsetBelow90Deg 39
+  SlidingValidation.OnsetBetweenTheAnglesItsCurvesWereMeasuredAt 38
+  SlidingValidation.OnsetOfALargerDropWithMoreHysteresis 29
+  WettingValidation.FastAngleAt1200Particles 21
+  WettingValidation.FreeHemisphereRoundsUpIntoASphere 13
+  SlidingValidation.FastHysteresisHoldsWhatTiltRunsWithoutIt 11)
 shizuku_apply_costs(shizuku_validation_costs)
