@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs, builds and runs the long validation tests (CTest label `validation`; with -j2, 88
-# min on 2 cores in one go on 2026-12-18, docs/calibration.md#validation): the
+# Installs, builds and runs the long validation tests (CTest label `validation`; with -j2, 37
+# min on the 2-core AMD EPYC host of 2026-12-19, 88 min on the slower one of 2026-12-18,
+# docs/calibration.md#validation): the
 # kinetic contact-angle ensemble, the wetting-physics cases (angles at two resolutions, shapes
 # against Young-Laplace, puddle height, for the cohesive and the relaxing liquid) and the
 # incline cases (sliding onset against Furmidge, the kinetic model's advancing - receding
