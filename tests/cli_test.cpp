@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -116,6 +117,7 @@ TEST_F(Cli, BadCalibrationValuesAreNamed) {
   // (arguments, what the message must say); each exits 2
   const std::pair<const char*, const char*> cases[] = {
       {"calibrate --k-ca 0.2,-1", "--k-ca: must be from 0 to 10 gamma s, got -1"},
+      {"calibrate --k-ca 0.2 --young-laplace", "--young-laplace: only for the angle tables"},
       {"calibrate --resolutions 1", "--resolutions: R/s must be from 2 to 40, got 1"},
       {"calibrate --relaxing-betas 0.5,-0.2",
        "--relaxing-betas: beta must be from 0 to 5, got -0.2"},
@@ -169,8 +171,9 @@ TEST_F(Cli, GoodRunWritesTheResultFiles) {
        {"particles", "boundary_particles", "steps", "sim_time", "wall_seconds", "liquid",
         "particle_steps_per_second", "max_density_error", "ift_particles"})
     EXPECT_TRUE(s.contains(key)) << key;
-  for (const char* key : {"height", "footprint_radius", "volume", "contact_angle",
-                          "advancing_angle", "receding_angle", "centroid", "centroid_velocity"})
+  for (const char* key :
+       {"height", "footprint_radius", "volume", "contact_angle", "young_laplace_angle",
+        "advancing_angle", "receding_angle", "centroid", "centroid_velocity"})
     EXPECT_TRUE(s["drop"].contains(key)) << key;
   EXPECT_EQ(s["particles"], 60);
   EXPECT_TRUE(s["notes"].empty()) << "the default liquid and plate have nothing to note";
@@ -185,6 +188,30 @@ TEST_F(Cli, GoodRunWritesTheResultFiles) {
   EXPECT_TRUE(fs::exists(out / "frames" / "fluid.pvd"));
   EXPECT_TRUE(fs::exists(out / "frames" / "fluid_000003.vtu"));
   EXPECT_FALSE(fs::exists(out / "frames" / "fluid_000004.vtu"));
+}
+
+// --young-laplace: the table holds the Young–Laplace fit's angles and says so. On the
+// 150-particle calibration drop that fit reads 2-3 deg above the cap fit (measured 87.4 vs
+// 84.7 at k_ift 0.5 after 0.1 s): gravity flattens even a 0.65 mm drop.
+TEST_F(Cli, CalibrateByTheYoungLaplaceFit) {
+  auto table = [&](const std::string& flag, const std::string& name) {
+    const fs::path csv = dir_ / name;
+    const Result r = run_shizuku("calibrate --resolutions 3.3 --k-ift 0.25,0.5 --duration 0.1 " +
+                                 flag + " --threads 2 --out " + csv.string());
+    EXPECT_EQ(r.status, 0) << r.output;
+    std::ifstream in(csv);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string yl = table("--young-laplace", "yl.csv"), cap = table("", "cap.csv");
+  EXPECT_NE(yl.find("by the Young-Laplace fit"), std::string::npos) << yl;
+  EXPECT_NE(cap.find("by the spherical-cap fit"), std::string::npos) << cap;
+  // The last row (k_ift 0.5): "3.3...,0.5...,ANGLE".
+  auto last_angle = [](const std::string& t) {
+    const std::string row = t.substr(t.rfind('\n', t.size() - 2) + 1);
+    return std::stod(row.substr(row.rfind(',') + 1));
+  };
+  EXPECT_GT(last_angle(yl), last_angle(cap) + 0.5) << yl << cap;
+  EXPECT_LT(last_angle(yl), last_angle(cap) + 10) << yl << cap;
 }
 
 TEST_F(Cli, ColourThatReversesTheWallNormalIsNoted) {

@@ -31,6 +31,30 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+/// The settled drop's angle: the cap fit's (what the shipped tables hold) or, with
+/// --young-laplace, the Young–Laplace fit's.
+float angle_of(const World& w, const CalibrateOptions& opt) {
+  const DropMetrics m = w.measure({}, opt.young_laplace);
+  return opt.young_laplace ? m.young_laplace_angle : m.contact_angle;
+}
+
+/// The estimator, for the tables' comment lines.
+std::string estimator(const CalibrateOptions& opt) {
+  return opt.young_laplace ? "the Young-Laplace fit (--young-laplace)" : "the spherical-cap fit";
+}
+
+/// False (and says which) where a point has no angle: the Young–Laplace fit found no profile.
+bool all_measured(const calibration::Table& table) {
+  for (const calibration::Point& p : table.points)
+    if (!std::isfinite(p.angle)) {
+      std::fprintf(stderr,
+                   "shizuku: no table: no Young-Laplace profile fits the drop at R/s %g, %g\n",
+                   double(p.resolution), double(p.value));
+      return false;
+    }
+  return true;
+}
+
 /// Runs one calibration experiment single-threaded and returns the settled angle.
 float settled_angle(float resolution, float k_ift, const CalibrateOptions& opt, int placement = 0) {
   SceneConfig sc = calibration::experiment(resolution, k_ift, opt.beta, opt.c, placement);
@@ -38,7 +62,7 @@ float settled_angle(float resolution, float k_ift, const CalibrateOptions& opt, 
   World w(sc);
   w.set_threads(1);
   while (w.time() < opt.duration) w.step(opt.duration - w.time());
-  return w.measure().contact_angle;
+  return angle_of(w, opt);
 }
 
 /// A progress bar over independent runs, printed as each finishes.
@@ -189,7 +213,7 @@ float relaxing_angle(float resolution, float beta, float cap_deg, const Calibrat
   w.set_threads(1);
   const double end = sc.simulation.duration;
   while (w.time() < end) w.step(end - w.time());
-  return w.measure().contact_angle;
+  return angle_of(w, opt);
 }
 
 /// The relaxing liquid's tables: for each resolution and beta (data/relaxing_angle_calibration.csv)
@@ -264,6 +288,7 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
   }
   if (spread > 0)
     std::printf("note: at %d point(s) the two deposits differ by more than 5 deg\n", spread);
+  if (!all_measured(table)) return 1;
   if (!opt.out.empty()) {
     std::string command = option + " ", res;
     for (float b : values) command += std::to_string(b).substr(0, 5) + ",";
@@ -274,9 +299,10 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
     const std::string comment =
         "Static contact angle of the relaxing liquid (calibration::relaxing_experiment)\n" +
         against + " (k_ift 0), for drops of resolution R/s: the mean of the\n" +
-        "angles settled from caps of 45 and 110 deg. Written by `shizuku calibrate " +
-        command.substr(0, command.size() - 1) + " --resolutions " + res.substr(0, res.size() - 1) +
-        "`\n(" + (opt.duration_given ? std::to_string(opt.duration) + " s" : "0.2 s") +
+        "angles settled from caps of 45 and 110 deg, by " + estimator(opt) +
+        ". Written by `shizuku calibrate " + command.substr(0, command.size() - 1) +
+        " --resolutions " + res.substr(0, res.size() - 1) + "`\n(" +
+        (opt.duration_given ? std::to_string(opt.duration) + " s" : "0.2 s") +
         " per run); rebuild to embed it.";
     const std::string csv = calibration::to_csv(table, comment);
     try {
@@ -328,6 +354,12 @@ int calibrate_command(const CalibrateOptions& opt) {
   if (opt.angle_given && !(opt.angle > 0.0f && opt.angle < 180.0f)) {
     std::fprintf(stderr, "shizuku: --angle: must be between 0 and 180 deg, got %g\n",
                  double(opt.angle));
+    return kExitBadInput;
+  }
+  if (opt.young_laplace && !opt.k_ca.empty()) {
+    std::fprintf(stderr,
+                 "shizuku: --young-laplace: only for the angle tables (--k-ca measures sliding "
+                 "onsets, not angles)\n");
     return kExitBadInput;
   }
   if (opt.liquid_given && opt.k_ca.empty()) {
@@ -389,10 +421,13 @@ int calibrate_command(const CalibrateOptions& opt) {
     std::printf("%10.3f %8.3f %10.2f %8.2f\n", double(p.resolution), double(p.value),
                 double(p.angle), double(sd));
   }
+  if (!all_measured(table)) return 1;
   if (!opt.out.empty()) {
     const std::string comment =
         "Static contact angle of the calibration experiment (include/shizuku/calibration.hpp)\n"
-        "against Abe k_ift [gamma s], for drops of resolution R/s. Written by `shizuku "
+        "against Abe k_ift [gamma s], for drops of resolution R/s, by " +
+        estimator(opt) +
+        ". Written by `shizuku "
         "calibrate`\n(duration " +
         std::to_string(opt.duration) + " s, mean of " + std::to_string(np) +
         " placement(s) per point); rebuild to embed it.";

@@ -56,6 +56,9 @@ struct CalibrateOptions {
   /// Given: the relaxing liquid's colour table instead (data/relaxing_colour_calibration.csv):
   /// the same experiment at calibration::kRelaxingColourBeta for each colour of the solid.
   std::vector<float> relaxing_colours;
+  /// Measure each run's angle by the Young–Laplace fit (DropMetrics::young_laplace_angle)
+  /// instead of the cap fit the shipped tables were measured with (docs/calibration.md).
+  bool young_laplace = false;
   bool duration_given = false;     ///< --duration was given (else each experiment's own)
   bool resolutions_given = false;  ///< --resolutions was given (else each table's own)
   /// Options of the k_ift table given beside --relaxing-betas or --k-ca (refused there).

@@ -59,6 +59,9 @@ int main(int argc, char** argv) {
   cal_cmd->add_option("--out", cal.out,
                       "Write the table (CSV), e.g. data/contact_angle_calibration.csv");
   cal_cmd->add_option("--threads", cal.threads, "Runs in parallel (0 = all cores)");
+  cal_cmd->add_flag("--young-laplace", cal.young_laplace,
+                    "Angle tables: measure each drop by the Young-Laplace fit instead of the "
+                    "spherical-cap fit the shipped tables were measured with");
   cal_cmd->add_option("--placements", cal.placements,
                       "k_ift table: drops per point at other spots of the plate; the table "
                       "holds their mean angle (default 1)");
