@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 namespace shizuku::reference {
 namespace {
@@ -85,6 +86,17 @@ SessileDrop integrate_profile(double b, double theta, bool keep_profile, double 
   return out;
 }
 
+/// A drop integrated in units of l_c, in metres.
+SessileDrop in_metres(SessileDrop d, double lc) {
+  d.height *= lc;
+  d.footprint_radius *= lc;
+  d.apex_radius *= lc;
+  d.volume *= lc * lc * lc;
+  for (double& x : d.r) x *= lc;
+  for (double& x : d.z) x *= lc;
+  return d;
+}
+
 }  // namespace
 
 SessileDrop spherical_cap(double volume, double theta_deg) {
@@ -125,13 +137,7 @@ SessileDrop young_laplace(double volume, double theta_deg, double capillary_leng
     (integrate_profile(mid, theta, false, step).volume < v ? lo : hi) = mid;
   }
   SessileDrop d = integrate_profile(std::sqrt(lo * hi), theta, true, step);
-  d.height *= lc;
-  d.footprint_radius *= lc;
-  d.apex_radius *= lc;
-  d.volume *= lc * lc * lc;
-  for (double& x : d.r) x *= lc;
-  for (double& x : d.z) x *= lc;
-  return d;
+  return in_metres(std::move(d), lc);
 }
 
 SessileDrop young_laplace_for_apex(double volume, double apex_radius, double capillary_length,
@@ -147,13 +153,7 @@ SessileDrop young_laplace_for_apex(double volume, double apex_radius, double cap
   if (d.volume < volume / (lc * lc * lc) * (1 - 1e-9))
     throw std::runtime_error(
         "young_laplace_for_apex: the profile closes before it holds the volume");
-  d.height *= lc;
-  d.footprint_radius *= lc;
-  d.apex_radius *= lc;
-  d.volume *= lc * lc * lc;
-  for (double& x : d.r) x *= lc;
-  for (double& x : d.z) x *= lc;
-  return d;
+  return in_metres(std::move(d), lc);
 }
 
 double bond_number(double volume, double capillary_length) {
