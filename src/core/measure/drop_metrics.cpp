@@ -567,10 +567,10 @@ DropMetrics measure_drop(const MeasureInput& in) {
   // gravity-free drop is the cap, and this is the cap fit's angle; NaN where the fit was not
   // asked for, or where no sphere or no profile fits.
   double theta_yl = std::numeric_limits<double>::quiet_NaN();
-  if (!in.fit_young_laplace) {
-  } else if (!(in.capillary_length > 0)) {
+  const bool gravity = in.capillary_length > 0;
+  if (in.fit_young_laplace && !gravity) {
     theta_yl = theta_static;
-  } else if (fit_ok) {
+  } else if (in.fit_young_laplace && fit_ok) {
     Points<2> profile;
     for (const auto& p : shell)
       profile.push_back({std::hypot(p[0] - sc[0], p[2] - sc[2]), p[1] - z_b});
