@@ -55,7 +55,8 @@ TiltRun tilt_run(const SceneConfig& sc, float tilt_deg, int threads) {
   w.set_gravity({g * std::sin(tilt_deg * kDeg), -g * std::cos(tilt_deg * kDeg), 0});
   run_until(kSettle + kTransient);
   const Vec3 downhill{1, 0, 0};
-  DropMetrics m = w.measure(downhill);
+  // Only the angles along the slope and the width are read: no Young–Laplace fit.
+  DropMetrics m = w.measure(downhill, false);
   const double x0 = m.centroid.x, t0 = w.time();
   TiltRun out;
   out.tilt = tilt_deg;
@@ -65,7 +66,7 @@ TiltRun tilt_run(const SceneConfig& sc, float tilt_deg, int threads) {
   const float x_stop = sc.solids[0].max.x - 2.5f * sc.solids[0].max.z / 3;
   for (int f = 1; f <= kFrames; ++f) {
     run_until(t0 + f * kWindow / kFrames);
-    m = w.measure(downhill);
+    m = w.measure(downhill, false);
     out.adv += m.advancing_angle;
     out.rec += m.receding_angle;
     out.width += 2 * m.footprint_radius;

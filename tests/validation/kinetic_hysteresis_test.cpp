@@ -37,7 +37,7 @@ Hysteresis run(SceneConfig sc) {
   int nb = 0;
   for (int frame = 1; frame * 0.01 <= sc.simulation.duration + 1e-6; ++frame) {
     testing::run_until(w, frame * 0.01);
-    const DropMetrics m = w.measure(push);
+    const DropMetrics m = w.measure(push, false);  // adv and rec only
     const double t = w.time();
     if (t > sc.forces[0].start - 0.1 && t <= sc.forces[0].start + 1e-6)
       h.before += m.advancing_angle - m.receding_angle, ++nb;

@@ -260,7 +260,7 @@ void shape_rows(float target, float radius, const FluidConfig& fluid, Deposit de
   const reference::SessileDrop yl = reference::young_laplace(v, target, kLc);
   const double theta_a = reference::angle_for_footprint(v, m.footprint_radius, kLc);
   const reference::SessileDrop same_footprint = reference::young_laplace(v, theta_a, kLc);
-  char name[96];
+  char name[160];
   std::snprintf(name, sizeof name, "%sBo %.2f, target %.0f deg (%d p)", tag.c_str(), bond,
                 double(target), m.particles);
   record({where.group, name, "height", m.height, yl.height, 0.10, true});

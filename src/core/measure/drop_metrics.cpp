@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <exception>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "shizuku/measure.hpp"
@@ -354,7 +355,8 @@ double fit_young_laplace(const Points<2>& pts, double V, double lc, double s, do
       return false;
     }
   };
-  auto cost = [&](double log_b, double* inset, double* theta) {
+  // The residual of the drop of apex radius exp(log_b); with `fitted`, that drop too.
+  auto cost = [&](double log_b, double* inset, reference::SessileDrop* fitted) {
     reference::SessileDrop d;
     if (!drop_for_apex(log_b, d)) return inf;
     double sum = 0, sum2 = 0;
@@ -366,8 +368,9 @@ double fit_young_laplace(const Points<2>& pts, double V, double lc, double s, do
     }
     if (count == 0) return inf;
     if (inset) *inset = sum / count;
-    if (theta) *theta = d.contact_angle_deg;
-    return sum2 - sum * sum / count;
+    const double residual = sum2 - sum * sum / count;
+    if (fitted) *fitted = std::move(d);
+    return residual;
   };
   auto golden = [&](double lo, double hi, double tol) {
     const double g = 0.5 * (std::sqrt(5.0) - 1);
@@ -386,29 +389,28 @@ double fit_young_laplace(const Points<2>& pts, double V, double lc, double s, do
   auto log_apex = [&](double theta) {
     return std::log(reference::young_laplace(V, theta, lc, kStep).apex_radius);
   };
-  double log_b = 0, inset = 0, theta = 0;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   try {
     const double lowest = std::clamp(guess - 20, 2.0, 170.0), log_b_low = log_apex(lowest);
-    log_b = golden(log_apex(178.0), log_b_low, 1e-4);
-    if (log_b > log_b_low - 1e-3 && lowest > 2.0)
-      log_b = golden(log_apex(178.0), log_apex(2.0), 1e-4);
-    if (!std::isfinite(cost(log_b, &inset, &theta)))
-      return std::numeric_limits<double>::quiet_NaN();
+    const double log_b_high = log_apex(178.0);
+    double log_b = golden(log_b_high, log_b_low, 1e-4);
+    if (log_b > log_b_low - 1e-3 && lowest > 2.0) log_b = golden(log_b_high, log_apex(2.0), 1e-4);
+    double inset = 0;
     reference::SessileDrop d;
-    if (!drop_for_apex(log_b, d)) return std::numeric_limits<double>::quiet_NaN();
+    if (!std::isfinite(cost(log_b, &inset, &d))) return nan;
     std::size_t kept = 0;
     for (std::size_t i = 0; i < pts.size(); ++i) {
       keep[i] = std::fabs(signed_distance(d, pts[i][0], pts[i][1]) - inset) <= s;
       kept += keep[i];
     }
+    const double theta = d.contact_angle_deg;
     if (kept < 10) return theta;
     log_b = golden(log_apex(std::min(178.5, theta + 8)), log_apex(std::max(1.5, theta - 8)), 1e-4);
-    if (!std::isfinite(cost(log_b, &inset, &theta)))
-      return std::numeric_limits<double>::quiet_NaN();
+    if (!std::isfinite(cost(log_b, nullptr, &d))) return nan;
+    return d.contact_angle_deg;
   } catch (const std::exception&) {
-    return std::numeric_limits<double>::quiet_NaN();
+    return nan;
   }
-  return theta;
 }
 
 /// Integral of the weight w(d) = (1 - d^2/r^2)^2 over the part of the ball of radius r that
