@@ -159,8 +159,12 @@ GP
 }
 ptfe_plot
 
-bash scripts/plot_onsets.sh "$rows" "$root/docs/images/validation_onsets.png" ||
-  echo "validate: a plot failed (see above); the table is still written"
+# Every onset case in one plot: only from a whole run (a subset's rows would redraw it with
+# the cases it ran alone; scripts/plot_onsets.sh redraws it from any table).
+if [[ "$report" == "$root/docs/validation.md" ]]; then
+  bash scripts/plot_onsets.sh "$rows" "$root/docs/images/validation_onsets.png" ||
+    echo "validate: a plot failed (see above); the table is still written"
+fi
 
 pass=$(grep -c '| pass |' "$rows" || true)
 total=$(grep -c '^| ' "$rows" || true)
