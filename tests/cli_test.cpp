@@ -205,6 +205,9 @@ TEST_F(Cli, CalibrateByTheYoungLaplaceFit) {
   const std::string yl = table("--young-laplace", "yl.csv"), cap = table("", "cap.csv");
   EXPECT_NE(yl.find("by the Young-Laplace fit"), std::string::npos) << yl;
   EXPECT_NE(cap.find("by the spherical-cap fit"), std::string::npos) << cap;
+  // and the line the library reads (the cap fit's table has none: the default)
+  EXPECT_NE(yl.find("\nfit=young-laplace\n"), std::string::npos) << yl;
+  EXPECT_EQ(cap.find("fit="), std::string::npos) << cap;
   // The last row (k_ift 0.5): "3.3...,0.5...,ANGLE".
   auto last_angle = [](const std::string& t) {
     const std::string row = t.substr(t.rfind('\n', t.size() - 2) + 1);

@@ -303,6 +303,36 @@ TEST(ContactAngleTable, InterpolatesBetweenResolutionsInLogSpace) {
   EXPECT_THROW(calibration::parse_csv("nonsense\n"), std::invalid_argument);
 }
 
+TEST(ContactAngleTable, TableSaysWhichFitMeasuredIt) {
+  const std::string rows = "resolution,beta,angle_deg\n4,0.2,140\n4,1,100\n";
+  EXPECT_EQ(calibration::parse_csv(rows).fit, calibration::AngleFit::kSphericalCap);
+  EXPECT_EQ(calibration::parse_csv("fit=spherical-cap\n" + rows).fit,
+            calibration::AngleFit::kSphericalCap);
+  calibration::Table t = calibration::parse_csv("# by goniometer\nfit=young-laplace\n" + rows);
+  EXPECT_EQ(t.fit, calibration::AngleFit::kYoungLaplace);
+  const std::string csv = calibration::to_csv(t, "round trip");
+  EXPECT_NE(csv.find("fit=young-laplace\n"), std::string::npos) << csv;
+  EXPECT_EQ(calibration::parse_csv(csv).fit, calibration::AngleFit::kYoungLaplace);
+  t.fit = calibration::AngleFit::kSphericalCap;  // the default is written as before: no line
+  EXPECT_EQ(calibration::to_csv(t, "").find("fit="), std::string::npos);
+  try {
+    calibration::parse_csv("fit=sphere\n" + rows, "x.csv");
+    ADD_FAILURE() << "an unknown fit was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("x.csv, line 1: expected fit=spherical-cap or "
+                                         "fit=young-laplace, got 'fit=sphere'"),
+              std::string::npos)
+        << e.what();
+  }
+  DropMetrics m;
+  m.contact_angle = 100;
+  m.young_laplace_angle = 108;
+  EXPECT_EQ(calibration::angle_by(m, calibration::AngleFit::kSphericalCap), 100.0f);
+  EXPECT_EQ(calibration::angle_by(m, calibration::AngleFit::kYoungLaplace), 108.0f);
+  // The relaxing liquid's two tables continue each other: one fit.
+  EXPECT_EQ(calibration::shipped_relaxing().fit, calibration::shipped_relaxing_colour().fit);
+}
+
 TEST(ContactAngleTable, BetaTableInvertsItsFallingCurve) {
   // A beta table: the angle falls as adhesion grows; noise must not fold the inverse.
   const calibration::Table t = calibration::parse_csv(
@@ -507,7 +537,9 @@ std::array<float, 2> settled_from_both_caps(float angle_deg, float* colour = nul
     World w(sc);
     if (colour) *colour = w.scene().solids[0].wetting.colour;
     testing::run_until(w, sc.simulation.duration);
-    settled[std::size_t(i)] = w.measure().contact_angle;
+    // by the fit the table was measured with: the angle the table promises
+    settled[std::size_t(i)] =
+        calibration::angle_by(w.measure(), calibration::shipped_relaxing().fit);
     std::printf("from a %.0f deg cap: %.1f deg\n", double(calibration::kRelaxingCaps[i]),
                 double(settled[std::size_t(i)]));
   }

@@ -244,6 +244,8 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
   calibration::Table table;
   table.parameter = by_colour ? calibration::Parameter::kColour : calibration::Parameter::kBeta;
   table.beta = calibration::kRelaxingColourBeta;  // written only for the colour table
+  table.fit = opt.young_laplace ? calibration::AngleFit::kYoungLaplace
+                                : calibration::AngleFit::kSphericalCap;
   // the experiment at one point: beta swept, or the colour at the fixed beta
   auto run = [&opt, by_colour](float r, float value, float cap) {
     return by_colour ? relaxing_angle(r, calibration::kRelaxingColourBeta, cap, opt, value)
@@ -391,6 +393,8 @@ int calibrate_command(const CalibrateOptions& opt) {
   calibration::Table table;
   table.beta = opt.beta;
   table.c = opt.c;
+  table.fit = opt.young_laplace ? calibration::AngleFit::kYoungLaplace
+                                : calibration::AngleFit::kSphericalCap;
   for (float r : opt.resolutions)
     for (float k : opt.k_ift) table.points.push_back({r, k, 0});
   // One job per point and placement; a point's angle is the mean over its placements.

@@ -420,6 +420,9 @@ int run_command(const RunOptions& opt) {
           t["target_contact_angle"] = s.wetting.contact_angle_deg;
           t["measured_contact_angle"] = last.contact_angle;
           t["measured_young_laplace_angle"] = last.young_laplace_angle;
+          // How the table that set the angle measured it: the angle to compare with the target.
+          t["calibrated_by"] =
+              calibration::fit_name(calibration::shipped_for(w.scene().fluid.liquid).fit);
           t["resolution"] = calibration::scene_resolution(w.scene());
         }
         if (!s.wetting.material.empty()) t["material"] = s.wetting.material;

@@ -18,6 +18,10 @@
 
 #include "shizuku/config.hpp"
 
+namespace shizuku {
+struct DropMetrics;
+}
+
 namespace shizuku::calibration {
 
 /// The wetting constant a table sweeps: Abe k_ift (the cohesive liquid, at a fixed beta) or the
@@ -31,8 +35,15 @@ struct Point {
   float angle = 0;       ///< measured static angle [deg]; a mean over placements where measured so
 };
 
+/// How a table's angles were read off the settled drops: by the spherical-cap fit
+/// (DropMetrics::contact_angle) or by the Young–Laplace fit (DropMetrics::young_laplace_angle,
+/// `shizuku calibrate --young-laplace`). A drop the table sets to an angle has that angle by
+/// that fit; the two differ where gravity flattens the drop (docs/measurements.md).
+enum class AngleFit { kSphericalCap, kYoungLaplace };
+
 struct Table {
   Parameter parameter = Parameter::kKift;
+  AngleFit fit = AngleFit::kSphericalCap;  ///< the line "fit=young-laplace"; cap fit without
   float beta = 0.9f;  ///< Akinci adhesion a k_ift or colour table was measured with
   float c = 15.0f;    ///< Abe threshold
   std::vector<Point> points;
@@ -60,8 +71,14 @@ RelaxingWetting relaxing_wetting_for(float angle_deg, float resolution);
 std::pair<float, float> relaxing_angle_range(float resolution);
 /// The table for a liquid.
 const Table& shipped_for(LiquidModel liquid);
+/// The angle of a settled drop as a table with `fit` reads it: its contact_angle or its
+/// young_laplace_angle.
+float angle_by(const DropMetrics& m, AngleFit fit);
+/// "spherical-cap" or "young-laplace", as in the table's fit= line and summary.json.
+const char* fit_name(AngleFit fit);
 
-/// Parses the CSV form (comment lines '#', "beta=..", "c=..", the header
+/// Parses the CSV form (comment lines '#', "beta=..", "c=..", "fit=spherical-cap" or
+/// "fit=young-laplace" (how its angles were measured; the cap fit if absent), the header
 /// resolution,k_ift,angle_deg or resolution,beta,angle_deg, rows; each resolution's angle
 /// must grow with k_ift or fall as beta grows). Throws std::invalid_argument naming `source`
 /// and the line on bad input.

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "contact_angle_calibration_data.hpp"  // k*CalibrationCsv, generated from data/
+#include "shizuku/measure.hpp"
 #include "wetting/materials.hpp"
 
 namespace shizuku::calibration {
@@ -91,6 +92,16 @@ Table parse_csv(const std::string& text, const std::string& source) {
       beta_line |= line[0] == 'b';
       continue;
     }
+    if (line.rfind("fit=", 0) == 0) {
+      const std::string fit = line.substr(4);
+      if (fit == fit_name(AngleFit::kYoungLaplace))
+        t.fit = AngleFit::kYoungLaplace;
+      else if (fit == fit_name(AngleFit::kSphericalCap))
+        t.fit = AngleFit::kSphericalCap;
+      else
+        fail("expected fit=spherical-cap or fit=young-laplace, got '" + line + "'");
+      continue;
+    }
     if (!header) {
       if (line == "resolution,beta,angle_deg")
         t.parameter = Parameter::kBeta;
@@ -133,6 +144,7 @@ std::string to_csv(const Table& t, const std::string& comment) {
   std::istringstream c(comment);
   for (std::string line; std::getline(c, line);) out << "# " << line << "\n";
   if (t.parameter != Parameter::kBeta) out << "beta=" << t.beta << "\n";
+  if (t.fit != AngleFit::kSphericalCap) out << "fit=" << fit_name(t.fit) << "\n";
   out << "c=" << t.c << "\nresolution," << parameter_name(t.parameter) << ",angle_deg\n";
   char buf[96];
   for (const Point& p : t.points) {
@@ -165,8 +177,16 @@ const Table& shipped_relaxing() {
 }
 
 const Table& shipped_relaxing_colour() {
-  static const Table table = shipped_table(
-      kRelaxingColourCalibrationCsv, "data/relaxing_colour_calibration.csv", Parameter::kColour);
+  static const Table table = [] {
+    Table t = shipped_table(kRelaxingColourCalibrationCsv, "data/relaxing_colour_calibration.csv",
+                            Parameter::kColour);
+    // The colour table continues the beta table below its range: one angle, one fit.
+    if (t.fit != shipped_relaxing().fit)
+      throw std::logic_error(
+          "data/relaxing_colour_calibration.csv and data/relaxing_angle_calibration.csv: "
+          "measured by different fits (the fit= line); remeasure one");
+    return t;
+  }();
   return table;
 }
 
@@ -185,6 +205,14 @@ RelaxingWetting relaxing_wetting_for(float angle_deg, float resolution) {
 
 const Table& shipped_for(LiquidModel liquid) {
   return liquid == LiquidModel::kRelaxing ? shipped_relaxing() : shipped();
+}
+
+float angle_by(const DropMetrics& m, AngleFit fit) {
+  return fit == AngleFit::kYoungLaplace ? m.young_laplace_angle : m.contact_angle;
+}
+
+const char* fit_name(AngleFit fit) {
+  return fit == AngleFit::kYoungLaplace ? "young-laplace" : "spherical-cap";
 }
 
 std::pair<float, float> angle_range(const Table& t, float resolution) {
