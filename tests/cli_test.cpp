@@ -239,6 +239,9 @@ TEST_F(Cli, ColourThatReversesTheWallNormalIsNoted) {
   ASSERT_EQ(s["notes"].size(), 1u);
   EXPECT_NE(s["notes"][0].get<std::string>().find("solids[0] (plate)"), std::string::npos);
   EXPECT_GT(s["wetting"][0]["colour"].get<double>(), 0.7);
+  // The relaxing liquid's tables are measured by the Young-Laplace fit: that is the angle its
+  // target means.
+  EXPECT_EQ(s["wetting"][0]["calibrated_by"], "young-laplace");
 }
 
 }  // namespace

@@ -406,8 +406,9 @@ TEST(ContactAngleTable, RelaxingLiquidTakesLowAnglesFromTheSolidsColour) {
     EXPECT_FLOAT_EQ(lo, calibration::angle_range(by_colour, res).first);
     EXPECT_FLOAT_EQ(hi, calibration::angle_range(by_beta, res).second);
     EXPECT_LE(lo, 45.0f) << "the relaxing liquid reaches 45 deg at R/s " << res;
-    EXPECT_GE(hi, 150.0f) << "and 150 deg (beta below 0.3)";
-    EXPECT_LT(calibration::value_for(by_beta, 150, res), 0.3f);
+    EXPECT_GE(hi, 165.0f) << "and 165 deg (beta below 0.3, by the Young-Laplace fit)";
+    EXPECT_GT(calibration::value_for(by_beta, 150, res), 0.3f);  // 150 deg: beta about 0.5
+    EXPECT_LT(calibration::value_for(by_beta, 150, res), 0.7f);
     const float beta_lo = calibration::angle_range(by_beta, res).first;
     EXPECT_LT(calibration::angle_range(by_colour, res).second, hi);
     EXPECT_GT(calibration::angle_range(by_colour, res).second, beta_lo)

@@ -79,6 +79,19 @@ DropMetrics settle(float radius, float resolution, float angle_deg, float durati
 
 const double kLc = std::sqrt(0.0728 / (1000 * 9.81));  // capillary length of water [m]
 
+/// A settled drop's angle as the liquid's tables measure it (calibration::AngleFit): the angle
+/// its target means. And the row's name for it.
+calibration::AngleFit table_fit(const FluidConfig& fluid) {
+  return calibration::shipped_for(fluid.liquid).fit;
+}
+float table_angle(const DropMetrics& m, const FluidConfig& fluid) {
+  return calibration::angle_by(m, table_fit(fluid));
+}
+const char* table_angle_name(const FluidConfig& fluid) {
+  return table_fit(fluid) == calibration::AngleFit::kYoungLaplace ? "angle (Young-Laplace fit)"
+                                                                  : "angle";
+}
+
 // The fast case CI runs (ctest test `validation_fast`): 75 deg at 1200 particles (75.3 deg
 // in the native build, 74.8 in the ASan one; 90 deg gave 88.4 and 93.9). (Not 150:
 // single 150-particle runs are chaotic, and a build with another summation order, the ASan
@@ -108,7 +121,7 @@ PlacementMean placement_mean(float resolution, float target, int placements,
   for (int p = 0; p < placements; ++p) {
     const DropMetrics m =
         settle(1.0e-3f, resolution, target, 0.3f, nullptr, fluid, kFirstPlacement + p);
-    angles.push_back(m.contact_angle);
+    angles.push_back(table_angle(m, fluid));
     particles = m.particles;
   }
   const auto [mean, sd] = calibration::mean_and_sd(angles);
@@ -159,13 +172,14 @@ TEST(WettingValidation, FreeHemisphereRoundsUpIntoASphere) {
           free_hemisphere_aspect(relaxing_liquid()), 1.0, 0.1, false, ""});
 }
 
-/// Settled angle of a 1 mm drop (1204 particles) deposited as a cap of `cap_deg`.
+/// Settled angle of a 1 mm drop (1204 particles) deposited as a cap of `cap_deg`, by the fit
+/// of the liquid's tables.
 float settled_from_cap(SceneConfig sc, float cap_deg) {
   sc.drops[0].cap_angle_deg = cap_deg;
   sc.drops[0].center = {0, sc.simulation.particle_spacing, 0};  // base one spacing up
   World w(sc);
   testing::run_until(w, 0.3);
-  const float a = w.measure().contact_angle;
+  const float a = table_angle(w.measure(), sc.fluid);
   std::printf("deposited as a %.0f deg cap: settled at %.1f deg\n", double(cap_deg), double(a));
   return a;
 }
@@ -197,8 +211,9 @@ TEST(RelaxingValidation, LowAngleDoesNotDependOnTheDeposit) {
 
 // The relaxing liquid in degrees (its beta table, data/relaxing_angle_calibration.csv),
 // deposited the third way, as a sphere one spacing above the plate, at R/s 4.924 and 9.85
-// (500 and 4000 particles: spacing 2x apart). 150 deg is near the table's top (beta 0.15).
-// Single 500-particle drops scatter (150 deg, placements 0-7: 146.7-157.4 deg, sd 3.6), so
+// (500 and 4000 particles: spacing 2x apart), each angle by the fit the tables were measured
+// with (table_angle). Single 500-particle drops scatter (150 deg, placements 0-7: 146.7-157.4
+// deg by the cap fit, sd 3.6, 2026-12-17), so
 // that row is the mean of eight placements, 32 and up as in same_angle_rows; the 4000-particle
 // row is one drop (placement 32).
 TEST(RelaxingValidation, SameAngleAtTwoResolutions) {
@@ -213,7 +228,7 @@ TEST(RelaxingValidation, SameAngleAtTwoResolutions) {
       else
         std::snprintf(name, sizeof name, "relaxing, target %.0f deg, R/s %.2f (%d p)",
                       double(target), double(res), a.particles);
-      record({"relaxing", name, "angle", a.mean, target, 5.0, false});
+      record({"relaxing", name, table_angle_name(relaxing_liquid()), a.mean, target, 5.0, false});
     }
   }
 }
@@ -230,7 +245,8 @@ TEST(RelaxingValidation, LowAngleAtTwoResolutions) {
     char name[80];
     std::snprintf(name, sizeof name, "relaxing (gentle), target 60 deg (colour), R/s %.2f (%d p)",
                   double(res), m.particles);
-    record({"relaxing", name, "angle", m.contact_angle, 60.0, 5.0, false});
+    record({"relaxing", name, table_angle_name(relaxing_liquid()),
+            table_angle(m, relaxing_liquid()), 60.0, 5.0, false});
   }
 }
 
@@ -345,7 +361,7 @@ TEST(RelaxingValidation, ShapesMatchYoungLaplaceAt75Deg) {
   relaxing_shapes(75.0f);
 }
 
-// And near the top of its beta table (beta about 0.15), the end of the 45-150 deg grid.
+// And at 150 deg (beta about 0.5 by the Young-Laplace fit), the end of the 45-150 deg grid.
 TEST(RelaxingValidation, ShapesMatchYoungLaplaceAt150Deg) {
   relaxing_shapes(150.0f);
 }
