@@ -294,7 +294,23 @@ void shape_rows(float target, float radius, const FluidConfig& fluid, Deposit de
   // cap fit reads a drop flattened by gravity low: measure_test.cpp, docs/measurements.md).
   record(
       {where.group, name, "angle (Young-Laplace fit)", m.young_laplace_angle, target, 5.0, false});
-  if (bond < 0.5) record({"spherical-cap", name, "angle", m.contact_angle, target, 5.0, false});
+  // Small drops: the spherical cap of the same volume and target angle, where the Young-Laplace
+  // drop is one within 5 % in height and footprint (a 1 mm drop up to 110 deg: at 125 deg its
+  // footprint is 5.1 % wider than the cap's, at 150 deg 17 %).
+  const reference::SessileDrop cap = reference::spherical_cap(v, target);
+  if (std::fabs(cap.height / yl.height - 1) < 0.05 &&
+      std::fabs(cap.footprint_radius / yl.footprint_radius - 1) < 0.05) {
+    record({"spherical-cap", name, "height", m.height, cap.height, 0.10, true});
+    record(
+        {"spherical-cap", name, "footprint", m.footprint_radius, cap.footprint_radius, 0.10, true});
+    record({"spherical-cap", name, "angle", m.contact_angle, target, 5.0, false});
+  } else if (bond < 0.5) {
+    std::printf(
+        "%s: no spherical-cap rows: the Young-Laplace drop is %+.1f %% / %+.1f %% off "
+        "the cap's height / footprint\n",
+        name, 100 * (cap.height / yl.height - 1),
+        100 * (cap.footprint_radius / yl.footprint_radius - 1));
+  }
   if (radius > 5e-3f)  // R > 2 l_c: on the way to a puddle
     record({"puddle", name, "height", m.height, reference::puddle_height(target, kLc), 0.15, true});
   const std::string path =
