@@ -244,6 +244,28 @@ TEST(ViewerSession, AdvanceToLandsOnTheTimeAndMeasures) {
   EXPECT_GE(s.advance_frame(1.0 / 60), 1);
 }
 
+TEST(ViewerSession, FitsTheYoungLaplaceAngleNowAndThen) {
+  // The Young-Laplace fit costs ~40x the rest of a measurement: the session refits it every
+  // young_laplace_every simulated seconds and carries it in between.
+  Session s(push_left_scene());
+  s.world().set_threads(1);
+  s.young_laplace_every = 1.0;  // once, at the start (reset)
+  s.reset();
+  const float first = s.young_laplace_angle;
+  s.advance_to(0.01);
+  EXPECT_GE(s.history.size(), 4u);
+  auto same = [](float a, float b) { return (std::isnan(a) && std::isnan(b)) || a == b; };
+  EXPECT_TRUE(same(s.young_laplace_angle, first)) << s.young_laplace_angle << " " << first;
+  EXPECT_TRUE(same(s.last_metrics.young_laplace_angle, first));
+  s.young_laplace_every = 0.002;
+  s.reset();
+  s.advance_to(0.03);  // the drop has met the plate
+  EXPECT_GT(s.young_laplace_angle, 0.0f);
+  EXPECT_LT(s.young_laplace_angle, 180.0f);
+  EXPECT_EQ(s.last_metrics.young_laplace_angle, s.young_laplace_angle);
+  EXPECT_FALSE(same(s.young_laplace_angle, first)) << "refitted as the drop moved";
+}
+
 TEST(ViewerSession, TiltPushWettingDropAndReset) {
   Session s(push_left_scene());
   s.world().set_threads(1);

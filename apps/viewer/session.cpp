@@ -29,6 +29,8 @@ void Session::reset() {
   world_ = std::make_unique<World>(sc);
   history.clear();
   next_measure_ = 0;
+  next_fit_ = 0;
+  young_laplace_angle = std::numeric_limits<float>::quiet_NaN();
   last_metrics = {};
   apply_inputs();
   world_->refresh();
@@ -98,7 +100,13 @@ void Session::apply_inputs() {
 void Session::maybe_measure() {
   if (world_->time() + 1e-12 < next_measure_) return;
   Vec3 hint = key_accel + drag_accel;
-  last_metrics = world_->measure(hint, false);  // the viewer shows no Young–Laplace angle
+  const bool fit = world_->time() + 1e-12 >= next_fit_;  // the costly fit, now and then
+  last_metrics = world_->measure(hint, fit);
+  if (fit) {
+    young_laplace_angle = last_metrics.young_laplace_angle;
+    next_fit_ = world_->time() + young_laplace_every;
+  }
+  last_metrics.young_laplace_angle = young_laplace_angle;
   history.add(float(world_->time()), last_metrics);
   next_measure_ = world_->time() + measure_every;
 }

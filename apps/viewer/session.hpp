@@ -3,6 +3,7 @@
 // only translates input into calls on this class and draws its world. Unit-tested without GL.
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -61,6 +62,12 @@ class Session {
   MetricHistory history;
   DropMetrics last_metrics;
   double measure_every = 2e-3;
+  /// The Young–Laplace fit's angle (DropMetrics::young_laplace_angle), the angle the relaxing
+  /// liquid's tables promise: fitted at most every `young_laplace_every` simulated seconds, as
+  /// it costs ~40x the rest of a measurement (7 ms at 150 particles, 34 ms at 4,200); NaN
+  /// until the first fit. last_metrics.young_laplace_angle holds it too.
+  float young_laplace_angle = std::numeric_limits<float>::quiet_NaN();
+  double young_laplace_every = 0.05;
 
   /// Figures of the last frame, for the readouts.
   int last_substeps = 0;
@@ -80,6 +87,7 @@ class Session {
   WettingConfig wetting_;
   std::unique_ptr<World> world_;
   double next_measure_ = 0;
+  double next_fit_ = 0;
 };
 
 /// Bounds of the fluid in the world (drawing) frame, the plate tilted by `tilt`.

@@ -486,6 +486,18 @@ class App {
       const DropMetrics& m = session_.last_metrics;
       ImGui::Text("angle %.0f  adv %.0f  rec %.0f deg", m.contact_angle, m.advancing_angle,
                   m.receding_angle);
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("spherical-cap fit; advancing and receding along the motion");
+      if (std::isfinite(session_.young_laplace_angle))
+        ImGui::Text("Young-Laplace fit %.0f deg", session_.young_laplace_angle);
+      else
+        ImGui::Text("Young-Laplace fit -");
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "the angle of the Young-Laplace drop that fits the surface (refitted "
+            "every %.2f s of simulated time); the relaxing liquid's angle tables "
+            "are measured by it, the cohesive liquid's by the cap fit",
+            session_.young_laplace_every);
       ImGui::Text("height %.2f  footprint %.2f mm", m.height * 1e3f, m.footprint_radius * 1e3f);
       ImGui::Text("speed %.1f mm/s", length(m.centroid_velocity) * 1e3f);
       const MetricHistory& hst = session_.history;
