@@ -16,6 +16,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <limits>
+#include <string>
 
 #include "drop_fixture.hpp"
 #include "report.hpp"
@@ -51,12 +53,15 @@ Hysteresis run(SceneConfig sc) {
 
 /// The ensemble: the scene at six start offsets, with `k_ca` and without the term; the means of
 /// adv - rec while sliding and of its change from before the push, with minus without, are
-/// one-sided rows (at least 5 deg).
+/// one-sided rows (at least 5 deg). A start where either drop does not slide (fewer than ten
+/// moving frames: held by k_ca, or pinned) has no "while sliding" to compare: it is left out
+/// of the means, and the case's name says how many were (NaN rows, failing, if all were).
 void ensemble(const SceneConfig& scene, float k_ca, const std::string& name) {
   const float s = scene.simulation.particle_spacing;
   const float offsets[6][2] = {{0, 0},       {0.3f, 0.1f},  {0.15f, 0.35f},
                                {0.4f, 0.2f}, {0.1f, 0.45f}, {0.45f, 0.3f}};
   double with_change = 0, without_change = 0, with_moving = 0, without_moving = 0;
+  int slid = 0;
   for (const auto& o : offsets) {
     SceneConfig sc = scene;
     sc.drops[0].center = {o[0] * s, 1.5e-3f, o[1] * s};
@@ -65,24 +70,32 @@ void ensemble(const SceneConfig& scene, float k_ca, const std::string& name) {
     const Hysteresis a = run(sc);
     sc.solids[0].wetting.k_ca = 0;
     const Hysteresis b = run(sc);
-    ASSERT_GE(a.moving_frames, 10);
-    ASSERT_GE(b.moving_frames, 10);
+    if (a.moving_frames < 10 || b.moving_frames < 10) {
+      std::printf("offset (%.2f, %.2f) s: held (%d moving frames with k_ca, %d without)\n",
+                  double(o[0]), double(o[1]), a.moving_frames, b.moving_frames);
+      continue;
+    }
     std::printf(
         "offset (%.2f, %.2f) s: adv - rec while sliding %.1f (change %.1f) with k_ca, "
         "%.1f (change %.1f) without\n",
         double(o[0]), double(o[1]), a.moving, a.moving - a.before, b.moving, b.moving - b.before);
-    with_change += (a.moving - a.before) / 6;
-    without_change += (b.moving - b.before) / 6;
-    with_moving += a.moving / 6;
-    without_moving += b.moving / 6;
+    ++slid;
+    with_change += a.moving - a.before;
+    without_change += b.moving - b.before;
+    with_moving += a.moving;
+    without_moving += b.moving;
   }
+  const double n = slid > 0 ? slid : std::numeric_limits<double>::quiet_NaN();
+  with_change /= n, without_change /= n, with_moving /= n, without_moving /= n;
   std::printf(
-      "ensemble of 6: adv - rec while sliding %.1f with k_ca, %.1f without; change from "
+      "ensemble of %d: adv - rec while sliding %.1f with k_ca, %.1f without; change from "
       "before the push %.1f with, %.1f without\n",
-      with_moving, without_moving, with_change, without_change);
-  validation::record({"kinetic ensemble", name, "adv - rec sliding, with - without",
+      slid, with_moving, without_moving, with_change, without_change);
+  const std::string case_name =
+      slid == 6 ? name : name + " (" + std::to_string(6 - slid) + " held, not in the means)";
+  validation::record({"kinetic ensemble", case_name, "adv - rec sliding, with - without",
                       with_moving - without_moving, 5.0, 0.0, false, "°", true});
-  validation::record({"kinetic ensemble", name, "change from before push, with - without",
+  validation::record({"kinetic ensemble", case_name, "change from before push, with - without",
                       with_change - without_change, 5.0, 0.0, false, "°", true});
 }
 
