@@ -26,7 +26,7 @@ for a in "$@"; do
 done
 rows="$root/build/validation-rows.md"
 data="$root/build/validation-data"
-rm -rf "$data" "$rows"
+rm -rf "$data" "$rows" "$rows.incomplete"
 mkdir -p "$data"
 # Tests run side by side (ctest -j N) get one OpenMP thread each: with a team of all cores in
 # each of them, the threads outnumber the cores and every OpenMP barrier waits for a
@@ -48,6 +48,11 @@ seconds=$(($(date +%s) - start))
 # from the table, which says so.
 incomplete=$(grep -E '^[[:space:]]*[0-9]+ - .* \((Timeout|SEGFAULT|Subprocess aborted|Exception|Not Run|Child aborted|ILLEGAL|BUS|OTHER_FAULT|Failed to start)' \
   "$root/build/validation-ctest.log" | sed -E 's/^[[:space:]]*[0-9]+ - //' | paste -sd ';' - || true)
+# And tests that stopped at a fatal assertion (ASSERT_*; the report writer lists them): the
+# rows after it are missing too.
+if [[ -s "$rows.incomplete" ]]; then
+  incomplete+="${incomplete:+;}$(paste -sd ';' "$rows.incomplete")"
+fi
 # The tree that was measured: HEAD, and whether tracked files differed from it.
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 if [[ -n "$(git status --porcelain --untracked-files=no -- src include tests data 2>/dev/null)" ]]; then
@@ -200,7 +205,7 @@ tmp="$report.tmp"
     sort -t$'\t' -k1,1n -k2,2n -k3,3n -k4,4n -k5,5n | cut -f6-
   echo
   echo "$pass of $total rows pass."
-  [[ -n "$incomplete" ]] && { echo; echo "**Incomplete:** these tests stopped before writing their rows: ${incomplete//;/, }."; }
+  [[ -n "$incomplete" ]] && { echo; echo "**Incomplete:** these tests stopped before writing all their rows: ${incomplete//;/, }."; }
   for img in validation_shapes validation_shapes_relaxing validation_shapes_relaxing_low \
     validation_shapes_relaxing_150 validation_ptfe validation_sliding validation_onsets validation_kinetic; do
     [[ -s "docs/images/$img.png" ]] && { echo; echo "![$img]($images/$img.png)"; }

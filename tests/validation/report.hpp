@@ -59,12 +59,17 @@ inline std::string data_path(const std::string& name) {
   return dir ? std::string(dir) + "/" + name : std::string();
 }
 
-/// Writes the rows as Markdown where asked.
+/// Writes the rows as Markdown where asked, and to <that file>.incomplete the tests whose rows
+/// may be missing: those that stopped at a fatal assertion (ASSERT_*: the rows after it were
+/// never recorded). scripts/validate.sh names them in the report. (A test may record no rows
+/// by design: SlidingValidation.FastHysteresisHoldsWhatTiltRunsWithoutIt only expects.)
 class ReportWriter : public ::testing::Environment {
  public:
   void TearDown() override {
     const char* path = std::getenv("SHIZUKU_VALIDATION_REPORT");
-    if (!path || rows().empty()) return;
+    if (!path) return;
+    write_incomplete(std::string(path) + ".incomplete");
+    if (rows().empty()) return;
     std::ofstream out(path, std::ios::app);
     for (const Row& r : rows()) {
       char line[320];
@@ -74,6 +79,22 @@ class ReportWriter : public ::testing::Environment {
                     r.pass() ? "pass" : "**fail**");
       out << line;
     }
+  }
+
+ private:
+  static void write_incomplete(const std::string& path) {
+    const ::testing::UnitTest* unit = ::testing::UnitTest::GetInstance();
+    std::string lines;
+    for (int i = 0; i < unit->total_test_suite_count(); ++i) {
+      const ::testing::TestSuite* suite = unit->GetTestSuite(i);
+      for (int j = 0; j < suite->total_test_count(); ++j) {
+        const ::testing::TestInfo* t = suite->GetTestInfo(j);
+        if (!t->should_run()) continue;
+        const std::string name = std::string(suite->name()) + "." + t->name();
+        if (t->result()->HasFatalFailure()) lines += name + " (stopped at a fatal assertion)\n";
+      }
+    }
+    if (!lines.empty()) std::ofstream(path, std::ios::app) << lines;
   }
 };
 inline const auto* const kReportWriter = ::testing::AddGlobalTestEnvironment(new ReportWriter);
