@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs, builds and runs the long validation tests (CTest label `validation`; with -j2, 37
+# Installs, builds and runs the long validation tests (CTest label `validation`; with -j2, 40
 # min on the 2-core AMD EPYC host of 2026-12-19, 88 min on the slower one of 2026-12-18,
 # docs/calibration.md#validation): the
 # kinetic contact-angle ensemble, the wetting-physics cases (angles at two resolutions, shapes
