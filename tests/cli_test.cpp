@@ -217,6 +217,24 @@ TEST_F(Cli, CalibrateByTheYoungLaplaceFit) {
   EXPECT_LT(last_angle(yl), last_angle(cap) + 10) << yl << cap;
 }
 
+// The relaxing liquid's two tables continue each other, so the library takes them only by one
+// fit: a table written by the other fit says which table to remeasure with it. (A few
+// milliseconds per run: the table itself may not come out monotone, which is not the point.)
+TEST_F(Cli, RelaxingTableByTheOtherFitSaysToRemeasureItsPartner) {
+  const std::string csv = (dir_ / "relaxing.csv").string();
+  const Result r = run_shizuku(
+      "calibrate --relaxing-betas 0.5,0.9 --resolutions 3.3 --duration 0.002 --threads 2 --out " +
+      csv);
+  EXPECT_NE(r.output.find("shizuku: note: the shipped relaxing tables are measured by the "
+                          "young-laplace fit and this one by the spherical-cap fit"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("remeasure the other table (--relaxing-colours) without "
+                          "--young-laplace too"),
+            std::string::npos)
+      << r.output;
+}
+
 TEST_F(Cli, ColourThatReversesTheWallNormalIsNoted) {
   // The relaxing liquid at 45 deg takes its angle from the solid's colour, above the value
   // that reverses the wall's normal: the run says its angle keeps the deposit's history, at

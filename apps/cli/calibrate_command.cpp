@@ -291,6 +291,15 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
   if (spread > 0)
     std::printf("note: at %d point(s) the two deposits differ by more than 5 deg\n", spread);
   if (!all_measured(table)) return 1;
+  if (!opt.out.empty() && table.fit != calibration::shipped_relaxing().fit)
+    // The colour table continues the beta table: the library takes the pair only by one fit.
+    std::printf(
+        "shizuku: note: the shipped relaxing tables are measured by the %s fit and this one by "
+        "the %s fit; the library refuses the pair until both are measured by one: remeasure "
+        "the other table (%s)%s too\n",
+        calibration::fit_name(calibration::shipped_relaxing().fit),
+        calibration::fit_name(table.fit), by_colour ? "--relaxing-betas" : "--relaxing-colours",
+        opt.young_laplace ? " with --young-laplace" : " without --young-laplace");
   if (!opt.out.empty()) {
     std::string command = option + " ", res;
     for (float b : values) command += std::to_string(b).substr(0, 5) + ",";
