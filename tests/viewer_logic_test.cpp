@@ -249,21 +249,23 @@ TEST(ViewerSession, FitsTheYoungLaplaceAngleNowAndThen) {
   // young_laplace_every simulated seconds and carries it in between.
   Session s(push_left_scene());
   s.world().set_threads(1);
-  s.young_laplace_every = 1.0;  // once, at the start (reset)
-  s.reset();
-  const float first = s.young_laplace_angle;
-  s.advance_to(0.01);
-  EXPECT_GE(s.history.size(), 4u);
-  auto same = [](float a, float b) { return (std::isnan(a) && std::isnan(b)) || a == b; };
-  EXPECT_TRUE(same(s.young_laplace_angle, first)) << s.young_laplace_angle << " " << first;
-  EXPECT_TRUE(same(s.last_metrics.young_laplace_angle, first));
   s.young_laplace_every = 0.002;
-  s.reset();
-  s.advance_to(0.03);  // the drop has met the plate
-  EXPECT_GT(s.young_laplace_angle, 0.0f);
-  EXPECT_LT(s.young_laplace_angle, 180.0f);
-  EXPECT_EQ(s.last_metrics.young_laplace_angle, s.young_laplace_angle);
-  EXPECT_FALSE(same(s.young_laplace_angle, first)) << "refitted as the drop moved";
+  s.reset();           // the schedule starts again with the new interval
+  s.advance_to(0.03);  // the drop has met the plate: refitted every 2 ms
+  const float at_30ms = s.last_metrics.young_laplace_angle;
+  EXPECT_GT(at_30ms, 0.0f);
+  EXPECT_LT(at_30ms, 180.0f);
+  s.young_laplace_every = 1.0;  // the next fit (by 32 ms) is the last for a second
+  s.advance_to(0.032);
+  const float carried = s.last_metrics.young_laplace_angle;
+  ASSERT_TRUE(std::isfinite(carried));
+  s.advance_to(0.05);
+  EXPECT_GE(s.history.size(), 20u);
+  EXPECT_EQ(s.last_metrics.young_laplace_angle, carried) << "carried between fits";
+  const float now = s.world().measure({}, true).young_laplace_angle;
+  EXPECT_NE(now, carried) << "the drop moved on: a fit now would differ";
+  s.reset();  // fits again at once
+  EXPECT_NE(s.last_metrics.young_laplace_angle, carried);
 }
 
 TEST(ViewerSession, TiltPushWettingDropAndReset) {

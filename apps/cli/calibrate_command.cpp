@@ -31,11 +31,16 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// The settled drop's angle: the cap fit's (what the shipped tables hold) or, with
-/// --young-laplace, the Young–Laplace fit's.
+/// The fit the table is measured by: the spherical-cap fit, or with --young-laplace the
+/// Young–Laplace fit (written into the table's fit= line).
+calibration::AngleFit fit_of(const CalibrateOptions& opt) {
+  return opt.young_laplace ? calibration::AngleFit::kYoungLaplace
+                           : calibration::AngleFit::kSphericalCap;
+}
+
+/// The settled drop's angle by that fit (the costly Young–Laplace fit only where it is read).
 float angle_of(const World& w, const CalibrateOptions& opt) {
-  const DropMetrics m = w.measure({}, opt.young_laplace);
-  return opt.young_laplace ? m.young_laplace_angle : m.contact_angle;
+  return calibration::angle_by(w.measure({}, opt.young_laplace), fit_of(opt));
 }
 
 /// The estimator, for the tables' comment lines.
@@ -244,8 +249,7 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
   calibration::Table table;
   table.parameter = by_colour ? calibration::Parameter::kColour : calibration::Parameter::kBeta;
   table.beta = calibration::kRelaxingColourBeta;  // written only for the colour table
-  table.fit = opt.young_laplace ? calibration::AngleFit::kYoungLaplace
-                                : calibration::AngleFit::kSphericalCap;
+  table.fit = fit_of(opt);
   // the experiment at one point: beta swept, or the colour at the fixed beta
   auto run = [&opt, by_colour](float r, float value, float cap) {
     return by_colour ? relaxing_angle(r, calibration::kRelaxingColourBeta, cap, opt, value)
@@ -402,8 +406,7 @@ int calibrate_command(const CalibrateOptions& opt) {
   calibration::Table table;
   table.beta = opt.beta;
   table.c = opt.c;
-  table.fit = opt.young_laplace ? calibration::AngleFit::kYoungLaplace
-                                : calibration::AngleFit::kSphericalCap;
+  table.fit = fit_of(opt);
   for (float r : opt.resolutions)
     for (float k : opt.k_ift) table.points.push_back({r, k, 0});
   // One job per point and placement; a point's angle is the mean over its placements.

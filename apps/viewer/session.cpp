@@ -30,7 +30,6 @@ void Session::reset() {
   history.clear();
   next_measure_ = 0;
   next_fit_ = 0;
-  young_laplace_angle = std::numeric_limits<float>::quiet_NaN();
   last_metrics = {};
   apply_inputs();
   world_->refresh();
@@ -101,12 +100,12 @@ void Session::maybe_measure() {
   if (world_->time() + 1e-12 < next_measure_) return;
   Vec3 hint = key_accel + drag_accel;
   const bool fit = world_->time() + 1e-12 >= next_fit_;  // the costly fit, now and then
+  const float carried = last_metrics.young_laplace_angle;
   last_metrics = world_->measure(hint, fit);
-  if (fit) {
-    young_laplace_angle = last_metrics.young_laplace_angle;
+  if (fit)
     next_fit_ = world_->time() + young_laplace_every;
-  }
-  last_metrics.young_laplace_angle = young_laplace_angle;
+  else
+    last_metrics.young_laplace_angle = carried;
   history.add(float(world_->time()), last_metrics);
   next_measure_ = world_->time() + measure_every;
 }

@@ -3,7 +3,6 @@
 // only translates input into calls on this class and draws its world. Unit-tested without GL.
 #pragma once
 
-#include <limits>
 #include <memory>
 #include <string>
 
@@ -62,11 +61,9 @@ class Session {
   MetricHistory history;
   DropMetrics last_metrics;
   double measure_every = 2e-3;
-  /// The Young–Laplace fit's angle (DropMetrics::young_laplace_angle), the angle the relaxing
-  /// liquid's tables promise: fitted at most every `young_laplace_every` simulated seconds, as
-  /// it costs ~40x the rest of a measurement (7 ms at 150 particles, 34 ms at 4,200); NaN
-  /// until the first fit. last_metrics.young_laplace_angle holds it too.
-  float young_laplace_angle = std::numeric_limits<float>::quiet_NaN();
+  /// last_metrics.young_laplace_angle, the angle the relaxing liquid's tables promise, is
+  /// refitted at most every `young_laplace_every` simulated seconds, as the fit costs ~40x the
+  /// rest of a measurement (7 ms at 150 particles, 34 ms at 4,200), and carried in between.
   double young_laplace_every = 0.05;
 
   /// Figures of the last frame, for the readouts.

@@ -488,8 +488,8 @@ class App {
                   m.receding_angle);
       if (ImGui::IsItemHovered())
         ImGui::SetTooltip("spherical-cap fit; advancing and receding along the motion");
-      if (std::isfinite(session_.young_laplace_angle))
-        ImGui::Text("Young-Laplace fit %.0f deg", session_.young_laplace_angle);
+      if (std::isfinite(m.young_laplace_angle))
+        ImGui::Text("Young-Laplace fit %.0f deg", m.young_laplace_angle);
       else
         ImGui::Text("Young-Laplace fit -");
       if (ImGui::IsItemHovered())
