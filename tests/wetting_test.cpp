@@ -416,6 +416,9 @@ TEST(ContactAngleTable, RelaxingLiquidTakesLowAnglesFromTheSolidsColour) {
     const calibration::RelaxingWetting high = calibration::relaxing_wetting_for(120, res);
     EXPECT_FLOAT_EQ(high.colour, 0.0f);
     EXPECT_FLOAT_EQ(high.beta, calibration::value_for(by_beta, 120, res));
+    // PTFE's 110 deg by beta at every resolution (the beta table's 2.0 row): the colour table's
+    // history moved the 4000-particle drops' shapes (docs/calibration.md, validation).
+    EXPECT_FLOAT_EQ(calibration::relaxing_wetting_for(110, res).colour, 0.0f) << res;
     const calibration::RelaxingWetting low = calibration::relaxing_wetting_for(60, res);
     EXPECT_FLOAT_EQ(low.beta, calibration::kRelaxingColourBeta);
     EXPECT_FLOAT_EQ(low.colour, calibration::value_for(by_colour, 60, res));
