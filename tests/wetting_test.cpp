@@ -643,9 +643,10 @@ TEST(RelaxingLiquid, WallHoldsTheContactLineAtRestHeight) {
 
 TEST(RelaxingLiquid, KineticTermResistsSlidingWithoutTheAbeForce) {
   // The relaxing liquid has k_ift 0, so there is no Abe force to take f^_ift from; the kinetic
-  // term then uses the direction it would have (the sum of unit(x_j - x_i)) on the particles
-  // Abe's criterion picks. A 1 mm drop at 120 deg (515 particles) on a plate tilted 30 deg:
-  // without k_ca it slides 8.0 mm in 0.1 s, with k_ca 0.8 it creeps 1.7 mm.
+  // term then uses the direction it would have (the sum of unit(x_j - x_i)), on every particle
+  // near the solid (kinetic_contact_angle::receives_resistance). A 1 mm drop at 120 deg (515
+  // particles) on a plate tilted 30 deg: without k_ca it slides 7.4 mm in 0.1 s; with k_ca 0.8
+  // it is held (0.11 mm, its deposit). On Abe's set alone (N_i < c) it crept 1.7 mm.
   auto slid = [](float k_ca) {
     SceneConfig sc = io::parse_scene(R"({
       "fluid": {"liquid": "relaxing"},

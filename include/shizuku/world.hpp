@@ -17,6 +17,9 @@ namespace shizuku {
 enum ParticleFlag : uint8_t {
   kNearSolid = 1,    ///< within the wetting band of a solid
   kReceivesIft = 2,  ///< receives Abe interfacial tension (the red particles)
+  /// receives the kinetic contact-angle resistance (k_ca > 0): the kReceivesIft particles,
+  /// or where k_ift is 0 (no Abe force: the relaxing liquid) every particle near the solid
+  kReceivesKinetic = 4,
 };
 
 /// Fluid particles as struct-of-arrays. The state (x, v, id) is what a step advances and what

@@ -568,12 +568,16 @@ void World::Impl::phase_density() {
         if (std::sqrt(best) - half_s <= w.band) {
           flags |= kNearSolid;
           // Abe 2009: who receives the interfacial tension is known once N_i is (the force
-          // scale k_ift gamma s / N_i is formed in phase_forces). The kinetic term acts on the
-          // same particles, so with k_ca > 0 they are marked even where k_ift is 0 (the relaxing
-          // liquid): they then receive a zero Abe force and the kinetic resistance.
+          // scale k_ift gamma s / N_i is formed in phase_forces). With k_ca > 0 they are marked
+          // even where k_ift is 0 (the relaxing liquid), so they show red as the contact line;
+          // they then receive a zero Abe force. Who receives the kinetic term:
+          // kinetic_contact_angle::receives_resistance.
           if (w.model == WettingModel::kAbe && (w.k_ift != 0 || w.k_ca > 0) &&
               abe2009::receives_force(count, w.c))
             flags |= kReceivesIft;
+          if (w.model == WettingModel::kAbe && w.k_ca > 0 &&
+              kinetic_contact_angle::receives_resistance(flags & kReceivesIft, w.k_ift))
+            flags |= kReceivesKinetic;
         }
       }
       f.solid[i] = solid;
@@ -875,9 +879,8 @@ void World::Impl::phase_kinetic(float dt) {
       f.ay[i] -= net_acc.y;
       f.az[i] -= net_acc.z;
       f.fca_x[i] = f.fca_y[i] = f.fca_z[i] = 0;
-      if (!(f.flags[i] & kReceivesIft)) continue;
+      if (!(f.flags[i] & kReceivesKinetic)) continue;
       const SolidWetting& w = wetting[static_cast<std::size_t>(f.solid[i])];
-      if (w.k_ca <= 0) continue;
       // f^_ift: the direction of the Abe force, or where k_ift is 0 (no force to read it
       // from) the direction it would have, the sum of unit(x_j - x_i).
       const Vec3 fdir = w.k_ift != 0 ? normalized(Vec3{f.fift_x[i], f.fift_y[i], f.fift_z[i]})

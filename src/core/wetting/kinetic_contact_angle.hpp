@@ -14,7 +14,15 @@
 //  - near v = 0 (|v| < kRestSpeed) the direction is undefined: v^ is then taken from v*, the
 //    velocity this step's other forces would give, and the term acts as static friction: a
 //    particle whose other forces are weaker than the resistance stays pinned, which is what
-//    holds a drop on a gentle slope.
+//    holds a drop on a gentle slope;
+//  - where k_ift is 0 (the relaxing liquid: beta sets its angle, there is no Abe force to
+//    follow) the term acts on every particle near the solid, not only on those Abe's criterion
+//    N_i < c picks, with f^ the direction the Abe force would have, sum unit(x_j - x_i). On the
+//    footprint's interior that direction is along the wall normal and |v^ . f^| is small, so the
+//    weight still puts the resistance at the rim. On Abe's set alone a liquid without a yield
+//    stress flows over its held rim: the front particles are buried (N_i passes c), drop out of
+//    the set and are released, and the drop creeps at 1-4 mm/s at any tilt instead of pinning
+//    (docs/calibration.md, "The relaxing liquid on an incline").
 #pragma once
 
 #include <cmath>
@@ -23,6 +31,12 @@ namespace shizuku::kinetic_contact_angle {
 
 /// Below this speed relative to the solid [m/s] a particle counts as at rest.
 inline constexpr float kRestSpeed = 1.0e-4f;
+
+/// Whether a particle near the solid receives the resistance (given k_ca > 0): Abe's set where
+/// the Abe force acts (k_ift != 0), every particle near the solid where it does not.
+inline bool receives_resistance(bool receives_ift, float k_ift) {
+  return receives_ift || k_ift == 0;
+}
 
 /// Velocity change [m/s] along -v^ this step: min(v* . v^, dt F / m), F = k_ca |v^ . f^| gamma s,
 /// with `cos_vf` = v^ . f^ (f^ the unit direction of the Abe force).
