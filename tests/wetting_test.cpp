@@ -499,21 +499,46 @@ TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
             std::string::npos)
       << e;
   EXPECT_NE(e.find("of the relaxing liquid"), std::string::npos) << e;
+  // A hysteresis: its sliding onset is measured at R/s 4.924 only (kRelaxingRetention), so at
+  // 6.6 it is refused with where it holds, and at 4.924 it is a k_ca from those curves.
   WettingConfig hyst = w;
   hyst.hysteresis_deg = 10;
   e = error(hyst, fluid);
-  EXPECT_NE(e.find("hysteresis_deg: the kinetic model is not calibrated for the relaxing"),
+  EXPECT_NE(e.find("solids[0].wetting.hysteresis_deg: 10 deg of hysteresis: the relaxing "
+                   "liquid's sliding onset is measured at R/s 4.92 (500 particles) and 110 deg, "
+                   "120 deg, used within 10 % and 10 deg of them; this drop is R/s 6.6 at 120 deg"),
             std::string::npos)
       << e;
   WettingConfig ptfe;
   ptfe.material = "ptfe";
   e = error(ptfe, fluid);
-  EXPECT_NE(e.find("solids[0].wetting.material: 'ptfe' has 26 deg of hysteresis, and the "
-                   "kinetic model is not calibrated for the relaxing liquid; remove the material "
-                   "and give its static angle, contact_angle_deg 110 (it creeps instead of "
-                   "pinning"),
+  EXPECT_NE(e.find("solids[0].wetting.material: 'ptfe' has 26 deg of hysteresis: the relaxing"),
             std::string::npos)
       << e;
+  EXPECT_NE(e.find("or remove the material and give its static angle, contact_angle_deg 110"),
+            std::string::npos)
+      << e;
+  ASSERT_EQ(calibration::resolve_degrees(ptfe, fluid, 4.924f, "w"), "");
+  EXPECT_FLOAT_EQ(ptfe.k_ift, 0.0f);
+  EXPECT_FLOAT_EQ(ptfe.k_ca, calibration::relaxing_k_ca_for(110, 26));
+  // cos 97 - cos 123 = 0.423, which 1.646 (1 - exp(-k / 1.057)) holds at k = 0.314
+  EXPECT_NEAR(calibration::relaxing_retention(ptfe.k_ca, 110), 0.4227f, 1e-3f);
+  EXPECT_NEAR(ptfe.k_ca, 0.314f, 0.002f);
+  // Between the two angles, linear; more hysteresis, more k_ca; too much is refused.
+  EXPECT_NEAR(calibration::relaxing_retention(0.3f, 115),
+              0.5f * (calibration::relaxing_retention(0.3f, 110) +
+                      calibration::relaxing_retention(0.3f, 120)),
+              1e-6f);
+  EXPECT_LT(calibration::relaxing_k_ca_for(115, 10), calibration::relaxing_k_ca_for(115, 20));
+  WettingConfig much = w;
+  much.hysteresis_deg = 60;
+  e = calibration::resolve_degrees(much, fluid, 4.924f, "w");
+  EXPECT_NE(e.find("w.hysteresis_deg: 60 deg around 120 deg is more than the kinetic model holds "
+                   "on the relaxing liquid; at most "),
+            std::string::npos)
+      << e;
+  EXPECT_FALSE(calibration::relaxing_retention_covers(150, 4.924f));
+  EXPECT_TRUE(calibration::relaxing_retention_covers(105, 5.3f));
   FluidConfig other = fluid;
   other.cohesion = 0.7f;
   e = error(w, other);
@@ -665,7 +690,7 @@ TEST(RelaxingLiquid, KineticTermResistsSlidingWithoutTheAbeForce) {
   };
   const float free = slid(0.0f), held = slid(0.8f);
   EXPECT_GT(free, 4e-3f) << "without k_ca the drop slides";
-  EXPECT_LT(held, 0.4f * free) << "k_ca resists the sliding";
+  EXPECT_LT(held, 0.1f * free) << "k_ca holds the drop";
 }
 
 TEST(ContactAngleTable, HysteresisMapsToKcaByTheSlidingOnsetCurve) {

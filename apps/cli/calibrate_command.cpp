@@ -196,8 +196,8 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
       double(fit.k_ca_max));
   if (liquid == LiquidModel::kRelaxing)
     std::printf(
-        "(the relaxing liquid has no retention curve: held by the kinetic term it creeps\n"
-        "and slips instead of pinning; docs/calibration.md)\n");
+        "(the relaxing liquid's curves are calibration::kRelaxingRetention, one per angle at\n"
+        "R/s 4.924; docs/calibration.md)\n");
   else if (angle != calibration::kinetic_angle(liquid))
     std::printf("(measured at %.0f deg; calibration::kRetentionCurves are at %.0f deg)\n",
                 double(angle), double(calibration::kinetic_angle(liquid)));

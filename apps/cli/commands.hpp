@@ -43,7 +43,7 @@ struct CalibrateOptions {
   /// onset of the incline experiment for each k_ca [gamma s], at one of `resolutions`.
   std::vector<float> k_ca;
   /// With k_ca: the liquid of the incline experiment, "cohesive" (calibration::kRetentionCurves)
-  /// or "relaxing" (measured only: it creeps instead of pinning, docs/calibration.md).
+  /// or "relaxing" (calibration::kRelaxingRetention).
   std::string liquid = "cohesive";
   bool liquid_given = false;  ///< --liquid was given (only with --k-ca)
   /// With k_ca: the static angle of the incline drop [deg]; <= 0: calibration::kinetic_angle,

@@ -173,9 +173,7 @@ float retention(float k_ca, float resolution, float angle_deg = 90.0f);
 /// themselves, not where they carry another angle's curve to a resolution).
 float k_ca_max(float resolution, float angle_deg = 90.0f);
 /// The static angle of the sliding experiment of each liquid [deg]: 90 for the cohesive liquid
-/// (kRetention); 120 for the relaxing liquid, whose table starts near 101 deg. The relaxing
-/// liquid has no retention curve: held by the kinetic term it creeps and slips instead of
-/// pinning (docs/calibration.md), so `calibrate --k-ca --liquid relaxing` only measures.
+/// (kRetention); 120 for the relaxing liquid, whose beta table starts near 102 deg.
 inline constexpr float kKineticAngle = 90.0f;
 inline constexpr float kKineticAngleRelaxing = 120.0f;
 float kinetic_angle(LiquidModel liquid);
@@ -189,9 +187,34 @@ float k_ca_for(float static_deg, float hysteresis_deg, float resolution = kIncli
 /// and that static angle (retention() at k_ca_max()).
 float max_hysteresis_deg(float static_deg, float resolution = kInclineResolution);
 
+/// The relaxing liquid's sliding-onset curves (its kinetic term acts on every particle near
+/// the solid: kinetic_contact_angle::receives_resistance), measured at one resolution, R/s 4.924
+/// (500 particles), by `calibrate --k-ca 0.1,0.2,0.3,0.4,0.5,0.6,0.8 --liquid relaxing --angle
+/// A` (2026-12-20, 3 min each on 2 cores; docs/calibration.md). Sorted by angle.
+inline constexpr RetentionAtAngle kRelaxingRetention[] = {
+    {110.0f, 4.924f, {1.646f, 1.057f, 0.6f}},  // rms residual 0.031; k_ca 0.8 holds at 50 deg
+    {120.0f, 4.924f, {0.968f, 0.767f, 0.8f}},  // rms residual 0.048; 1, 2, 4 hold at 50 deg
+};
+/// Where they are used: drops within 10 % of their resolution (R/s 4.43-5.42, about 370-670
+/// particles) and static angles within 10 deg of a measured one (100-130 deg); a hysteresis
+/// elsewhere is refused for the relaxing liquid (a drop of another resolution holds another
+/// share, as the cohesive liquid's curves show).
+inline constexpr float kRelaxingRetentionResolutionSpan = 0.10f;
+inline constexpr float kRelaxingRetentionAngleSpan = 10.0f;
+/// Whether kRelaxingRetention covers a drop of `resolution` at `static_deg`.
+bool relaxing_retention_covers(float static_deg, float resolution);
+/// The retention k_ca gives the relaxing liquid's drop at `static_deg`: the curves linearly in
+/// angle between the two measured, the nearest outside them.
+float relaxing_retention(float k_ca, float static_deg);
+/// k_ca for a hysteresis on the relaxing liquid (the inverse of relaxing_retention); NaN where
+/// it asks for more than the curves hold.
+float relaxing_k_ca_for(float static_deg, float hysteresis_deg);
+/// The largest hysteresis [deg] around `static_deg` the relaxing liquid's curves hold.
+float relaxing_max_hysteresis_deg(float static_deg);
+
 /// Resolves the angles a user gives (material, contact_angle_deg, hysteresis_deg) into model
 /// constants for a drop of `resolution` of `fluid`: fills k_ift, c, beta and k_ca (the cohesive
-/// liquid) or beta with k_ift = 0 (the relaxing liquid, which has no hysteresis calibration),
+/// liquid) or beta with k_ift = 0 and k_ca (the relaxing liquid, kRelaxingRetention),
 /// and the angles from the material when they were not given. Returns an error message
 /// (naming the key under `key`) or an empty string.
 std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float resolution,

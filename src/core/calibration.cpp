@@ -440,6 +440,65 @@ float max_hysteresis_deg(float static_deg, float resolution) {
   return lo;
 }
 
+bool relaxing_retention_covers(float static_deg, float resolution) {
+  for (const RetentionAtAngle& c : kRelaxingRetention)
+    if (std::fabs(resolution / c.resolution - 1) <= kRelaxingRetentionResolutionSpan &&
+        std::fabs(static_deg - c.angle) <= kRelaxingRetentionAngleSpan)
+      return true;
+  return false;
+}
+
+namespace {
+
+/// The two relaxing curves about `static_deg` and the weight of the upper (both the nearest
+/// outside them).
+struct RelaxingBracket {
+  const RetentionCurve *lo, *hi;
+  float w;
+};
+RelaxingBracket relaxing_bracket(float static_deg) {
+  const auto& c = kRelaxingRetention;
+  const std::size_t n = std::size(c);
+  if (!(static_deg > c[0].angle)) return {&c[0].curve, &c[0].curve, 0};
+  for (std::size_t i = 1; i < n; ++i)
+    if (static_deg <= c[i].angle)
+      return {&c[i - 1].curve, &c[i].curve,
+              (static_deg - c[i - 1].angle) / (c[i].angle - c[i - 1].angle)};
+  return {&c[n - 1].curve, &c[n - 1].curve, 0};
+}
+
+}  // namespace
+
+float relaxing_retention(float k_ca, float static_deg) {
+  const RelaxingBracket b = relaxing_bracket(static_deg);
+  return (1 - b.w) * b.lo->at(k_ca) + b.w * b.hi->at(k_ca);
+}
+
+float relaxing_k_ca_for(float static_deg, float hysteresis_deg) {
+  const float want = hysteresis_retention(static_deg, hysteresis_deg);
+  if (want == 0) return 0;
+  const RelaxingBracket b = relaxing_bracket(static_deg);
+  float lo = 0, hi = std::min(b.lo->k_ca_max, b.hi->k_ca_max);
+  if (!(want >= 0 && want <= relaxing_retention(hi, static_deg)))
+    return std::numeric_limits<float>::quiet_NaN();
+  for (int i = 0; i < 40; ++i) {  // the retention grows with k_ca
+    const float mid = 0.5f * (lo + hi);
+    (relaxing_retention(mid, static_deg) < want ? lo : hi) = mid;
+  }
+  return 0.5f * (lo + hi);
+}
+
+float relaxing_max_hysteresis_deg(float static_deg) {
+  const RelaxingBracket b = relaxing_bracket(static_deg);
+  const float most = relaxing_retention(std::min(b.lo->k_ca_max, b.hi->k_ca_max), static_deg);
+  float lo = 0, hi = 180;
+  for (int i = 0; i < 40; ++i) {
+    const float mid = 0.5f * (lo + hi);
+    (hysteresis_retention(static_deg, mid) <= most ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float resolution,
                             const std::string& key) {
   auto num = [](float v) {
@@ -475,19 +534,25 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
              "fluid.cohesion " + num(kRelaxingCohesion) + " and fluid.curvature " +
              num(kRelaxingCurvature) + ", got " + num(fluid.cohesion) + " and " +
              num(fluid.curvature) + " (or give beta)";
-    if (w.hysteresis_deg >= 0) {
-      // Held by the kinetic term, this liquid creeps and slips instead of pinning, so it has
-      // no sliding onset to calibrate k_ca on (docs/calibration.md); k_ca is still accepted.
-      const std::string why =
-          " (it creeps instead of pinning: docs/calibration.md; k_ca may "
-          "still be given)";
+    if (w.hysteresis_deg >= 0 && w.hysteresis_deg > 90)
+      return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg; expected 0 to 90";
+    if (w.hysteresis_deg >= 0 && !relaxing_retention_covers(w.contact_angle_deg, resolution)) {
+      // Its sliding onset is measured at one resolution and two angles (kRelaxingRetention).
+      std::string where;
+      for (const RetentionAtAngle& c : kRelaxingRetention)
+        where += (where.empty() ? "" : ", ") + fixed1(c.angle, "%.0f") + " deg";
+      const std::string what =
+          " of hysteresis: the relaxing liquid's sliding onset is measured at R/s " +
+          fixed1(kRelaxingRetention[0].resolution, "%.3g") + " (500 particles) and " + where +
+          ", used within " + fixed1(100 * kRelaxingRetentionResolutionSpan, "%.0f") + " % and " +
+          fixed1(kRelaxingRetentionAngleSpan, "%.0f") + " deg of them; this drop is R/s " +
+          fixed1(resolution, "%.3g") + " at " + num(w.contact_angle_deg) +
+          " deg (docs/calibration.md; k_ca may still be given)";
       if (!w.material.empty())
-        return key + ".material: '" + w.material + "' has " + num(w.hysteresis_deg) +
-               " deg of hysteresis, and the kinetic model is not calibrated for the relaxing " +
-               "liquid; remove the material and give its static angle, contact_angle_deg " +
-               num(w.contact_angle_deg) + why;
-      return key + ".hysteresis_deg: the kinetic model is not calibrated for the relaxing " +
-             "liquid; give contact_angle_deg alone" + why;
+        return key + ".material: '" + w.material + "' has " + num(w.hysteresis_deg) + " deg" +
+               what + "; or remove the material and give its static angle, contact_angle_deg " +
+               num(w.contact_angle_deg);
+      return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg" + what;
     }
   } else {
     if (w.model != WettingModel::kAbe)
@@ -511,6 +576,16 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
     w.beta = rw.beta;
     w.colour = rw.colour;
     w.k_ift = 0;
+    if (w.hysteresis_deg >= 0) {
+      w.k_ca = relaxing_k_ca_for(w.contact_angle_deg, w.hysteresis_deg);
+      if (!(w.k_ca >= 0))
+        return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg around " +
+               num(w.contact_angle_deg) + " deg is more than the kinetic model holds on the " +
+               "relaxing liquid; at most " +
+               fixed1(std::floor(10 * relaxing_max_hysteresis_deg(w.contact_angle_deg)) / 10) +
+               " deg (docs/calibration.md, sliding onset)" +
+               (w.material.empty() ? "" : " (material '" + w.material + "')");
+    }
     return {};
   }
   w.k_ift = value_for(t, w.contact_angle_deg, resolution);

@@ -36,9 +36,9 @@ using calibration::TiltRun;
 /// The calibration's incline (calibration::incline_experiment): a 2 mm drop, 500 particles
 /// unless `resolution` (R/s) says otherwise.
 SceneConfig incline_scene(float angle_deg, float hysteresis_deg, float radius = kRadius,
-                          float resolution = calibration::kInclineResolution) {
-  return calibration::incline_experiment(angle_deg, hysteresis_deg, radius, LiquidModel::kCohesive,
-                                         resolution);
+                          float resolution = calibration::kInclineResolution,
+                          LiquidModel liquid = LiquidModel::kCohesive) {
+  return calibration::incline_experiment(angle_deg, hysteresis_deg, radius, liquid, resolution);
 }
 
 void print(const TiltRun& r) {
@@ -80,9 +80,11 @@ TEST(SlidingValidation, FastHysteresisHoldsWhatTiltRunsWithoutIt) {
 /// Finds the critical tilt of a drop by bisection between 5 and 50 deg (to 2.5 deg) and
 /// records it against Furmidge's relation. `material` overrides the angles when given.
 void onset_case(float theta, float hysteresis, const std::string& material, float radius,
-                const std::string& data_name, float resolution = calibration::kInclineResolution) {
+                const std::string& data_name, float resolution = calibration::kInclineResolution,
+                LiquidModel liquid = LiquidModel::kCohesive) {
   const double gamma = 0.0728;
-  SceneConfig sc = incline_scene(theta, hysteresis, radius, resolution);
+  SceneConfig sc = incline_scene(theta, hysteresis, radius, resolution, liquid);
+  const bool relaxing = liquid == LiquidModel::kRelaxing;
   if (!material.empty()) {
     sc.solids[0].wetting.contact_angle_deg = -1;
     sc.solids[0].wetting.hysteresis_deg = -1;
@@ -130,9 +132,9 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
   char count[32] = "";  // off the 500-particle incline, the drop's particles
   if (resolution != calibration::kInclineResolution)
     std::snprintf(count, sizeof count, ", %d p", sc.drops[0].particles);
-  std::snprintf(name, sizeof name, "R %.1f mm, %s%.0f ± %.1f deg%s", 1e3 * double(radius),
-                material.empty() ? "" : (material + " ").c_str(), double(theta),
-                double(hysteresis / 2), count);
+  std::snprintf(name, sizeof name, "R %.1f mm, %s%s%.0f ± %.1f deg%s", 1e3 * double(radius),
+                relaxing ? "relaxing, " : "", material.empty() ? "" : (material + " ").c_str(),
+                double(theta), double(hysteresis / 2), count);
   // Published k for sessile drops: 1 (Furmidge 1962), 4/pi (Extrand & Gent 1990),
   // 48/pi^3 = 1.55 (ElSherbini & Jacobi 2006). The reference is the middle one; the tolerance
   // spans all three and the noise of a 500-particle drop's angles (+-5 deg on each angle is
@@ -257,6 +259,18 @@ TEST(SlidingValidation, KineticModelRaisesAdvancingMinusRecedingAtEverySpeed) {
     }
   }
   EXPECT_GE(compared, 6) << "too few of the kinetic drops slid to compare";
+}
+
+TEST(SlidingValidation, OnsetOnTheRelaxingLiquid) {
+  // The relaxing liquid's sliding onset (its kinetic term on every particle near the solid,
+  // calibration::kRelaxingRetention, measured at R/s 4.924 on 110 and 120 deg drops): PTFE by
+  // its published angles (110 deg, 26 deg of hysteresis, k_ca from the 110 deg curve: the
+  // curve's reproduction on the drop it was measured on), and 115 +- 10 deg, between the two
+  // curves' angles (k_ca from both, blended in angle), each at 500 particles.
+  onset_case(0, 0, "ptfe", kRadius, "sliding_ptfe_relaxing.dat", calibration::kInclineResolution,
+             LiquidModel::kRelaxing);
+  onset_case(115, 20, "", kRadius, "sliding_115_relaxing.dat", calibration::kInclineResolution,
+             LiquidModel::kRelaxing);
 }
 
 }  // namespace
