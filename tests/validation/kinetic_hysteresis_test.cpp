@@ -12,7 +12,8 @@
 // with the term). It fails since the -ffp-contract=off build (+0.0 / +2.3 deg; 18 starts give
 // +2.6 +- 3.5 deg): the effect on a flat plate is smaller than the chaos (docs/models.md).
 // The same experiment on the relaxing liquid, which has no yield stress to freeze a deposit,
-// scatters by about 3 deg per start; at k_ca 0.15 it shows +2 deg, so it is run at k_ca 0.4.
+// scatters by about 3 deg per start; it is run at k_ca 0.07 (its test says why), and fails
+// since its kinetic term holds the whole wetted footprint (docs/models.md).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -114,14 +115,19 @@ TEST(KineticHysteresisValidation, PushLeftEnsembleAdvancingExceedsRecedingWithKc
 TEST(KineticHysteresisValidation, PushLeftEnsembleOnTheRelaxingLiquid) {
   // The same push on the liquid without a yield stress (110 deg through beta, k_ift 0): a
   // deposited drop keeps no frozen asymmetry, so a start's result scatters less (sd 3 deg per
-  // start at k_ca 0.15 against 15 on the paper's liquid). k_ca 0.4 was chosen, before this
-  // test's six starts were run with it, from scratch runs at other offsets (docs/models.md).
+  // start at k_ca 0.15 against 15 on the paper's liquid, with the term on Abe's set). Since its
+  // kinetic term acts on every particle near the solid (2026-12-20) k_ca 0.4, and 0.2, hold the
+  // drop against the push at every start. k_ca 0.07 is taken from its sliding-onset curve
+  // (calibration::kRelaxingRetention, 110 deg: retention 0.10, which holds the 2 mm drop to
+  // 1.1 m/s^2 and, with weight over width as R^2, this 1.24 mm one to about 3 m/s^2, half the
+  // push), so that the pushed drop slides. Chosen before its run; the rows fail (about -0.5 and
+  // -2.6 deg over the five starts that slide, docs/models.md).
   SceneConfig sc = push_left_1000();
   sc.fluid = relaxing_liquid();
   sc.solids[0].wetting = {};
   sc.solids[0].wetting.model = WettingModel::kAbe;
   sc.solids[0].wetting.contact_angle_deg = 110;
-  ensemble(sc, 0.4f, "push-left, relaxing 110 deg, 1000 p, 6 starts, k_ca 0.4 vs 0");
+  ensemble(sc, 0.07f, "push-left, relaxing 110 deg, 1000 p, 6 starts, k_ca 0.07 vs 0");
 }
 
 }  // namespace
