@@ -450,13 +450,9 @@ bool relaxing_retention_covers(float static_deg, float resolution) {
 
 namespace {
 
-/// The two relaxing curves about `static_deg` and the weight of the upper (both the nearest
-/// outside them).
-struct RelaxingBracket {
-  const RetentionCurve *lo, *hi;
-  float w;
-};
-RelaxingBracket relaxing_bracket(float static_deg) {
+/// The two relaxing curves about `static_deg` and the weight of the upper, linear in angle
+/// (both the nearest outside them).
+RetentionBracket relaxing_bracket(float static_deg) {
   const auto& c = kRelaxingRetention;
   const std::size_t n = std::size(c);
   if (!(static_deg > c[0].angle)) return {&c[0].curve, &c[0].curve, 0};
@@ -470,14 +466,14 @@ RelaxingBracket relaxing_bracket(float static_deg) {
 }  // namespace
 
 float relaxing_retention(float k_ca, float static_deg) {
-  const RelaxingBracket b = relaxing_bracket(static_deg);
+  const RetentionBracket b = relaxing_bracket(static_deg);
   return (1 - b.w) * b.lo->at(k_ca) + b.w * b.hi->at(k_ca);
 }
 
 float relaxing_k_ca_for(float static_deg, float hysteresis_deg) {
   const float want = hysteresis_retention(static_deg, hysteresis_deg);
   if (want == 0) return 0;
-  const RelaxingBracket b = relaxing_bracket(static_deg);
+  const RetentionBracket b = relaxing_bracket(static_deg);
   float lo = 0, hi = std::min(b.lo->k_ca_max, b.hi->k_ca_max);
   if (!(want >= 0 && want <= relaxing_retention(hi, static_deg)))
     return std::numeric_limits<float>::quiet_NaN();
@@ -489,7 +485,7 @@ float relaxing_k_ca_for(float static_deg, float hysteresis_deg) {
 }
 
 float relaxing_max_hysteresis_deg(float static_deg) {
-  const RelaxingBracket b = relaxing_bracket(static_deg);
+  const RetentionBracket b = relaxing_bracket(static_deg);
   const float most = relaxing_retention(std::min(b.lo->k_ca_max, b.hi->k_ca_max), static_deg);
   float lo = 0, hi = 180;
   for (int i = 0; i < 40; ++i) {
