@@ -299,6 +299,30 @@ struct RetentionBracket {
   float w;
 };
 
+/// The k_ca in [0, k_max] at which `retention` (growing with k_ca) reaches `want`, by
+/// bisection; NaN where it does not reach it there.
+template <class Retention>
+float invert_retention(const Retention& retention, float want, float k_max) {
+  if (want == 0) return 0;
+  if (!(want >= 0 && want <= retention(k_max))) return std::numeric_limits<float>::quiet_NaN();
+  float lo = 0, hi = k_max;
+  for (int i = 0; i < 40; ++i) {
+    const float mid = 0.5f * (lo + hi);
+    (retention(mid) < want ? lo : hi) = mid;
+  }
+  return 0.5f * (lo + hi);
+}
+
+/// The largest hysteresis [deg] around `static_deg` whose cos th_R - cos th_A is within `most`.
+float hysteresis_holding(float static_deg, float most) {
+  float lo = 0, hi = 180;
+  for (int i = 0; i < 40; ++i) {
+    const float mid = 0.5f * (lo + hi);
+    (hysteresis_retention(static_deg, mid) <= most ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 RetentionBracket retention_bracket(float resolution) {
   const auto& c = kRetentionCurves;
   const std::size_t n = std::size(c);
@@ -419,25 +443,13 @@ float k_ca_for(float static_deg, float hysteresis_deg, float resolution) {
   const bool only_90 =
       (a.w <= 0 && !a.lo.first) || (a.w >= 1 && !a.hi.first) || (!a.lo.first && !a.hi.first);
   if (b.lo == b.hi && only_90) return b.lo->inverse(want);
-  if (want == 0) return 0;
-  float lo = 0, hi = k_ca_max(resolution, static_deg);
-  if (!(want >= 0 && want <= retention(hi, resolution, static_deg)))
-    return std::numeric_limits<float>::quiet_NaN();
-  for (int i = 0; i < 40; ++i) {  // retention() grows with k_ca
-    const float mid = 0.5f * (lo + hi);
-    (retention(mid, resolution, static_deg) < want ? lo : hi) = mid;
-  }
-  return 0.5f * (lo + hi);
+  return invert_retention([&](float k) { return retention(k, resolution, static_deg); }, want,
+                          k_ca_max(resolution, static_deg));
 }
 
 float max_hysteresis_deg(float static_deg, float resolution) {
-  const float most = retention(k_ca_max(resolution, static_deg), resolution, static_deg);
-  float lo = 0, hi = 180;
-  for (int i = 0; i < 40; ++i) {
-    const float mid = 0.5f * (lo + hi);
-    (hysteresis_retention(static_deg, mid) <= most ? lo : hi) = mid;
-  }
-  return lo;
+  return hysteresis_holding(static_deg,
+                            retention(k_ca_max(resolution, static_deg), resolution, static_deg));
 }
 
 bool relaxing_retention_covers(float static_deg, float resolution) {
@@ -471,28 +483,16 @@ float relaxing_retention(float k_ca, float static_deg) {
 }
 
 float relaxing_k_ca_for(float static_deg, float hysteresis_deg) {
-  const float want = hysteresis_retention(static_deg, hysteresis_deg);
-  if (want == 0) return 0;
   const RetentionBracket b = relaxing_bracket(static_deg);
-  float lo = 0, hi = std::min(b.lo->k_ca_max, b.hi->k_ca_max);
-  if (!(want >= 0 && want <= relaxing_retention(hi, static_deg)))
-    return std::numeric_limits<float>::quiet_NaN();
-  for (int i = 0; i < 40; ++i) {  // the retention grows with k_ca
-    const float mid = 0.5f * (lo + hi);
-    (relaxing_retention(mid, static_deg) < want ? lo : hi) = mid;
-  }
-  return 0.5f * (lo + hi);
+  return invert_retention([&](float k) { return relaxing_retention(k, static_deg); },
+                          hysteresis_retention(static_deg, hysteresis_deg),
+                          std::min(b.lo->k_ca_max, b.hi->k_ca_max));
 }
 
 float relaxing_max_hysteresis_deg(float static_deg) {
   const RetentionBracket b = relaxing_bracket(static_deg);
-  const float most = relaxing_retention(std::min(b.lo->k_ca_max, b.hi->k_ca_max), static_deg);
-  float lo = 0, hi = 180;
-  for (int i = 0; i < 40; ++i) {
-    const float mid = 0.5f * (lo + hi);
-    (hysteresis_retention(static_deg, mid) <= most ? lo : hi) = mid;
-  }
-  return lo;
+  return hysteresis_holding(
+      static_deg, relaxing_retention(std::min(b.lo->k_ca_max, b.hi->k_ca_max), static_deg));
 }
 
 std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float resolution,
@@ -521,6 +521,8 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
   if (w.hysteresis_deg >= 0 && w.contact_angle_deg < 0)
     return key + ".hysteresis_deg: needs the static angle too; give contact_angle_deg";
   if (w.contact_angle_deg < 0) return {};
+  if (w.hysteresis_deg > 90)
+    return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg; expected 0 to 90";
   const bool relaxing = fluid.liquid == LiquidModel::kRelaxing;
   if (relaxing) {  // beta sets the angle of both models; the Abe force is off (k_ift 0)
     if (w.model == WettingModel::kNone)
@@ -530,8 +532,6 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
              "fluid.cohesion " + num(kRelaxingCohesion) + " and fluid.curvature " +
              num(kRelaxingCurvature) + ", got " + num(fluid.cohesion) + " and " +
              num(fluid.curvature) + " (or give beta)";
-    if (w.hysteresis_deg >= 0 && w.hysteresis_deg > 90)
-      return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg; expected 0 to 90";
     if (w.hysteresis_deg >= 0 && !relaxing_retention_covers(w.contact_angle_deg, resolution)) {
       // Its sliding onset is measured at one resolution and two angles (kRelaxingRetention).
       std::string where;
@@ -588,8 +588,6 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
   w.c = t.c;
   w.beta = t.beta;
   if (w.hysteresis_deg >= 0) {
-    if (w.hysteresis_deg > 90)
-      return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg; expected 0 to 90";
     w.k_ca = k_ca_for(w.contact_angle_deg, w.hysteresis_deg, resolution);
     if (!(w.k_ca >= 0))
       return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg around " +
