@@ -184,6 +184,11 @@ if(SHIZUKU_BUILD_TESTS)
   add_test(NAME validation_fast
            COMMAND shizuku_validation --gtest_filter=*.Fast*)
   set_tests_properties(validation_fast PROPERTIES TIMEOUT 600 LABELS "quick;long" COST 183)
+  # The summary table of docs/validation.md (scripts/validation_summary.sh) on fixed rows.
+  add_test(NAME validation_summary
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/validation_summary_test.sh
+                   ${CMAKE_SOURCE_DIR}/scripts/validation_summary.sh)
+  set_tests_properties(validation_summary PROPERTIES LABELS quick TIMEOUT 60)
   # Labels and costs of the long runs, applied after the discovered tests are defined.
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
                ${CMAKE_CURRENT_SOURCE_DIR}/tests/long_tests.cmake)

@@ -26,7 +26,7 @@ for a in "$@"; do
 done
 rows="$root/build/validation-rows.md"
 data="$root/build/validation-data"
-rm -rf "$data" "$rows" "$rows.incomplete"
+rm -rf "$data" "$rows" "$rows.incomplete" "$rows.sorted"
 mkdir -p "$data"
 # Tests run side by side (ctest -j N) get one OpenMP thread each: with a team of all cores in
 # each of them, the threads outnumber the cores and every OpenMP barrier waits for a
@@ -173,6 +173,25 @@ fi
 
 pass=$(grep -c '| pass |' "$rows" || true)
 total=$(grep -c '^| ' "$rows" || true)
+# Rows grouped as the cases are listed in calibration.md, whatever order the tests finished
+# in (ctest -j): a drop's Young-Laplace, shape, cap and puddle rows stay together, the
+# cohesive liquid's before the relaxing one's, by target angle and then Bond number.
+awk -F' [|] ' -v OFS='\t' '
+  BEGIN { split("resolution liquid young-laplace relaxing material sliding k_ca kinetic", order, " ")
+          for (i in order) rank[order[i]] = i }
+  { g = substr($1, 3); r = rank[g]; if (g == "shape" || g == "spherical-cap" || g == "puddle") r = rank["young-laplace"]
+    if (g ~ /^material/) r = rank["material"]; if (g ~ /^sliding/) r = rank["sliding"]; if (g ~ /^k_ca/) r = rank["k_ca"]
+    if (g ~ /^kinetic/) r = rank["kinetic"]; if (r == "") r = 9
+    liquid = (r == rank["kinetic"] && g ~ /ensemble/)  # the incline sweep first
+    if (r == rank["material"]) liquid = ($2 ~ /^relaxing/)
+    angle = 0; bo = 0
+    if (r == rank["young-laplace"]) {
+      liquid = ($2 ~ /^relaxing/)
+      if (match($2, /target [0-9.]+ deg/)) angle = substr($2, RSTART + 7, RLENGTH - 11) + 0
+      if (match($2, /Bo [0-9.]+/)) bo = substr($2, RSTART + 3, RLENGTH - 3) + 0
+    }
+    print r, liquid, angle, bo, NR, $0 }' "$rows" |
+  sort -t$'\t' -k1,1n -k2,2n -k3,3n -k4,4n -k5,5n | cut -f6- >"$rows.sorted"
 tmp="$report.tmp"
 {
   echo "# Validation: measured against reference"
@@ -182,27 +201,18 @@ tmp="$report.tmp"
   echo "the results mean: [calibration.md](calibration.md#validation). Angles: absolute error;"
   echo "lengths: relative error."
   echo
+  echo "## Summary"
+  echo
+  echo "$pass of $total rows pass. By group and liquid, the row with the largest error over its"
+  echo "tolerance (for one-sided rows, \"at least\", the one with the least margin):"
+  echo
+  bash scripts/validation_summary.sh "$rows.sorted"
+  echo
+  echo "## All rows"
+  echo
   echo "| group | case | quantity | measured | reference | error | tolerance | result |"
   echo "|---|---|---|---|---|---|---|---|"
-  # Rows grouped as the cases are listed in calibration.md, whatever order the tests finished
-  # in (ctest -j): a drop's Young-Laplace, shape, cap and puddle rows stay together, the
-  # cohesive liquid's before the relaxing one's, by target angle and then Bond number.
-  awk -F' [|] ' -v OFS='\t' '
-    BEGIN { split("resolution liquid young-laplace relaxing material sliding k_ca kinetic", order, " ")
-            for (i in order) rank[order[i]] = i }
-    { g = substr($1, 3); r = rank[g]; if (g == "shape" || g == "spherical-cap" || g == "puddle") r = rank["young-laplace"]
-      if (g ~ /^material/) r = rank["material"]; if (g ~ /^sliding/) r = rank["sliding"]; if (g ~ /^k_ca/) r = rank["k_ca"]
-      if (g ~ /^kinetic/) r = rank["kinetic"]; if (r == "") r = 9
-      liquid = (r == rank["kinetic"] && g ~ /ensemble/)  # the incline sweep first
-      if (r == rank["material"]) liquid = ($2 ~ /^relaxing/)
-      angle = 0; bo = 0
-      if (r == rank["young-laplace"]) {
-        liquid = ($2 ~ /^relaxing/)
-        if (match($2, /target [0-9.]+ deg/)) angle = substr($2, RSTART + 7, RLENGTH - 11) + 0
-        if (match($2, /Bo [0-9.]+/)) bo = substr($2, RSTART + 3, RLENGTH - 3) + 0
-      }
-      print r, liquid, angle, bo, NR, $0 }' "$rows" |
-    sort -t$'\t' -k1,1n -k2,2n -k3,3n -k4,4n -k5,5n | cut -f6-
+  cat "$rows.sorted"
   echo
   echo "$pass of $total rows pass."
   [[ -n "$incomplete" ]] && { echo; echo "**Incomplete:** these tests stopped before writing all their rows: ${incomplete//;/, }."; }

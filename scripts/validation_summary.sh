@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# The summary at the top of docs/validation.md: for each group of rows and each liquid, how many
+# rows pass, and the row furthest outside (or least inside) its tolerance, with its error.
+# Reads validation rows (markdown table lines: | group | case | quantity | measured |
+# reference | error | tolerance | result |) from the files given or stdin, header lines
+# ignored; writes a markdown table. "Furthest": the largest |error| / tolerance; for one-sided
+# rows ("at least"), the largest shortfall below the reference, over the reference (the least
+# margin, where all pass).
+# Usage: bash scripts/validation_summary.sh build/validation-rows.md
+set -euo pipefail
+awk -F' [|] ' '
+  function num(x) { gsub(/[^-+0-9.eE]/, "", x); return x + 0 }
+  function liquid(c) { return c ~ /relaxing/ ? "relaxing" : "cohesive" }
+  $1 ~ /^\| [a-z]/ && $1 != "| group" {
+    g = substr($1, 3); l = liquid($2); k = g SUBSEP l
+    if (!(k in rows)) order[++n] = k
+    rows[k]++
+    if ($8 ~ /^pass/) pass[k]++
+    err = num($6)
+    if ($7 == "at least") r = -err / num($5)
+    else { r = err / num($7); if (r < 0) r = -r }
+    if (!(k in worst) || r > worst[k]) { worst[k] = r; name[k] = $2 ", " $3; e[k] = $6; t[k] = $7 }
+  }
+  END {
+    print "| group | liquid | pass | that row | error | tolerance |"
+    print "|---|---|---|---|---|---|"
+    for (i = 1; i <= n; ++i) {
+      k = order[i]; split(k, gl, SUBSEP)
+      printf "| %s | %s | %d of %d | %s | %s | %s |\n", gl[1], gl[2], pass[k], rows[k], name[k], e[k], t[k]
+    }
+  }' "$@"

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# CTest `validation_summary`: scripts/validation_summary.sh on six rows. It counts the passing
+# rows of each group and liquid, names the row with the largest error over its tolerance, and
+# for one-sided rows ("at least") the one furthest short of its reference.
+set -euo pipefail
+summary=${1:?usage: validation_summary_test.sh scripts/validation_summary.sh}
+rows=$(mktemp)
+trap 'rm -f "$rows"' EXIT
+cat >"$rows" <<'ROWS'
+| group | case | quantity | measured | reference | error | tolerance | result |
+| young-laplace | Bo 0.13, target 45 deg | height | 1.2 | 1 | +20.00 % | 10 % | **fail** |
+| young-laplace | Bo 0.13, target 45 deg | angle | 40 | 45 | -5.00° | 5° | pass |
+| young-laplace | relaxing (gentle), Bo 0.13, target 45 deg | height | 1.03 | 1 | +3.00 % | 10 % | pass |
+| young-laplace | relaxing (gentle), Bo 0.13, target 45 deg | footprint | 0.93 | 1 | -7.00 % | 10 % | pass |
+| kinetic ensemble | push-left, k_ca 0.15 vs 0 | adv - rec | 2 | 5 | -3.00° | at least | **fail** |
+| kinetic ensemble | push-left, k_ca 0.15 vs 0 | change | -1 | 5 | -6.00° | at least | **fail** |
+ROWS
+out=$(bash "$summary" "$rows")
+echo "$out"
+expect() {
+  grep -qF -- "$1" <<<"$out" || { echo "FAIL: no line with: $1" >&2; exit 1; }
+}
+expect "| young-laplace | cohesive | 1 of 2 | Bo 0.13, target 45 deg, height | +20.00 % | 10 % |"
+expect "| young-laplace | relaxing | 2 of 2 | relaxing (gentle), Bo 0.13, target 45 deg, footprint | -7.00 % | 10 % |"
+expect "| kinetic ensemble | cohesive | 0 of 2 | push-left, k_ca 0.15 vs 0, change | -6.00° | at least |"
+[[ $(wc -l <<<"$out") -eq 5 ]] || { echo "FAIL: expected a header, a rule and 3 groups" >&2; exit 1; }
+echo "validation_summary: ok"
