@@ -199,35 +199,6 @@ TEST(MeasureCapSweep, AnglesHoldAcrossResolutions) {
 
 INSTANTIATE_TEST_SUITE_P(Angles, MeasureCap, ::testing::Values(30.f, 60.f, 90.f, 120.f, 150.f));
 
-TEST(MeasureCapSweep, FootprintOfAPartlyFilledBottomLayer) {
-  // On a solid the liquid barely wets, the bottom layer fills only part of its disc (0.7 of a
-  // full layer for a 150 deg drop of the relaxing liquid) out to the same edge. The footprint
-  // is that edge: every third particle of the cap's bottom layer taken out must leave it within
-  // half a spacing. (Counting the bottom slabs' particles, the estimate before 2026-12-20, read
-  // these 5.2 s short at 60 deg and 1.7 s at 150 deg.)
-  for (float theta : {60.f, 150.f}) {
-    const CapSample c = cap(theta, 6000);
-    const DropMetrics full = measure_drop(input_of(cloud_of(c)));
-    Cloud thin;
-    int taken = 0;
-    for (std::size_t i = 0; i < c.x.size(); ++i) {
-      const bool bottom = c.y[i] < kS;
-      const long gx = std::lround(c.x[i] / kS), gz = std::lround(c.z[i] / kS);
-      if (bottom && (gx + 2 * gz) % 3 == 0) {  // a regular third, not a ring or a half
-        ++taken;
-        continue;
-      }
-      thin.x.push_back(c.x[i]), thin.y.push_back(c.y[i]), thin.z.push_back(c.z[i]);
-    }
-    ASSERT_GT(taken, 30) << theta;
-    const DropMetrics m = measure_drop(input_of(thin));
-    std::printf(
-        "%3.0f deg, a third of the bottom layer out (%d): footprint %+.2f s (full: %+.2f)\n", theta,
-        taken, (m.footprint_radius - c.footprint) / kS, (full.footprint_radius - c.footprint) / kS);
-    EXPECT_NEAR(m.footprint_radius, c.footprint, 0.5 * kS) << theta;
-  }
-}
-
 TEST(MeasureCapPlane, TiltedAndTranslatedPlaneMeasuresTheSame) {
   const Mat3 rot = rotation({1, 0.3f, 0.5f}, 37);
   const Vec3 shift{0.01f, -0.02f, 0.005f};

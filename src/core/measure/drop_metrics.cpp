@@ -502,29 +502,20 @@ DropMetrics measure_drop(const MeasureInput& in) {
   const double height = z_top - z_b + 0.5 * s;
   m.height = static_cast<float>(height);
 
-  // ---- 4. Footprint: the wetted disc from the two bottom slabs, extrapolated to the plane ----
-  // Each slab (thickness s) is a disc of particles; its radius from their spread about the
-  // slab's own centre, r^2 = 2 <d^2> (a uniformly filled disc), not from their number: on a
-  // solid that the liquid barely wets the bottom layer is only partly filled (a 150 deg drop of
-  // the relaxing liquid: 0.7 of a full layer, out to the same edge), and a count reads that as a
-  // smaller disc (docs/measurements.md). The bottom slab alone sees the section at z_b + s/2,
-  // smaller than the contact line for theta < 90 deg and larger above (by ~(s/2) cot theta);
-  // r^2(z) is nearly linear near the plane, so r0^2 = 1.5 r1^2 - 0.5 r2^2 removes that bias.
-  auto slab_r2 = [&](double lo, double hi) {
-    double sa = 0, sb = 0, saa = 0;
-    int k = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Local& p = q[i];
-      if (!core(i) || p.z < lo || p.z >= hi) continue;
-      sa += p.a, sb += p.b, saa += p.a * p.a + p.b * p.b, ++k;
-    }
-    if (k == 0) return 0.0;
-    const double ma = sa / k, mb = sb / k;
-    return 2 * std::max(saa / k - ma * ma - mb * mb, 0.0);
-  };
-  const double r1sq = slab_r2(-std::numeric_limits<double>::infinity(), z_b + s);
-  const double r2sq = slab_r2(z_b + s, z_b + 2 * s);
-  const double r0sq = r2sq > 0 ? 1.5 * r1sq - 0.5 * r2sq : r1sq;
+  // ---- 4. Footprint: wetted area from the two bottom slabs, extrapolated to the plane ----
+  // A slab of thickness s holding k particles has area k pv / s. The bottom slab alone sees
+  // the section at z_b + s/2, smaller than the contact line for theta < 90 deg and larger
+  // above (by ~(s/2) cot theta); r^2(z) is nearly linear near the plane, so
+  // r0^2 = 1.5 r1^2 - 0.5 r2^2 removes that bias.
+  int slab1 = 0, slab2 = 0;
+  for (const Local& p : q) {
+    if (p.z < z_b + s)
+      ++slab1;
+    else if (p.z < z_b + 2 * s)
+      ++slab2;
+  }
+  const double r1sq = slab1 * pv / s / kPi, r2sq = slab2 * pv / s / kPi;
+  const double r0sq = slab2 > 0 ? 1.5 * r1sq - 0.5 * r2sq : r1sq;
   m.footprint_radius = static_cast<float>(std::sqrt(std::max(r0sq, 0.0)));
 
   // ---- 5. Liquid-air surface particles ----
