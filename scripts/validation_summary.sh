@@ -3,7 +3,8 @@
 # rows pass, and the row furthest outside (or least inside) its tolerance, with its error.
 # Reads validation rows (markdown table lines: | group | case | quantity | measured |
 # reference | error | tolerance | result |) from the files given or stdin, header lines
-# ignored; writes a markdown table. "Furthest": the largest |error| / tolerance; for one-sided
+# and other tables (a whole docs/validation.md, summary included, may be given) ignored;
+# writes a markdown table. "Furthest": the largest |error| / tolerance; for one-sided
 # rows ("at least"), the largest shortfall below the reference, over the reference (the least
 # margin, where all pass).
 # Usage: bash scripts/validation_summary.sh build/validation-rows.md
@@ -11,14 +12,15 @@ set -euo pipefail
 awk -F' [|] ' '
   function num(x) { gsub(/[^-+0-9.eE]/, "", x); return x + 0 }
   function liquid(c) { return c ~ /relaxing/ ? "relaxing" : "cohesive" }
-  $1 ~ /^\| [a-z]/ && $1 != "| group" {
+  function scale(x) { if (x < 0) x = -x; return x > 1e-12 ? x : 1e-12 }  # no division by 0
+  NF == 8 && $1 ~ /^\| [a-z]/ && $1 != "| group" {  # 8 columns: not the summary itself
     g = substr($1, 3); l = liquid($2); k = g SUBSEP l
     if (!(k in rows)) order[++n] = k
     rows[k]++
     if ($8 ~ /^pass/) pass[k]++
     err = num($6)
-    if ($7 == "at least") r = -err / num($5)
-    else { r = err / num($7); if (r < 0) r = -r }
+    if ($7 == "at least") r = -err / scale(num($5))
+    else { r = err / scale(num($7)); if (r < 0) r = -r }
     if (!(k in worst) || r > worst[k]) { worst[k] = r; name[k] = $2 ", " $3; e[k] = $6; t[k] = $7 }
   }
   END {
