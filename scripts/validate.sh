@@ -61,12 +61,12 @@ fi
 touch "$rows"
 
 # Plots, where their data were written.
-if [[ -s "$data/kinetic_sweep.dat" ]]; then
-  # One line per k_ca (titled from the data's "# k_ca K (hysteresis H deg)" lines): sliding
-  # runs as filled symbols, pinned ones (speed ~0) open.
-  f="$data/kinetic_sweep.dat"
-  clauses=""
-  i=0
+# The kinetic sweep of one liquid: plot_kinetic DATA OUT TITLE. One line per k_ca (titled
+# from the data's "# k_ca K (hysteresis H deg)" lines): sliding runs as filled symbols, pinned
+# ones (speed ~0) open.
+plot_kinetic() {
+  local f="$1" out="$2" title="$3" clauses="" i=0 k h t
+  [[ -s "$f" ]] || return 0
   while read -r k h; do
     t=$(printf "k_{ca} = %.2f (hysteresis %s deg)" "$k" "$h")
     clauses+="\"$f\" index $i using 2:(\$4 > 0 ? \$3 : 1/0) with linespoints pt 7 lc $((i + 1)) title \"$t\", "
@@ -75,14 +75,18 @@ if [[ -s "$data/kinetic_sweep.dat" ]]; then
   done < <(awk '/^# k_ca/ {gsub(/[()]/, ""); print $3, $5}' "$f")
   { gnuplot <<GP
 set terminal pngcairo size 800,500 font ",11"
-set output "$root/docs/images/validation_kinetic.png"
-set title "Sliding 2 mm drop, 90 deg, tilts 15-45 deg: advancing - receding (open: pinned)"
+set output "$root/docs/images/$out"
+set title "$title"
 set xlabel "downhill speed [mm/s]"; set ylabel "advancing - receding [deg]"
 set key top right; set grid; set yrange [0:*]; set xrange [-5:*]
 plot ${clauses%, }
 GP
 } || echo "validate: a plot failed (see above); the table is still written"
-fi
+}
+plot_kinetic "$data/kinetic_sweep.dat" validation_kinetic.png \
+  "Sliding 2 mm drop, 90 deg, tilts 15-45 deg: advancing - receding (open: pinned)"
+plot_kinetic "$data/kinetic_sweep_relaxing.dat" validation_kinetic_relaxing.png \
+  "Relaxing liquid: sliding 2 mm drop, 120 deg, tilts 15-45 deg: advancing - receding (open: pinned)"
 if [[ -s "$data/sliding_onset.dat" ]]; then
   crit=$(awk '/^# critical/ {print $3}' "$data/sliding_onset.dat")
   furm=$(awk '/^# critical/ {print $5}' "$data/sliding_onset.dat")
@@ -182,7 +186,8 @@ awk -F' [|] ' -v OFS='\t' '
   { g = substr($1, 3); r = rank[g]; if (g == "shape" || g == "spherical-cap" || g == "puddle") r = rank["young-laplace"]
     if (g ~ /^material/) r = rank["material"]; if (g ~ /^sliding/) r = rank["sliding"]; if (g ~ /^k_ca/) r = rank["k_ca"]
     if (g ~ /^kinetic/) r = rank["kinetic"]; if (r == "") r = 9
-    liquid = (r == rank["kinetic"] && g ~ /ensemble/)  # the incline sweep first
+    # the incline sweeps first (the cohesive one, then the relaxing one), then the ensembles
+    if (r == rank["kinetic"]) liquid = 2 * (g ~ /ensemble/) + ($2 ~ /^relaxing/); else liquid = 0
     if (r == rank["material"]) liquid = ($2 ~ /^relaxing/)
     angle = 0; bo = 0
     if (r == rank["young-laplace"]) {
@@ -217,7 +222,7 @@ tmp="$report.tmp"
   echo "$pass of $total rows pass."
   [[ -n "$incomplete" ]] && { echo; echo "**Incomplete:** these tests stopped before writing all their rows: ${incomplete//;/, }."; }
   for img in validation_shapes validation_shapes_relaxing validation_shapes_relaxing_low \
-    validation_shapes_relaxing_150 validation_ptfe validation_sliding validation_onsets validation_kinetic; do
+    validation_shapes_relaxing_150 validation_ptfe validation_sliding validation_onsets validation_kinetic validation_kinetic_relaxing; do
     [[ -s "docs/images/$img.png" ]] && { echo; echo "![$img]($images/$img.png)"; }
   done
 } > "$tmp"

@@ -215,20 +215,27 @@ TEST(SlidingValidation, OnsetOnPtfeByItsPublishedAngles) {
   onset_case(0, 0, "ptfe", kRadius, "sliding_ptfe.dat", 5.3f);
 }
 
-TEST(SlidingValidation, KineticModelRaisesAdvancingMinusRecedingAtEverySpeed) {
-  // Three k_ca (hysteresis 0, 20 and 25 deg around 90 deg), each at seven tilts: the sliding
-  // drop's advancing - receding against its speed.
+/// The kinetic model's sweep: the 2 mm drop of `liquid` at static angle `theta`, for k_ca 0 and
+/// the k_ca of each of two hysteresis values, at seven tilts (15-45 deg): the sliding drop's
+/// advancing - receding against its speed, written to `data_name` for the plot. At each tilt,
+/// every sliding drop with k_ca > 0 shows at least 5 deg more advancing - receding than the
+/// drop without the kinetic term (one-sided rows, the case naming both speeds), and more k_ca
+/// slows the drop.
+void kinetic_sweep(LiquidModel liquid, float theta, const float (&hysteresis)[2],
+                   const std::string& tag, const std::string& data_name) {
   const std::vector<float> tilts{15, 20, 25, 30, 35, 40, 45};
-  const float hysteresis[] = {0, 20, 25};
+  const float h3[] = {0, hysteresis[0], hysteresis[1]};
   const std::size_t nt = tilts.size();
   std::vector<TiltRun> runs;
-  for (float h : hysteresis)
-    for (float t : tilts) runs.push_back(tilt_run(incline_scene(90, h), t));
-  const std::string path = validation::data_path("kinetic_sweep.dat");
+  for (float h : h3)
+    for (float t : tilts)
+      runs.push_back(
+          tilt_run(incline_scene(theta, h, kRadius, calibration::kInclineResolution, liquid), t));
+  const std::string path = validation::data_path(data_name);
   if (!path.empty()) {
     std::ofstream out(path);
     for (std::size_t hi = 0; hi < 3; ++hi) {
-      out << "# k_ca " << runs[nt * hi].k_ca << " (hysteresis " << hysteresis[hi]
+      out << "# k_ca " << runs[nt * hi].k_ca << " (hysteresis " << h3[hi]
           << " deg): tilt_deg speed_mm_s adv_minus_rec_deg slid\n";
       for (std::size_t ti = 0; ti < nt; ++ti) {
         const TiltRun& r = runs[nt * hi + ti];
@@ -237,9 +244,6 @@ TEST(SlidingValidation, KineticModelRaisesAdvancingMinusRecedingAtEverySpeed) {
       out << "\n\n";
     }
   }
-  // At each tilt, every sliding drop with k_ca > 0 shows at least 5 deg more advancing -
-  // receding than the drop without the kinetic term (one-sided rows of the table, the case
-  // naming both speeds), and more k_ca slows the drop.
   int compared = 0;
   for (std::size_t ti = 0; ti < nt; ++ti) {
     const TiltRun& none = runs[ti];
@@ -250,15 +254,27 @@ TEST(SlidingValidation, KineticModelRaisesAdvancingMinusRecedingAtEverySpeed) {
       ++compared;
       char name[160];
       std::snprintf(name, sizeof name,
-                    "R 2.0 mm, 90 deg, k_ca %.2f (%.0f deg), tilt %.0f deg: %.1f vs %.1f mm/s",
-                    r.k_ca, double(hysteresis[hi]), double(r.tilt), 1e3 * r.speed,
-                    1e3 * none.speed);
+                    "%sR 2.0 mm, %.0f deg, k_ca %.2f (%.0f deg), tilt %.0f deg: %.1f vs %.1f mm/s",
+                    tag.c_str(), double(theta), r.k_ca, double(h3[hi]), double(r.tilt),
+                    1e3 * r.speed, 1e3 * none.speed);
       validation::record({"kinetic sweep", name, "adv - rec, with - without",
                           (r.adv - r.rec) - (none.adv - none.rec), 5.0, 0.0, false, "°", true});
       EXPECT_LT(r.speed, none.speed) << "k_ca " << r.k_ca << " at " << r.tilt;
     }
   }
   EXPECT_GE(compared, 6) << "too few of the kinetic drops slid to compare";
+}
+
+TEST(SlidingValidation, KineticModelRaisesAdvancingMinusRecedingAtEverySpeed) {
+  // The paper's liquid at 90 deg, k_ca for 20 and 25 deg of hysteresis (kRetentionCurves).
+  kinetic_sweep(LiquidModel::kCohesive, 90, {20, 25}, "", "kinetic_sweep.dat");
+}
+
+TEST(SlidingValidation, KineticModelOnTheRelaxingLiquid) {
+  // The relaxing liquid at 120 deg (its kinetic term on every particle near the solid), k_ca
+  // for 10 and 20 deg of hysteresis from its 120 deg sliding-onset curve
+  // (calibration::kRelaxingRetention), at the 500 particles that curve was measured at.
+  kinetic_sweep(LiquidModel::kRelaxing, 120, {10, 20}, "relaxing, ", "kinetic_sweep_relaxing.dat");
 }
 
 TEST(SlidingValidation, OnsetOnTheRelaxingLiquid) {
