@@ -471,6 +471,33 @@ TEST(ContactAngleTable, ReversingColourIsNotedWithItsHistory) {
   EXPECT_TRUE(calibration::wetting_notes(sc).empty());
 }
 
+TEST(ContactAngleTable, LargeCohesiveDropsAreNotedAsMissingTheirAngle) {
+  // The paper's liquid settles drops of Bond number 0.5 and more tens of degrees off the angle
+  // asked (docs/validation.md); the run says so when an angle is asked in degrees.
+  SceneConfig sc = calibration::experiment(9.85f, 0.0f, 0.9f, 15.0f);  // a 1 mm drop, Bo 0.13
+  sc.solids[0].wetting.contact_angle_deg = 110;
+  EXPECT_TRUE(calibration::wetting_notes(sc).empty()) << "a 1 mm drop is not noted";
+  sc.simulation.particle_spacing = 2.7e-3f / 9.85f;  // the same drop at 2.7 mm: Bo 0.98
+  std::vector<std::string> notes = calibration::wetting_notes(sc);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("solids[0] (plate): a drop of the cohesive liquid this large (R 2.7 mm, "
+                          "Bond number 0.98)"),
+            std::string::npos)
+      << notes[0];
+  EXPECT_NE(notes[0].find("\"liquid\": \"relaxing\""), std::string::npos) << notes[0];
+  sc.solids[0].wetting.contact_angle_deg = -1;
+  sc.solids[0].wetting.material = "ptfe";  // a material is an angle in degrees too
+  EXPECT_EQ(calibration::wetting_notes(sc).size(), 1u);
+  sc.solids[0].wetting.material.clear();  // k_ift given directly: the user chose the constant
+  EXPECT_TRUE(calibration::wetting_notes(sc).empty());
+  sc.solids[0].wetting.contact_angle_deg = 110;
+  sc.simulation.gravity = {0, 0, 0};  // no gravity: no Bond number
+  EXPECT_TRUE(calibration::wetting_notes(sc).empty());
+  sc.simulation.gravity = {0, -9.81f, 0};
+  sc.fluid = relaxing_liquid();  // the relaxing liquid holds its angle at this size
+  EXPECT_TRUE(calibration::wetting_notes(sc).empty());
+}
+
 TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
   const FluidConfig fluid = relaxing_liquid();
   const calibration::Table& t = calibration::shipped_relaxing();

@@ -467,6 +467,15 @@ class App {
           ImGui::Text("-> k_ift %.3f (table at R/s %.1f, beta %.2f, c %.0f)",
                       double(calibration::value_for(table, wet_ui_.angle, res)), double(res),
                       double(table.beta), double(table.c));
+          // As `shizuku run` notes it (calibration::wetting_notes): large drops of this liquid
+          // settle far from the angle asked.
+          const double bond = calibration::scene_bond_number(scene);
+          if (bond >= calibration::kCohesiveNoteBond)
+            ImGui::TextWrapped(
+                "Bond number %.2g: a drop this large of the cohesive liquid settles far from the "
+                "angle asked (19-82 deg for 45-125 deg in the validation); the relaxing liquid "
+                "holds 110-125 deg at this size",
+                bond);
         }
       } else {
         changed |= ImGui::SliderFloat("k_ift [gamma s]", &w.k_ift, -0.5f, 1.5f, "%.3f");

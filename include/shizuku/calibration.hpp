@@ -298,9 +298,19 @@ inline constexpr float kRelaxingCaps[2] = {45.0f, 110.0f};
 /// reversed: that is what reaches angles below about 80 deg, and what gives them a hysteresis
 /// that grows with resolution (docs/models.md, "Why they keep a history").
 inline constexpr float kColourReversesWallNormal = 0.7f;
-/// One line per solid whose wetting keeps its deposit's history for a known reason (today: a
-/// colour above kColourReversesWallNormal on a liquid with a curvature term), naming the
-/// solid, its colour and the measured band; empty for every other scene.
+/// Bond number rho g R^2 / gamma of a scene's largest drop (R from scene_resolution), with the
+/// magnitude of its gravity.
+double scene_bond_number(const SceneConfig& scene);
+/// The Bond number from which the cohesive liquid's drops are noted as missing their angle
+/// (wetting_notes): at 0.54 (PTFE's 2 mm drop) the validation's drop set to 110 deg settles at
+/// 75-82 deg, at 0.98 and 5 the drops set to 45-125 deg at 19-76 deg.
+inline constexpr double kCohesiveNoteBond = 0.5;
+/// One line per solid whose wetting does not give what was asked for a known reason, measured:
+/// on the cohesive liquid, an angle in degrees (contact_angle_deg or a material) for a drop of
+/// Bond number kCohesiveNoteBond or more (its yield stress: such drops settle tens of degrees
+/// off); on a liquid with a curvature term, a colour above kColourReversesWallNormal (the
+/// angle keeps its deposit's history), naming the solid, its colour and the measured band.
+/// Empty for every other scene.
 std::vector<std::string> wetting_notes(const SceneConfig& scene);
 
 }  // namespace shizuku::calibration

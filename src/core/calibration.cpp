@@ -611,8 +611,37 @@ float scene_resolution(const SceneConfig& sc) {
   return r;
 }
 
+double scene_bond_number(const SceneConfig& sc) {
+  const double radius = double(scene_resolution(sc)) * sc.simulation.particle_spacing;
+  return double(sc.fluid.density) * length(sc.simulation.gravity) * radius * radius /
+         sc.fluid.surface_tension;
+}
+
 std::vector<std::string> wetting_notes(const SceneConfig& sc) {
   std::vector<std::string> notes;
+  if (sc.fluid.liquid == LiquidModel::kCohesive) {
+    // The paper's liquid has a yield stress: its drops of Bond number 0.5 and more miss the angle
+    // asked by tens of degrees (docs/validation.md, the young-laplace and material rows).
+    const double radius = double(scene_resolution(sc)) * sc.simulation.particle_spacing;
+    const double bond = scene_bond_number(sc);
+    for (std::size_t i = 0; i < sc.solids.size() && bond >= kCohesiveNoteBond; ++i) {
+      const WettingConfig& w = sc.solids[i].wetting;
+      if (w.model != WettingModel::kAbe || (w.contact_angle_deg < 0 && w.material.empty()))
+        continue;
+      char line[768];
+      std::snprintf(
+          line, sizeof line,
+          "solids[%zu] (%s): a drop of the cohesive liquid this large (R %.3g mm, Bond "
+          "number %.2g) does not settle at the angle asked: in the validation its drops "
+          "of Bond number 0.5-5 set to 45-125 deg settled at 19-82 deg by the "
+          "Young-Laplace fit (its yield stress; docs/validation.md, docs/calibration.md). "
+          "The relaxing liquid (\"fluid\": {\"liquid\": \"relaxing\"}) holds 110-125 "
+          "deg at these sizes",
+          i, sc.solids[i].name.c_str(), 1e3 * radius, bond);
+      notes.emplace_back(line);
+    }
+    return notes;
+  }
   if (!(sc.fluid.curvature > 0)) return notes;  // the colour only enters the curvature's normals
   for (std::size_t i = 0; i < sc.solids.size(); ++i) {
     const WettingConfig& w = sc.solids[i].wetting;
