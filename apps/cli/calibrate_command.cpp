@@ -10,7 +10,8 @@
 //    liquid, which has no such curve; docs/calibration.md).
 // With --check, each table is checked: for each angle a fresh experiment at the interpolated
 // constant, measured against target. With --placements M, each point of the k_ift table (and
-// each check) is the mean over M placements of the drop on the plate.
+// each check) is the mean over M placements of the drop on the plate, and each cap of a point
+// of the relaxing tables the mean over M placements.
 #include <omp.h>
 
 #include <algorithm>
@@ -211,8 +212,8 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
 
 /// Settled angle of the relaxing liquid's experiment from one cap, single-threaded.
 float relaxing_angle(float resolution, float beta, float cap_deg, const CalibrateOptions& opt,
-                     float colour = 0) {
-  SceneConfig sc = calibration::relaxing_experiment(resolution, beta, cap_deg, colour);
+                     float colour = 0, int placement = 0) {
+  SceneConfig sc = calibration::relaxing_experiment(resolution, beta, cap_deg, colour, placement);
   if (opt.duration_given) sc.simulation.duration = float(opt.duration);
   World w(sc);
   w.set_threads(1);
@@ -242,23 +243,32 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
     std::fprintf(stderr, "shizuku: %s: give at least two values\n", option.c_str());
     return kExitBadInput;
   }
+  if (opt.placements < 1 || opt.placements > 64) {
+    std::fprintf(stderr, "shizuku: --placements: must be from 1 to 64, got %d\n", opt.placements);
+    return kExitBadInput;
+  }
+  const int np = opt.placements;
   struct Job {
     std::size_t point;
-    int cap;
+    int cap, placement;
   };
   calibration::Table table;
   table.parameter = by_colour ? calibration::Parameter::kColour : calibration::Parameter::kBeta;
   table.beta = calibration::kRelaxingColourBeta;  // written only for the colour table
   table.fit = fit_of(opt);
   // the experiment at one point: beta swept, or the colour at the fixed beta
-  auto run = [&opt, by_colour](float r, float value, float cap) {
-    return by_colour ? relaxing_angle(r, calibration::kRelaxingColourBeta, cap, opt, value)
-                     : relaxing_angle(r, value, cap, opt);
+  auto run = [&opt, by_colour](float r, float value, float cap, int placement = 0) {
+    return by_colour
+               ? relaxing_angle(r, calibration::kRelaxingColourBeta, cap, opt, value, placement)
+               : relaxing_angle(r, value, cap, opt, 0.0f, placement);
   };
+  // One job per point, cap and placement, in that order: job (point q, cap c, placement k) is
+  // number (2 q + c) np + k.
   std::vector<Job> jobs;
   for (float r : resolutions)
     for (float b : values) {
-      for (int c = 0; c < 2; ++c) jobs.push_back({table.points.size(), c});
+      for (int c = 0; c < 2; ++c)
+        for (int k = 0; k < np; ++k) jobs.push_back({table.points.size(), c, k});
       table.points.push_back({r, b, 0});
     }
   std::vector<float> angle(jobs.size(), 0.0f);
@@ -271,12 +281,12 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
     const Job& j = jobs[std::size_t(i)];
     const calibration::Point& p = table.points[j.point];
     const float cap = calibration::kRelaxingCaps[j.cap];
-    angle[std::size_t(i)] = run(p.resolution, p.value, cap);
+    angle[std::size_t(i)] = run(p.resolution, p.value, cap, j.placement);
 #pragma omp critical
     {
-      char what[96];
-      std::snprintf(what, sizeof what, "R/s %.2f  %s %.3f  cap %.0f -> %.1f deg",
-                    double(p.resolution), name, double(p.value), double(cap),
+      char what[112];
+      std::snprintf(what, sizeof what, "R/s %.2f  %s %.3f  cap %.0f  placement %d -> %.1f deg",
+                    double(p.resolution), name, double(p.value), double(cap), j.placement,
                     double(angle[std::size_t(i)]));
       report(++done, total, std::chrono::duration<double>(Clock::now() - t0).count(), what);
     }
@@ -284,9 +294,13 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
   std::printf("%10s %8s %10s %10s %10s %8s\n", "R/s", name, "from_45", "from_110", "angle_deg",
               "spread");
   int spread = 0;  // points whose two deposits differ by more than 5 deg
+  auto cap_mean = [&angle, np](std::size_t q, int c) {  // over the placements
+    const auto first = angle.begin() + std::ptrdiff_t((2 * q + std::size_t(c)) * std::size_t(np));
+    return calibration::mean_and_sd(std::vector<float>(first, first + np)).first;
+  };
   for (std::size_t i = 0; i < table.points.size(); ++i) {
     calibration::Point& p = table.points[i];
-    const float a45 = angle[2 * i], a110 = angle[2 * i + 1];
+    const float a45 = cap_mean(i, 0), a110 = cap_mean(i, 1);
     p.angle = 0.5f * (a45 + a110);
     spread += std::fabs(a110 - a45) > 5.0f;
     std::printf("%10.3f %8.3f %10.2f %10.2f %10.2f %+8.2f\n", double(p.resolution), double(p.value),
@@ -314,9 +328,12 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
     const std::string comment =
         "Static contact angle of the relaxing liquid (calibration::relaxing_experiment)\n" +
         against + " (k_ift 0), for drops of resolution R/s: the mean of the\n" +
-        "angles settled from caps of 45 and 110 deg, by " + estimator(opt) +
-        ". Written by `shizuku calibrate " + command.substr(0, command.size() - 1) +
-        " --resolutions " + res.substr(0, res.size() - 1) + "`\n(" +
+        "angles settled from caps of 45 and 110 deg" +
+        (np > 1 ? " (each the mean of " + std::to_string(np) + " placements)" : std::string()) +
+        ", by " + estimator(opt) + ". Written by `shizuku calibrate " +
+        command.substr(0, command.size() - 1) + " --resolutions " + res.substr(0, res.size() - 1) +
+        (np > 1 ? " --placements " + std::to_string(np) : std::string()) +
+        (opt.young_laplace ? " --young-laplace" : "") + "`\n(" +
         (opt.duration_given ? std::to_string(opt.duration) + " s" : "0.2 s") +
         " per run); rebuild to embed it.";
     const std::string csv = calibration::to_csv(table, comment);
@@ -354,6 +371,10 @@ int calibrate_command(const CalibrateOptions& opt) {
                  !opt.k_ca.empty()            ? "--k-ca"
                  : opt.relaxing_betas.empty() ? "--relaxing-colours"
                                               : "--relaxing-betas");
+    return kExitBadInput;
+  }
+  if (!opt.k_ca.empty() && opt.placements_given) {
+    std::fprintf(stderr, "shizuku: --placements: only for the angle tables, not with --k-ca\n");
     return kExitBadInput;
   }
   if (opt.duration_given && !(opt.duration > 0)) {

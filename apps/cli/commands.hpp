@@ -39,6 +39,7 @@ struct CalibrateOptions {
   /// Drops per k_ift at other spots of the plate (calibration::placement_offset): the table
   /// holds their mean angle. Single small drops are chaotic (docs/calibration.md).
   int placements = 1;
+  bool placements_given = false;
   /// Given: calibrate the kinetic term instead (calibration::kRetentionCurves): the sliding
   /// onset of the incline experiment for each k_ca [gamma s], at one of `resolutions`.
   std::vector<float> k_ca;

@@ -63,8 +63,8 @@ int main(int argc, char** argv) {
                     "Angle tables: measure each drop by the Young-Laplace fit instead of the "
                     "spherical-cap fit the shipped tables were measured with");
   cal_cmd->add_option("--placements", cal.placements,
-                      "k_ift table: drops per point at other spots of the plate; the table "
-                      "holds their mean angle (default 1)");
+                      "Angle tables: drops per point (and per cap of the relaxing tables) at "
+                      "other spots of the plate; the table holds their mean angle (default 1)");
   cal_cmd
       ->add_option("--k-ca", cal.k_ca,
                    "Calibrate hysteresis instead: sliding onset for each k_ca [gamma s], at one "
@@ -182,8 +182,9 @@ int main(int argc, char** argv) {
       cal.resolutions_given = cal_cmd->count("--resolutions") > 0;
       cal.liquid_given = cal_cmd->count("--liquid") > 0;
       cal.angle_given = cal_cmd->count("--angle") > 0;
-      for (const char* o : {"--k-ift", "--beta", "--c", "--placements"})
+      for (const char* o : {"--k-ift", "--beta", "--c"})
         if (cal_cmd->count(o) > 0) cal.k_ift_table_options.push_back(o);
+      cal.placements_given = cal_cmd->count("--placements") > 0;
       return calibrate_command(cal);
     }
 #ifdef SHIZUKU_HAVE_VIEWER

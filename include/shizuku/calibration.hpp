@@ -288,7 +288,10 @@ std::pair<float, float> mean_and_sd(const std::vector<float>& angles);
 /// adhesion `beta` with k_ift = 0, deposited as a spherical cap of `cap_deg` one spacing above
 /// the plate and settled for 0.2 s. The table holds the mean over caps of 45 and 110 deg (a
 /// liquid without history settles to the same angle from both; docs/calibration.md).
-SceneConfig relaxing_experiment(float resolution, float beta, float cap_deg, float colour = 0);
+/// `placement` puts the drop at another spot of the plate's boundary lattice
+/// (placement_offset; 0: the table's single runs at R/s 4.924-9.85).
+SceneConfig relaxing_experiment(float resolution, float beta, float cap_deg, float colour = 0,
+                                int placement = 0);
 /// The fixed beta of the relaxing liquid's colour table: its beta table's 0.9 row, so that
 /// the colour table's colour-0 row is that row's experiment.
 inline constexpr float kRelaxingColourBeta = 0.9f;

@@ -709,7 +709,8 @@ SceneConfig experiment(float resolution, float k_ift, float beta, float c, int p
   return sc;
 }
 
-SceneConfig relaxing_experiment(float resolution, float beta, float cap_deg, float colour) {
+SceneConfig relaxing_experiment(float resolution, float beta, float cap_deg, float colour,
+                                int placement) {
   SceneConfig sc = experiment(resolution, 0.0f, beta, 15.0f);
   sc.solids[0].wetting.colour = colour;
   sc.name = "relaxing-angle-calibration";
@@ -717,7 +718,9 @@ SceneConfig relaxing_experiment(float resolution, float beta, float cap_deg, flo
   sc.simulation.duration = 0.2f;
   sc.output.every = 0.2f;
   sc.drops[0].cap_angle_deg = cap_deg;
-  sc.drops[0].center = {0, sc.simulation.particle_spacing, 0};  // base one spacing up
+  const float s = sc.simulation.particle_spacing;
+  const auto [ox, oz] = placement_offset(placement);
+  sc.drops[0].center = {ox * s, s, oz * s};  // base one spacing up
   return sc;
 }
 
