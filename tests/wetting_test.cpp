@@ -526,14 +526,16 @@ TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
             std::string::npos)
       << e;
   EXPECT_NE(e.find("of the relaxing liquid"), std::string::npos) << e;
-  // A hysteresis: its sliding onset is measured at R/s 4.924 only (kRelaxingRetention), so at
-  // 6.6 it is refused with where it holds, and at 4.924 it is a k_ca from those curves.
+  // A hysteresis: its sliding onset is measured at R/s 3.3 and 4.924 (kRelaxingRetention), so
+  // at 6.6 it is refused with where it holds, and at 4.924 it is a k_ca from those curves.
   WettingConfig hyst = w;
   hyst.hysteresis_deg = 10;
   e = error(hyst, fluid);
   EXPECT_NE(e.find("solids[0].wetting.hysteresis_deg: 10 deg of hysteresis: the relaxing "
-                   "liquid's sliding onset is measured at R/s 4.92 (500 particles) and 110 deg, "
-                   "120 deg, used within 10 % and 10 deg of them; this drop is R/s 6.6 at 120 deg"),
+                   "liquid's sliding onset is measured at 110 deg at R/s 3.3 and 4.92, 120 deg "
+                   "at R/s 3.3 and 4.92, used within 10 deg of those angles and from 10 % below "
+                   "an angle's coarsest resolution to as much above its finest; this drop is R/s "
+                   "6.6 at 120 deg"),
             std::string::npos)
       << e;
   WettingConfig ptfe;
@@ -566,6 +568,31 @@ TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
       << e;
   EXPECT_FALSE(calibration::relaxing_retention_covers(150, 4.924f));
   EXPECT_TRUE(calibration::relaxing_retention_covers(105, 5.3f));
+  // In resolution: each angle's curves at R/s 3.3 and 4.924, used from 10 % below the first to
+  // 10 % above the second, and between them linearly in log(R/s).
+  EXPECT_TRUE(calibration::relaxing_retention_covers(120, 3.0f));
+  EXPECT_TRUE(calibration::relaxing_retention_covers(120, 4.0f));
+  EXPECT_FALSE(calibration::relaxing_retention_covers(120, 2.9f));
+  EXPECT_FALSE(calibration::relaxing_retention_covers(120, 5.5f));
+  for (const calibration::RetentionAtAngle& m : calibration::kRelaxingRetention)
+    EXPECT_FLOAT_EQ(calibration::relaxing_retention(0.3f, m.angle, m.resolution), m.curve.at(0.3f))
+        << m.angle << " deg at R/s " << m.resolution;
+  const float mid = std::sqrt(3.3f * 4.924f);  // halfway in log(R/s)
+  EXPECT_NEAR(calibration::relaxing_retention(0.3f, 120, mid),
+              0.5f * (calibration::relaxing_retention(0.3f, 120, 3.3f) +
+                      calibration::relaxing_retention(0.3f, 120, 4.924f)),
+              1e-5f);
+  EXPECT_FLOAT_EQ(calibration::relaxing_retention(0.3f, 120, 2.5f),
+                  calibration::relaxing_retention(0.3f, 120, 3.3f))
+      << "the nearest curve outside them";
+  // At a measured resolution that curve alone, up to its own largest k_ca: 38 deg around 110
+  // asks for a retention of 0.62, which the 500-particle curve reaches at k_ca 0.5 (< 0.6) and
+  // the 151-particle one not at all (its fit stops at 0.45).
+  EXPECT_NEAR(calibration::relaxing_k_ca_for(110, 38, 4.924f), 0.50f, 0.02f);
+  EXPECT_TRUE(std::isnan(calibration::relaxing_k_ca_for(110, 38, 3.3f)));
+  ASSERT_EQ(calibration::resolve_degrees(hyst, fluid, 3.3f, "w"), "");
+  EXPECT_FLOAT_EQ(hyst.k_ca, calibration::relaxing_k_ca_for(120, 10, 3.3f));
+  EXPECT_NE(hyst.k_ca, calibration::relaxing_k_ca_for(120, 10, 4.924f));
   FluidConfig other = fluid;
   other.cohesion = 0.7f;
   e = error(w, other);

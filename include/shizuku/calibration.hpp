@@ -188,29 +188,38 @@ float k_ca_for(float static_deg, float hysteresis_deg, float resolution = kIncli
 float max_hysteresis_deg(float static_deg, float resolution = kInclineResolution);
 
 /// The relaxing liquid's sliding-onset curves (its kinetic term acts on every particle near
-/// the solid: kinetic_contact_angle::receives_resistance), measured at one resolution, R/s 4.924
-/// (500 particles), by `calibrate --k-ca 0.1,0.2,0.3,0.4,0.5,0.6,0.8 --liquid relaxing --angle
-/// A` (2026-12-20, 3 min each on 2 cores; docs/calibration.md). Sorted by angle.
+/// the solid: kinetic_contact_angle::receives_resistance), measured at R/s 4.924 (500
+/// particles) by `calibrate --k-ca 0.1,0.2,0.3,0.4,0.5,0.6,0.8 --liquid relaxing --angle A`
+/// (2026-12-20, 3 min each on 2 cores) and at R/s 3.3 (151 particles, the paper's scale) by
+/// `calibrate --k-ca 0.1,0.15,...,0.5(,0.55,0.6,0.7,0.8) --liquid relaxing --angle A
+/// --resolutions 3.3` (2026-12-20, 1-2 min each on 2 cores; docs/calibration.md). Sorted by
+/// angle, then by resolution.
 inline constexpr RetentionAtAngle kRelaxingRetention[] = {
-    {110.0f, 4.924f, {1.646f, 1.057f, 0.6f}},  // rms residual 0.031; k_ca 0.8 holds at 50 deg
-    {120.0f, 4.924f, {0.968f, 0.767f, 0.8f}},  // rms residual 0.048; 1, 2, 4 hold at 50 deg
+    {110.0f, 3.300f, {0.788f, 0.346f, 0.45f}},  // rms residual 0.030; 0.5 holds at 50 deg
+    {110.0f, 4.924f, {1.646f, 1.057f, 0.6f}},   // rms residual 0.031; k_ca 0.8 holds at 50 deg
+    {120.0f, 3.300f, {0.637f, 0.423f, 0.7f}},   // rms residual 0.064; 0.8 holds at 50 deg
+    {120.0f, 4.924f, {0.968f, 0.767f, 0.8f}},   // rms residual 0.048; 1, 2, 4 hold at 50 deg
 };
-/// Where they are used: drops within 10 % of their resolution (R/s 4.43-5.42, about 370-670
-/// particles) and static angles within 10 deg of a measured one (100-130 deg); a hysteresis
-/// elsewhere is refused for the relaxing liquid (a drop of another resolution holds another
-/// share, as the cohesive liquid's curves show).
+/// Where they are used: static angles within 10 deg of a measured one (100-130 deg), and drops
+/// from 10 % below the coarsest resolution an angle was measured at to 10 % above its finest;
+/// a hysteresis elsewhere is refused for the relaxing liquid (a drop of another resolution
+/// holds another share, as the cohesive liquid's curves show).
 inline constexpr float kRelaxingRetentionResolutionSpan = 0.10f;
 inline constexpr float kRelaxingRetentionAngleSpan = 10.0f;
 /// Whether kRelaxingRetention covers a drop of `resolution` at `static_deg`.
 bool relaxing_retention_covers(float static_deg, float resolution);
-/// The retention k_ca gives the relaxing liquid's drop at `static_deg`: the curves linearly in
-/// angle between the two measured, the nearest outside them.
-float relaxing_retention(float k_ca, float static_deg);
+/// The retention k_ca gives the relaxing liquid's drop of `resolution` R/s at `static_deg`:
+/// each measured angle's curves linearly in log(R/s) between the two about `resolution` (the
+/// nearest outside them), then linearly in angle between the two measured angles about
+/// `static_deg` (the nearest outside them).
+float relaxing_retention(float k_ca, float static_deg, float resolution = kInclineResolution);
 /// k_ca for a hysteresis on the relaxing liquid (the inverse of relaxing_retention); NaN where
 /// it asks for more than the curves hold.
-float relaxing_k_ca_for(float static_deg, float hysteresis_deg);
-/// The largest hysteresis [deg] around `static_deg` the relaxing liquid's curves hold.
-float relaxing_max_hysteresis_deg(float static_deg);
+float relaxing_k_ca_for(float static_deg, float hysteresis_deg,
+                        float resolution = kInclineResolution);
+/// The largest hysteresis [deg] around `static_deg` the relaxing liquid's curves hold at
+/// `resolution`.
+float relaxing_max_hysteresis_deg(float static_deg, float resolution = kInclineResolution);
 
 /// Resolves the angles a user gives (material, contact_angle_deg, hysteresis_deg) into model
 /// constants for a drop of `resolution` of `fluid`: fills k_ift, c, beta and k_ca (the cohesive

@@ -452,47 +452,94 @@ float max_hysteresis_deg(float static_deg, float resolution) {
                             retention(k_ca_max(resolution, static_deg), resolution, static_deg));
 }
 
-bool relaxing_retention_covers(float static_deg, float resolution) {
-  for (const RetentionAtAngle& c : kRelaxingRetention)
-    if (std::fabs(resolution / c.resolution - 1) <= kRelaxingRetentionResolutionSpan &&
-        std::fabs(static_deg - c.angle) <= kRelaxingRetentionAngleSpan)
-      return true;
-  return false;
-}
-
 namespace {
 
-/// The two relaxing curves about `static_deg` and the weight of the upper, linear in angle
+/// One measured angle of kRelaxingRetention: its curves, consecutive and sorted by resolution.
+struct RelaxingAngle {
+  float angle;
+  const RetentionAtAngle* first;
+  std::size_t n;
+};
+
+std::vector<RelaxingAngle> relaxing_angles() {
+  std::vector<RelaxingAngle> out;
+  for (const RetentionAtAngle& c : kRelaxingRetention)
+    if (out.empty() || out.back().angle != c.angle)
+      out.push_back({c.angle, &c, 1});
+    else
+      ++out.back().n;
+  return out;
+}
+
+/// One angle's curves at `resolution`: one within 1 % of it alone, else the two about it
+/// linearly in log(R/s), the nearest outside them; the retention at k_ca and the smaller
+/// k_ca_max of the curves weighed.
+std::pair<float, float> relaxing_at(const RelaxingAngle& a, float k_ca, float resolution) {
+  const RetentionAtAngle* c = a.first;
+  for (std::size_t i = 0; i < a.n; ++i)
+    if (std::fabs(resolution / c[i].resolution - 1) < 0.01f)
+      return {c[i].curve.at(k_ca), c[i].curve.k_ca_max};
+  if (a.n == 1 || !(resolution > c[0].resolution))
+    return {c[0].curve.at(k_ca), c[0].curve.k_ca_max};
+  for (std::size_t i = 1; i < a.n; ++i)
+    if (resolution <= c[i].resolution) {
+      const float w = std::log(resolution / c[i - 1].resolution) /
+                      std::log(c[i].resolution / c[i - 1].resolution);
+      return {(1 - w) * c[i - 1].curve.at(k_ca) + w * c[i].curve.at(k_ca),
+              std::min(c[i - 1].curve.k_ca_max, c[i].curve.k_ca_max)};
+    }
+  return {c[a.n - 1].curve.at(k_ca), c[a.n - 1].curve.k_ca_max};
+}
+
+/// The two measured angles about `static_deg` and the weight of the upper, linear in angle
 /// (both the nearest outside them).
-RetentionBracket relaxing_bracket(float static_deg) {
-  const auto& c = kRelaxingRetention;
-  const std::size_t n = std::size(c);
-  if (!(static_deg > c[0].angle)) return {&c[0].curve, &c[0].curve, 0};
-  for (std::size_t i = 1; i < n; ++i)
-    if (static_deg <= c[i].angle)
-      return {&c[i - 1].curve, &c[i].curve,
-              (static_deg - c[i - 1].angle) / (c[i].angle - c[i - 1].angle)};
-  return {&c[n - 1].curve, &c[n - 1].curve, 0};
+struct RelaxingBracket {
+  RelaxingAngle lo, hi;
+  float w;
+};
+RelaxingBracket relaxing_bracket(float static_deg) {
+  const std::vector<RelaxingAngle> a = relaxing_angles();
+  if (!(static_deg > a.front().angle)) return {a.front(), a.front(), 0};
+  for (std::size_t i = 1; i < a.size(); ++i)
+    if (static_deg <= a[i].angle)
+      return {a[i - 1], a[i], (static_deg - a[i - 1].angle) / (a[i].angle - a[i - 1].angle)};
+  return {a.back(), a.back(), 0};
+}
+
+float relaxing_k_ca_max(float static_deg, float resolution) {
+  const RelaxingBracket b = relaxing_bracket(static_deg);
+  return std::min(relaxing_at(b.lo, 0, resolution).second, relaxing_at(b.hi, 0, resolution).second);
 }
 
 }  // namespace
 
-float relaxing_retention(float k_ca, float static_deg) {
-  const RetentionBracket b = relaxing_bracket(static_deg);
-  return (1 - b.w) * b.lo->at(k_ca) + b.w * b.hi->at(k_ca);
+bool relaxing_retention_covers(float static_deg, float resolution) {
+  for (const RelaxingAngle& a : relaxing_angles()) {
+    const float lo = a.first[0].resolution, hi = a.first[a.n - 1].resolution;
+    if (std::fabs(static_deg - a.angle) <= kRelaxingRetentionAngleSpan &&
+        resolution >= lo * (1 - kRelaxingRetentionResolutionSpan) &&
+        resolution <= hi * (1 + kRelaxingRetentionResolutionSpan))
+      return true;
+  }
+  return false;
 }
 
-float relaxing_k_ca_for(float static_deg, float hysteresis_deg) {
-  const RetentionBracket b = relaxing_bracket(static_deg);
-  return invert_retention([&](float k) { return relaxing_retention(k, static_deg); },
+float relaxing_retention(float k_ca, float static_deg, float resolution) {
+  const RelaxingBracket b = relaxing_bracket(static_deg);
+  return (1 - b.w) * relaxing_at(b.lo, k_ca, resolution).first +
+         b.w * relaxing_at(b.hi, k_ca, resolution).first;
+}
+
+float relaxing_k_ca_for(float static_deg, float hysteresis_deg, float resolution) {
+  return invert_retention([&](float k) { return relaxing_retention(k, static_deg, resolution); },
                           hysteresis_retention(static_deg, hysteresis_deg),
-                          std::min(b.lo->k_ca_max, b.hi->k_ca_max));
+                          relaxing_k_ca_max(static_deg, resolution));
 }
 
-float relaxing_max_hysteresis_deg(float static_deg) {
-  const RetentionBracket b = relaxing_bracket(static_deg);
+float relaxing_max_hysteresis_deg(float static_deg, float resolution) {
   return hysteresis_holding(
-      static_deg, relaxing_retention(std::min(b.lo->k_ca_max, b.hi->k_ca_max), static_deg));
+      static_deg,
+      relaxing_retention(relaxing_k_ca_max(static_deg, resolution), static_deg, resolution));
 }
 
 std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float resolution,
@@ -533,15 +580,20 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
              num(kRelaxingCurvature) + ", got " + num(fluid.cohesion) + " and " +
              num(fluid.curvature) + " (or give beta)";
     if (w.hysteresis_deg >= 0 && !relaxing_retention_covers(w.contact_angle_deg, resolution)) {
-      // Its sliding onset is measured at one resolution and two angles (kRelaxingRetention).
+      // Its sliding onset is measured at a few resolutions and angles (kRelaxingRetention).
       std::string where;
-      for (const RetentionAtAngle& c : kRelaxingRetention)
-        where += (where.empty() ? "" : ", ") + fixed1(c.angle, "%.0f") + " deg";
+      for (const RelaxingAngle& a : relaxing_angles()) {
+        where += (where.empty() ? "" : ", ") + fixed1(a.angle, "%.0f") + " deg at R/s ";
+        for (std::size_t i = 0; i < a.n; ++i)
+          where += (i ? " and " : "") + fixed1(a.first[i].resolution, "%.3g");
+      }
       const std::string what =
-          " of hysteresis: the relaxing liquid's sliding onset is measured at R/s " +
-          fixed1(kRelaxingRetention[0].resolution, "%.3g") + " (500 particles) and " + where +
-          ", used within " + fixed1(100 * kRelaxingRetentionResolutionSpan, "%.0f") + " % and " +
-          fixed1(kRelaxingRetentionAngleSpan, "%.0f") + " deg of them; this drop is R/s " +
+          " of hysteresis: the relaxing liquid's sliding onset is measured at " + where +
+          ", used within " + fixed1(kRelaxingRetentionAngleSpan, "%.0f") +
+          " deg of those angles and from " +
+          fixed1(100 * kRelaxingRetentionResolutionSpan, "%.0f") +
+          " % below an angle's coarsest resolution to as much above its finest; this drop is "
+          "R/s " +
           fixed1(resolution, "%.3g") + " at " + num(w.contact_angle_deg) +
           " deg (docs/calibration.md; k_ca may still be given)";
       if (!w.material.empty())
@@ -573,12 +625,14 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
     w.colour = rw.colour;
     w.k_ift = 0;
     if (w.hysteresis_deg >= 0) {
-      w.k_ca = relaxing_k_ca_for(w.contact_angle_deg, w.hysteresis_deg);
+      w.k_ca = relaxing_k_ca_for(w.contact_angle_deg, w.hysteresis_deg, resolution);
       if (!(w.k_ca >= 0))
         return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg around " +
                num(w.contact_angle_deg) + " deg is more than the kinetic model holds on the " +
                "relaxing liquid; at most " +
-               fixed1(std::floor(10 * relaxing_max_hysteresis_deg(w.contact_angle_deg)) / 10) +
+               fixed1(
+                   std::floor(10 * relaxing_max_hysteresis_deg(w.contact_angle_deg, resolution)) /
+                   10) +
                " deg (docs/calibration.md, sliding onset)" +
                (w.material.empty() ? "" : " (material '" + w.material + "')");
     }

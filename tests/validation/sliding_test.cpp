@@ -289,5 +289,14 @@ TEST(SlidingValidation, OnsetOnTheRelaxingLiquid) {
              LiquidModel::kRelaxing);
 }
 
+TEST(SlidingValidation, OnsetOnTheRelaxingLiquidAtOtherResolutions) {
+  // The relaxing liquid's curves at R/s 3.3 (151 particles, the paper's scale): PTFE by its
+  // published angles there (k_ca from the 110 deg curve measured at 3.3), and 115 +- 10 deg at
+  // R/s 4.0 (268 particles), where no curve was measured in angle or resolution (k_ca from all
+  // four, blended in log(R/s) and then in angle).
+  onset_case(0, 0, "ptfe", kRadius, "sliding_ptfe_relaxing_33.dat", 3.3f, LiquidModel::kRelaxing);
+  onset_case(115, 20, "", kRadius, "sliding_115_relaxing_40.dat", 4.0f, LiquidModel::kRelaxing);
+}
+
 }  // namespace
 }  // namespace shizuku

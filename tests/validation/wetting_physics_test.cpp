@@ -233,6 +233,21 @@ TEST(RelaxingValidation, SameAngleAtTwoResolutions) {
   }
 }
 
+// And at the paper's scale, about 150 particles (R/s 3.3, its tables' coarsest row, measured
+// at placements 0-7): the mean of twenty placements from 32 on, as for the cohesive liquid's
+// 150-particle rows, since single drops this small scatter; three angles of the beta table
+// and one below it, by the solid's colour.
+TEST(RelaxingValidation, SameAngleAt150Particles) {
+  for (float target : {75.0f, 110.0f, 125.0f, 150.0f}) {
+    const PlacementMean a = placement_mean(3.3f, target, 20, relaxing_liquid());
+    char name[96];
+    std::snprintf(name, sizeof name,
+                  "relaxing, target %.0f deg, R/s 3.3 (%d p), mean of 20, sd %.1f deg",
+                  double(target), a.particles, double(a.sd));
+    record({"relaxing", name, table_angle_name(relaxing_liquid()), a.mean, target, 5.0, false});
+  }
+}
+
 // A low angle, set by the solid's colour, at the same two resolutions, deposited gently: at
 // fine resolution a colour-set angle has a hysteresis (at 4000 particles, 45 deg asked, the
 // drop stays anywhere from 30.6 to 47.7 deg: calibration.md), and a dropped drop, carried past
