@@ -86,7 +86,9 @@ struct WettingUi {
   int model = 0;  // 0 abe, 1 abe + kinetic, 2 akinci, 3 none
   bool by_angle = false;
   float angle = 90.0f;
-  float kinetic_k_ca = 0.04f;  // remembered while "abe" (k_ca = 0) is selected
+  float hysteresis = 0.0f;        // [deg], with "abe + kinetic" by contact angle: sets k_ca
+  bool hysteresis_shown = false;  // whether the slider was offered this frame (calibrated here)
+  float kinetic_k_ca = 0.04f;     // remembered while "abe" (k_ca = 0) is selected
 };
 
 WettingUi wetting_ui_from(const WettingConfig& w) {
@@ -96,10 +98,11 @@ WettingUi wetting_ui_from(const WettingConfig& w) {
   else if (w.model == WettingModel::kNone)
     u.model = 3;
   else
-    u.model = w.k_ca > 0 ? 1 : 0;
+    u.model = w.k_ca > 0 || w.hysteresis_deg > 0 ? 1 : 0;
   if (w.k_ca > 0) u.kinetic_k_ca = w.k_ca;
   u.by_angle = w.contact_angle_deg >= 0;
   if (u.by_angle) u.angle = w.contact_angle_deg;
+  if (w.hysteresis_deg >= 0) u.hysteresis = w.hysteresis_deg;
   return u;
 }
 
@@ -371,6 +374,10 @@ class App {
         break;
     }
     w.contact_angle_deg = wet_ui_.by_angle ? wet_ui_.angle : -1.0f;
+    // The hysteresis slider sets k_ca through the calibration (resolve_degrees) where offered.
+    w.hysteresis_deg = wet_ui_.by_angle && wet_ui_.model == 1 && wet_ui_.hysteresis_shown
+                           ? wet_ui_.hysteresis
+                           : -1.0f;
     try {
       session_.set_wetting(w);
       message_.clear();
@@ -486,7 +493,35 @@ class App {
         }
       }
       changed |= ImGui::SliderFloat("beta", &w.beta, 0.0f, 1.2f, "%.2f");
-      if (wet_ui_.model == 1)
+      wet_ui_.hysteresis_shown = false;
+      if (wet_ui_.model == 1 && wet_ui_.by_angle) {
+        // Hysteresis in degrees: k_ca from the sliding-onset calibration (calibration.md), up
+        // to what the kinetic term holds at this resolution and angle; none where the liquid
+        // has no curves for this drop (the relaxing liquid outside about 110-670 particles).
+        const SceneConfig& scene = session_.world().scene();
+        const float res = calibration::scene_resolution(scene);
+        const bool relaxing = scene.fluid.liquid == LiquidModel::kRelaxing;
+        const bool covered =
+            !relaxing || calibration::relaxing_retention_covers(wet_ui_.angle, res);
+        const float most = !covered   ? 0.0f
+                           : relaxing ? calibration::relaxing_max_hysteresis_deg(wet_ui_.angle, res)
+                                      : calibration::max_hysteresis_deg(wet_ui_.angle, res);
+        if (most > 0) {
+          wet_ui_.hysteresis_shown = true;
+          wet_ui_.hysteresis = std::min(wet_ui_.hysteresis, std::floor(10 * most) / 10);
+          changed |= ImGui::SliderFloat("hysteresis [deg]", &wet_ui_.hysteresis, 0.0f,
+                                        std::floor(10 * most) / 10, "%.1f");
+          const float k =
+              relaxing ? calibration::relaxing_k_ca_for(wet_ui_.angle, wet_ui_.hysteresis, res)
+                       : calibration::k_ca_for(wet_ui_.angle, wet_ui_.hysteresis, res);
+          ImGui::Text("-> k_ca %.3f (sliding-onset curves, R/s %.1f)", double(k), double(res));
+        } else {
+          ImGui::TextWrapped(
+              "no hysteresis calibration for this drop (R/s %.1f, %.0f deg): k_ca directly",
+              double(res), double(wet_ui_.angle));
+        }
+      }
+      if (wet_ui_.model == 1 && !wet_ui_.hysteresis_shown)
         changed |= ImGui::SliderFloat("k_ca [gamma s]", &w.k_ca, 0.0f, 0.5f, "%.3f");
       if (changed) apply_wetting(w);
     }
