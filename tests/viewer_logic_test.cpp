@@ -9,6 +9,7 @@
 #include "camera.hpp"
 #include "controls.hpp"
 #include "session.hpp"
+#include "shizuku/calibration.hpp"
 #include "shizuku/io/scene_reader.hpp"
 #include "solid_mesh.hpp"
 #include "visibility.hpp"
@@ -161,6 +162,32 @@ TEST(ViewerPush, DragPullsInThePlaneAndIsClipped) {
   expect_near(a, {4.0f, 0, 0}, 1e-5f);  // the normal offset is ignored
   const Vec3 b = drag_pull({0.01f, 0, 0.01f}, {}, {0, 1, 0}, 4000.0f, 10.0f);
   EXPECT_NEAR(length(b), 10.0f, 1e-4f);
+}
+
+TEST(ViewerWetting, HysteresisSliderSpansWhatTheCalibrationHolds) {
+  // The cohesive 1 mm drop of rest.json (R/s 5, 524 particles) at 90 deg: offered up to what
+  // the kinetic term holds there, and a hysteresis maps to the scene's own k_ca.
+  SceneConfig sc = io::load_scene(std::string(SHIZUKU_SOURCE_DIR) + "/scenes/rest.json");
+  const float res = calibration::scene_resolution(sc);
+  HysteresisSlider h = hysteresis_slider(sc, 90);
+  ASSERT_TRUE(h.offered);
+  EXPECT_NEAR(h.most_deg, calibration::max_hysteresis_deg(90, res), 0.1f);
+  EXPECT_LE(h.most_deg, calibration::max_hysteresis_deg(90, res)) << "rounded down";
+  EXPECT_FLOAT_EQ(hysteresis_k_ca(sc, 90, 20), calibration::k_ca_for(90, 20, res));
+  WettingConfig w = sc.solids[0].wetting;  // the same, as a scene would resolve it
+  w.contact_angle_deg = 90;
+  w.hysteresis_deg = 20;
+  ASSERT_EQ(calibration::resolve_degrees(w, sc.fluid, res, "w"), "");
+  EXPECT_FLOAT_EQ(hysteresis_k_ca(sc, 90, 20), w.k_ca);
+  // The relaxing liquid: its own curves at this resolution and 100-130 deg, none outside.
+  sc.fluid = relaxing_liquid();
+  h = hysteresis_slider(sc, 120);
+  ASSERT_TRUE(h.offered);
+  EXPECT_NEAR(h.most_deg, calibration::relaxing_max_hysteresis_deg(120, res), 0.1f);
+  EXPECT_FLOAT_EQ(hysteresis_k_ca(sc, 120, 10), calibration::relaxing_k_ca_for(120, 10, res));
+  EXPECT_FALSE(hysteresis_slider(sc, 150).offered) << "no relaxing curve near 150 deg";
+  sc.simulation.particle_spacing *= 0.75f;  // R/s 6.7: beyond the relaxing curves
+  EXPECT_FALSE(hysteresis_slider(sc, 120).offered);
 }
 
 TEST(ViewerSubsteps, FillsTheFrameBudgetAndAdapts) {

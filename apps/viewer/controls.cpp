@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "shizuku/calibration.hpp"
+
 namespace shizuku::viewer {
 
 Mat3 plate_rotation(const Tilt& tilt) {
@@ -81,6 +83,23 @@ void MetricHistory::add(float t, const DropMetrics& m) {
 
 void MetricHistory::clear() {
   for (auto* v : {&time, &advancing, &receding, &contact, &height_mm, &footprint_mm}) v->clear();
+}
+
+HysteresisSlider hysteresis_slider(const SceneConfig& scene, float static_deg) {
+  const float res = calibration::scene_resolution(scene);
+  const bool relaxing = scene.fluid.liquid == LiquidModel::kRelaxing;
+  if (relaxing && !calibration::relaxing_retention_covers(static_deg, res)) return {};
+  const float most = relaxing ? calibration::relaxing_max_hysteresis_deg(static_deg, res)
+                              : calibration::max_hysteresis_deg(static_deg, res);
+  if (!(most > 0)) return {};
+  return {true, std::floor(10 * most) / 10};
+}
+
+float hysteresis_k_ca(const SceneConfig& scene, float static_deg, float hysteresis_deg) {
+  const float res = calibration::scene_resolution(scene);
+  return scene.fluid.liquid == LiquidModel::kRelaxing
+             ? calibration::relaxing_k_ca_for(static_deg, hysteresis_deg, res)
+             : calibration::k_ca_for(static_deg, hysteresis_deg, res);
 }
 
 }  // namespace shizuku::viewer

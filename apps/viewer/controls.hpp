@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "camera.hpp"
+#include "shizuku/config.hpp"
 #include "shizuku/measure.hpp"
 #include "shizuku/vec3.hpp"
 
@@ -39,6 +40,18 @@ Vec3 key_push(int right, int away, const ScreenAxes& axes, float magnitude);
 /// Acceleration pulling the drop's centroid towards the point the mouse drags it to, in the
 /// plate's plane: gain * (target - centroid) clipped to `max_accel` [m/s^2].
 Vec3 drag_pull(Vec3 target, Vec3 centroid, Vec3 plate_normal, float gain, float max_accel);
+
+/// The "hysteresis [deg]" slider of a scene's drop at a static angle: whether the liquid's
+/// sliding-onset calibration covers the drop (the relaxing liquid's curves hold at about
+/// 110-670 particles and 100-130 deg; the cohesive liquid's wherever its angle table reaches),
+/// the slider's end (the most the kinetic term holds there, rounded down to 0.1 deg), and the
+/// k_ca a hysteresis maps to.
+struct HysteresisSlider {
+  bool offered = false;
+  float most_deg = 0.0f;
+};
+HysteresisSlider hysteresis_slider(const SceneConfig& scene, float static_deg);
+float hysteresis_k_ca(const SceneConfig& scene, float static_deg, float hysteresis_deg);
 
 /// Chooses how many World::step() calls a frame runs so the frame rate stays interactive:
 /// the frame's wall budget minus the measured drawing time (but at least `min_sim_share` of

@@ -500,21 +500,15 @@ class App {
         // has no curves for this drop (the relaxing liquid outside about 110-670 particles).
         const SceneConfig& scene = session_.world().scene();
         const float res = calibration::scene_resolution(scene);
-        const bool relaxing = scene.fluid.liquid == LiquidModel::kRelaxing;
-        const bool covered =
-            !relaxing || calibration::relaxing_retention_covers(wet_ui_.angle, res);
-        const float most = !covered   ? 0.0f
-                           : relaxing ? calibration::relaxing_max_hysteresis_deg(wet_ui_.angle, res)
-                                      : calibration::max_hysteresis_deg(wet_ui_.angle, res);
-        if (most > 0) {
+        const HysteresisSlider slider = hysteresis_slider(scene, wet_ui_.angle);
+        if (slider.offered) {
           wet_ui_.hysteresis_shown = true;
-          wet_ui_.hysteresis = std::min(wet_ui_.hysteresis, std::floor(10 * most) / 10);
+          wet_ui_.hysteresis = std::min(wet_ui_.hysteresis, slider.most_deg);
           changed |= ImGui::SliderFloat("hysteresis [deg]", &wet_ui_.hysteresis, 0.0f,
-                                        std::floor(10 * most) / 10, "%.1f");
-          const float k =
-              relaxing ? calibration::relaxing_k_ca_for(wet_ui_.angle, wet_ui_.hysteresis, res)
-                       : calibration::k_ca_for(wet_ui_.angle, wet_ui_.hysteresis, res);
-          ImGui::Text("-> k_ca %.3f (sliding-onset curves, R/s %.1f)", double(k), double(res));
+                                        slider.most_deg, "%.1f");
+          ImGui::Text("-> k_ca %.3f (sliding-onset curves, R/s %.1f)",
+                      double(hysteresis_k_ca(scene, wet_ui_.angle, wet_ui_.hysteresis)),
+                      double(res));
         } else {
           ImGui::TextWrapped(
               "no hysteresis calibration for this drop (R/s %.1f, %.0f deg): k_ca directly",
