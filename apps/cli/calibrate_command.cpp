@@ -243,10 +243,6 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
     std::fprintf(stderr, "shizuku: %s: give at least two values\n", option.c_str());
     return kExitBadInput;
   }
-  if (opt.placements < 1 || opt.placements > 64) {
-    std::fprintf(stderr, "shizuku: --placements: must be from 1 to 64, got %d\n", opt.placements);
-    return kExitBadInput;
-  }
   const int np = opt.placements;
   struct Job {
     std::size_t point;
@@ -377,6 +373,10 @@ int calibrate_command(const CalibrateOptions& opt) {
     std::fprintf(stderr, "shizuku: --placements: only for the angle tables, not with --k-ca\n");
     return kExitBadInput;
   }
+  if (opt.placements < 1 || opt.placements > 64) {
+    std::fprintf(stderr, "shizuku: --placements: must be from 1 to 64, got %d\n", opt.placements);
+    return kExitBadInput;
+  }
   if (opt.duration_given && !(opt.duration > 0)) {
     std::fprintf(stderr, "shizuku: --duration: must be > 0 s, got %g\n", opt.duration);
     return kExitBadInput;
@@ -417,10 +417,6 @@ int calibrate_command(const CalibrateOptions& opt) {
   }
   if (!(opt.duration > 0)) {
     std::fprintf(stderr, "shizuku: --duration: must be > 0 s\n");
-    return kExitBadInput;
-  }
-  if (opt.placements < 1 || opt.placements > 64) {
-    std::fprintf(stderr, "shizuku: --placements: must be from 1 to 64, got %d\n", opt.placements);
     return kExitBadInput;
   }
   const int np = opt.placements;
