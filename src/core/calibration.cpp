@@ -366,24 +366,52 @@ struct AngleBracket {
   float w;
 };
 
-AngleBracket angle_bracket(float angle_deg) {
-  // The measured angles in order, with 90 deg among them.
+/// The angles of a table of curves sorted by angle and then resolution (kRetentionAtAngles,
+/// kRelaxingRetention), each with its consecutive curves.
+template <std::size_t N>
+std::vector<AngleNode> angle_nodes(const RetentionAtAngle (&curves)[N]) {
   std::vector<AngleNode> nodes;
-  for (const RetentionAtAngle& a : kRetentionAtAngles) {
-    if (a.angle > 90.0f && (nodes.empty() || nodes.back().angle < 90.0f))
-      nodes.push_back({90.0f, nullptr, 0});
+  for (const RetentionAtAngle& a : curves)
     if (!nodes.empty() && nodes.back().angle == a.angle)
       ++nodes.back().count;
     else
       nodes.push_back({a.angle, &a, 1});
-  }
-  if (nodes.back().angle < 90.0f) nodes.push_back({90.0f, nullptr, 0});
+  return nodes;
+}
+
+/// An angle's two curves about `resolution` (strictly above its first, up to its last),
+/// linearly in log(R/s): their retention at k_ca in `*out`; false outside them.
+bool blend_inside(const AngleNode& a, float k_ca, float resolution, float* out) {
+  const RetentionAtAngle* c = a.first;
+  if (!(resolution > c[0].resolution)) return false;
+  for (std::size_t i = 1; i < a.count; ++i)
+    if (resolution <= c[i].resolution) {
+      const float w = std::log(resolution / c[i - 1].resolution) /
+                      std::log(c[i].resolution / c[i - 1].resolution);
+      *out = (1 - w) * c[i - 1].curve.at(k_ca) + w * c[i].curve.at(k_ca);
+      return true;
+    }
+  return false;
+}
+
+/// The nodes about `angle_deg` and the weight of the upper, linear in angle; beyond the first or
+/// the last, that one alone.
+AngleBracket bracket_of(const std::vector<AngleNode>& nodes, float angle_deg) {
   if (!(angle_deg > nodes.front().angle)) return {nodes.front(), nodes.front(), 0};
   for (std::size_t i = 1; i < nodes.size(); ++i)
     if (angle_deg <= nodes[i].angle)
       return {nodes[i - 1], nodes[i],
               (angle_deg - nodes[i - 1].angle) / (nodes[i].angle - nodes[i - 1].angle)};
   return {nodes.back(), nodes.back(), 1.0f};
+}
+
+AngleBracket angle_bracket(float angle_deg) {
+  // The measured angles in order, with 90 deg (kRetentionCurves) among them.
+  std::vector<AngleNode> nodes = angle_nodes(kRetentionAtAngles);
+  const auto above =
+      std::find_if(nodes.begin(), nodes.end(), [](const AngleNode& n) { return n.angle > 90.0f; });
+  nodes.insert(above, {90.0f, nullptr, 0});
+  return bracket_of(nodes, angle_deg);
 }
 
 /// A curve carried to `resolution` by the 90 deg curves' ratio there.
@@ -397,14 +425,8 @@ float carried(const RetentionAtAngle& e, float k_ca, float resolution) {
 float retention_at(const AngleNode& a, float k_ca, float resolution) {
   if (!a.first) return retention_90(k_ca, resolution);
   const RetentionAtAngle* c = a.first;
-  if (!(resolution > c[0].resolution)) return carried(c[0], k_ca, resolution);
-  for (std::size_t i = 1; i < a.count; ++i)
-    if (resolution <= c[i].resolution) {
-      const float w = std::log(resolution / c[i - 1].resolution) /
-                      std::log(c[i].resolution / c[i - 1].resolution);
-      return (1 - w) * c[i - 1].curve.at(k_ca) + w * c[i].curve.at(k_ca);
-    }
-  return carried(c[a.count - 1], k_ca, resolution);
+  if (float r; blend_inside(a, k_ca, resolution, &r)) return r;
+  return carried(resolution > c[0].resolution ? c[a.count - 1] : c[0], k_ca, resolution);
 }
 
 /// The largest k_ca an angle's curves were measured to about `resolution`.
@@ -454,68 +476,34 @@ float max_hysteresis_deg(float static_deg, float resolution) {
 
 namespace {
 
-/// One measured angle of kRelaxingRetention: its curves, consecutive and sorted by resolution.
-struct RelaxingAngle {
-  float angle;
-  const RetentionAtAngle* first;
-  std::size_t n;
-};
-
-std::vector<RelaxingAngle> relaxing_angles() {
-  std::vector<RelaxingAngle> out;
-  for (const RetentionAtAngle& c : kRelaxingRetention)
-    if (out.empty() || out.back().angle != c.angle)
-      out.push_back({c.angle, &c, 1});
-    else
-      ++out.back().n;
-  return out;
-}
-
-/// One angle's curves at `resolution`: one within 1 % of it alone, else the two about it
-/// linearly in log(R/s), the nearest outside them; the retention at k_ca and the smaller
-/// k_ca_max of the curves weighed.
-std::pair<float, float> relaxing_at(const RelaxingAngle& a, float k_ca, float resolution) {
+/// One angle's relaxing curves at `resolution`: one within 1 % of it alone (scene_resolution()
+/// of the 500-particle experiment gives 4.9237), else the two about it linearly in log(R/s), the
+/// nearest outside them; the retention at k_ca and the smaller k_ca_max of the curves weighed.
+std::pair<float, float> relaxing_at(const AngleNode& a, float k_ca, float resolution) {
   const RetentionAtAngle* c = a.first;
-  for (std::size_t i = 0; i < a.n; ++i)
-    if (std::fabs(resolution / c[i].resolution - 1) < 0.01f)
+  for (std::size_t i = 0; i < a.count; ++i)
+    if (std::fabs(std::log(resolution / c[i].resolution)) < 0.01f)
       return {c[i].curve.at(k_ca), c[i].curve.k_ca_max};
-  if (a.n == 1 || !(resolution > c[0].resolution))
-    return {c[0].curve.at(k_ca), c[0].curve.k_ca_max};
-  for (std::size_t i = 1; i < a.n; ++i)
-    if (resolution <= c[i].resolution) {
-      const float w = std::log(resolution / c[i - 1].resolution) /
-                      std::log(c[i].resolution / c[i - 1].resolution);
-      return {(1 - w) * c[i - 1].curve.at(k_ca) + w * c[i].curve.at(k_ca),
-              std::min(c[i - 1].curve.k_ca_max, c[i].curve.k_ca_max)};
-    }
-  return {c[a.n - 1].curve.at(k_ca), c[a.n - 1].curve.k_ca_max};
+  if (float r; blend_inside(a, k_ca, resolution, &r)) return {r, k_ca_max_at(a, resolution)};
+  const RetentionCurve& nearest = (resolution > c[0].resolution ? c[a.count - 1] : c[0]).curve;
+  return {nearest.at(k_ca), nearest.k_ca_max};
 }
 
-/// The two measured angles about `static_deg` and the weight of the upper, linear in angle
-/// (both the nearest outside them).
-struct RelaxingBracket {
-  RelaxingAngle lo, hi;
-  float w;
-};
-RelaxingBracket relaxing_bracket(float static_deg) {
-  const std::vector<RelaxingAngle> a = relaxing_angles();
-  if (!(static_deg > a.front().angle)) return {a.front(), a.front(), 0};
-  for (std::size_t i = 1; i < a.size(); ++i)
-    if (static_deg <= a[i].angle)
-      return {a[i - 1], a[i], (static_deg - a[i - 1].angle) / (a[i].angle - a[i - 1].angle)};
-  return {a.back(), a.back(), 0};
+/// The two measured angles of the relaxing curves about `static_deg` (bracket_of).
+AngleBracket relaxing_bracket(float static_deg) {
+  return bracket_of(angle_nodes(kRelaxingRetention), static_deg);
 }
 
 float relaxing_k_ca_max(float static_deg, float resolution) {
-  const RelaxingBracket b = relaxing_bracket(static_deg);
+  const AngleBracket b = relaxing_bracket(static_deg);
   return std::min(relaxing_at(b.lo, 0, resolution).second, relaxing_at(b.hi, 0, resolution).second);
 }
 
 }  // namespace
 
 bool relaxing_retention_covers(float static_deg, float resolution) {
-  for (const RelaxingAngle& a : relaxing_angles()) {
-    const float lo = a.first[0].resolution, hi = a.first[a.n - 1].resolution;
+  for (const AngleNode& a : angle_nodes(kRelaxingRetention)) {
+    const float lo = a.first[0].resolution, hi = a.first[a.count - 1].resolution;
     if (std::fabs(static_deg - a.angle) <= kRelaxingRetentionAngleSpan &&
         resolution >= lo * (1 - kRelaxingRetentionResolutionSpan) &&
         resolution <= hi * (1 + kRelaxingRetentionResolutionSpan))
@@ -525,7 +513,7 @@ bool relaxing_retention_covers(float static_deg, float resolution) {
 }
 
 float relaxing_retention(float k_ca, float static_deg, float resolution) {
-  const RelaxingBracket b = relaxing_bracket(static_deg);
+  const AngleBracket b = relaxing_bracket(static_deg);
   return (1 - b.w) * relaxing_at(b.lo, k_ca, resolution).first +
          b.w * relaxing_at(b.hi, k_ca, resolution).first;
 }
@@ -582,9 +570,9 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
     if (w.hysteresis_deg >= 0 && !relaxing_retention_covers(w.contact_angle_deg, resolution)) {
       // Its sliding onset is measured at a few resolutions and angles (kRelaxingRetention).
       std::string where;
-      for (const RelaxingAngle& a : relaxing_angles()) {
+      for (const AngleNode& a : angle_nodes(kRelaxingRetention)) {
         where += (where.empty() ? "" : ", ") + fixed1(a.angle, "%.0f") + " deg at R/s ";
-        for (std::size_t i = 0; i < a.n; ++i)
+        for (std::size_t i = 0; i < a.count; ++i)
           where += (i ? " and " : "") + fixed1(a.first[i].resolution, "%.3g");
       }
       const std::string what =
