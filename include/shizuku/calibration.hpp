@@ -236,10 +236,11 @@ float scene_resolution(const SceneConfig& scene);
 /// number 0.54) at `resolution` R/s (default 4.92, 500 particles) with a static angle and
 /// hysteresis in degrees (hysteresis < 0: none given; set k_ca yourself), one spacing above a plate
 /// that runs from -3 radii to 30 radii along +x, the downhill direction; of the cohesive liquid or,
-/// with `liquid` kRelaxing, of relaxing_liquid().
+/// with `liquid` kRelaxing, of relaxing_liquid(). `placement` > 0 moves the drop across the
+/// plate's boundary lattice (placement_offset; 0, the centre, is where kRetention was measured).
 SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radius = 2.0e-3f,
                                LiquidModel liquid = LiquidModel::kCohesive,
-                               float resolution = kInclineResolution);
+                               float resolution = kInclineResolution, int placement = 0);
 /// The drop a liquid's sliding onset is measured on (kRetention: the cohesive one): the incline
 /// experiment at kinetic_angle(liquid), or at `angle_deg` if > 0, (k_ift or beta from the angle
 /// table) with k_ca given directly. Throws std::invalid_argument if the table misses that angle.

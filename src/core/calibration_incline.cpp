@@ -13,7 +13,7 @@
 namespace shizuku::calibration {
 
 SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radius,
-                               LiquidModel liquid, float resolution) {
+                               LiquidModel liquid, float resolution, int placement) {
   SceneConfig sc = experiment(resolution, 0.0f, 0.9f, 15.0f);
   if (liquid == LiquidModel::kRelaxing) sc.fluid = relaxing_liquid();
   const float s = radius / resolution;
@@ -25,7 +25,8 @@ SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radi
   sc.solids[0].wetting.hysteresis_deg = hysteresis_deg;
   const float r =
       s * std::cbrt(3.0f * float(sc.drops[0].particles) / (4.0f * std::numbers::pi_v<float>));
-  sc.drops[0].center = {0, r + s, 0};
+  const auto [ox, oz] = placement_offset(placement);
+  sc.drops[0].center = {ox * s, r + s, oz * s};
   return sc;
 }
 

@@ -37,8 +37,9 @@ using calibration::TiltRun;
 /// unless `resolution` (R/s) says otherwise.
 SceneConfig incline_scene(float angle_deg, float hysteresis_deg, float radius = kRadius,
                           float resolution = calibration::kInclineResolution,
-                          LiquidModel liquid = LiquidModel::kCohesive) {
-  return calibration::incline_experiment(angle_deg, hysteresis_deg, radius, liquid, resolution);
+                          LiquidModel liquid = LiquidModel::kCohesive, int placement = 0) {
+  return calibration::incline_experiment(angle_deg, hysteresis_deg, radius, liquid, resolution,
+                                         placement);
 }
 
 void print(const TiltRun& r) {
@@ -77,18 +78,31 @@ TEST(SlidingValidation, FastHysteresisHoldsWhatTiltRunsWithoutIt) {
   EXPECT_LT(std::fabs(held.speed), 1e-3);
 }
 
-/// Finds the critical tilt of a drop by bisection between 5 and 50 deg (to 2.5 deg) and
-/// records it against Furmidge's relation. `material` overrides the angles when given.
+/// How many placements an onset row is the mean of (placement_offset: the drop moved across
+/// the plate's boundary lattice). A single onset moves by a few degrees with where the drop
+/// stands, and with any change of its constants in the last digits, so one run measures a draw
+/// rather than the calibration (docs/calibration.md, "Sliding onsets as means").
+constexpr int kOnsetPlacements = 4;
+
+/// Finds the critical tilt of a drop by bisection between 5 and 50 deg (to 2.5 deg) at each of
+/// `placements` placements and records their mean against Furmidge's relation. `material`
+/// overrides the angles when given.
 void onset_case(float theta, float hysteresis, const std::string& material, float radius,
                 const std::string& data_name, float resolution = calibration::kInclineResolution,
-                LiquidModel liquid = LiquidModel::kCohesive) {
+                LiquidModel liquid = LiquidModel::kCohesive, int placements = kOnsetPlacements) {
   const double gamma = 0.0728;
-  SceneConfig sc = incline_scene(theta, hysteresis, radius, resolution, liquid);
   const bool relaxing = liquid == LiquidModel::kRelaxing;
+  auto scene = [&](int placement) {
+    SceneConfig sc = incline_scene(theta, hysteresis, radius, resolution, liquid, placement);
+    if (!material.empty()) {
+      sc.solids[0].wetting.contact_angle_deg = -1;
+      sc.solids[0].wetting.hysteresis_deg = -1;
+      sc.solids[0].wetting.material = material;
+    }
+    return sc;
+  };
+  SceneConfig sc = scene(0);
   if (!material.empty()) {
-    sc.solids[0].wetting.contact_angle_deg = -1;
-    sc.solids[0].wetting.hysteresis_deg = -1;
-    sc.solids[0].wetting.material = material;
     WettingConfig w = sc.solids[0].wetting;  // the material's published angles
     const float scene_res = calibration::scene_resolution(sc);
     const std::string refused = calibration::resolve_degrees(w, sc.fluid, scene_res, "w");
@@ -106,35 +120,53 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
               m->static_deg, 0.0, false});
       return;
     }
-    theta = w.contact_angle_deg;
+    theta = w.contact_angle_deg;  // for the row and Furmidge with the asked angles
     hysteresis = w.hysteresis_deg;
   }
-  calibration::Onset o = onset(sc);
-  ASSERT_TRUE(o.bracketed);
-  const TiltRun &lo = o.held, &hi = o.slid;
-  std::vector<TiltRun> runs = o.runs;
-  const double alpha_c = o.critical();
-  const double weight = lo.weight;
-  // Furmidge with the drop's own angles and width as it starts to slide: the gentlest tilt
-  // that moved it, where it creeps at a few mm/s. (The pinned drop's angles are no guide: it
-  // holds with its contact line frozen in whatever shape it settled to.)
-  const double k =
-      weight * std::sin(alpha_c * kDeg) / (gamma * hi.width * (cosd(hi.rec) - cosd(hi.adv)));
+  // Per placement: the critical tilt, and the two sides of Furmidge's relation with the drop's
+  // own angles and width as it starts to slide (the gentlest tilt that moved it, where it
+  // creeps at a few mm/s; the pinned drop's angles are no guide: it holds with its contact
+  // line frozen in whatever shape it settled to). k is the ratio of their sums, so that one
+  // placement whose two angles happen to nearly agree does not dominate it.
+  std::vector<float> critical;
+  double driving = 0, pinning = 0, held_width = 0, weight = 0;
+  std::vector<TiltRun> first_runs;
+  for (int p = 0; p < placements; ++p) {
+    const SceneConfig sp = scene(p);
+    const auto [ox, oz] = calibration::placement_offset(p);
+    std::printf("placement %d (offset %.3f s, %.3f s):\n", p, double(ox), double(oz));
+    const calibration::Onset o = onset(sp);
+    ASSERT_TRUE(o.bracketed) << "placement " << p;
+    const TiltRun& hi = o.slid;
+    const double alpha_c = o.critical();
+    critical.push_back(o.critical());
+    driving += o.held.weight * std::sin(alpha_c * kDeg);
+    pinning += gamma * hi.width * (cosd(hi.rec) - cosd(hi.adv));
+    held_width += o.held.width / placements;
+    weight += o.held.weight / placements;
+    std::printf("placement %d: critical tilt %.2f deg, Furmidge k %.2f\n", p, alpha_c,
+                o.held.weight * std::sin(alpha_c * kDeg) /
+                    (gamma * hi.width * (cosd(hi.rec) - cosd(hi.adv))));
+    if (p == 0) first_runs = o.runs;
+  }
+  const auto [alpha_c, sd] = calibration::mean_and_sd(critical);
+  const double k = driving / pinning;
   // Furmidge with k = 1 and the hysteresis the scene asked for (what k_ca is calibrated to).
   const double asked =
-      gamma * lo.width * (cosd(theta - hysteresis / 2) - cosd(theta + hysteresis / 2));
+      gamma * held_width * (cosd(theta - hysteresis / 2) - cosd(theta + hysteresis / 2));
   const double alpha_f = std::asin(std::min(1.0, asked / weight)) / kDeg;
   std::printf(
-      "critical tilt %.2f deg (pinned at %.2f, slides at %.2f); Furmidge k = %.2f; "
+      "critical tilt %.2f deg (mean of %d, sd %.2f deg); Furmidge k = %.2f; "
       "k = 1 with the asked angles gives %.1f deg\n",
-      alpha_c, double(lo.tilt), double(hi.tilt), k, alpha_f);
-  char name[128];
+      double(alpha_c), placements, double(sd), k, alpha_f);
+  char name[160];
   char count[32] = "";  // off the 500-particle incline, the drop's particles
   if (resolution != calibration::kInclineResolution)
     std::snprintf(count, sizeof count, ", %d p", sc.drops[0].particles);
-  std::snprintf(name, sizeof name, "R %.1f mm, %s%s%.0f ± %.1f deg%s", 1e3 * double(radius),
-                relaxing ? "relaxing, " : "", material.empty() ? "" : (material + " ").c_str(),
-                double(theta), double(hysteresis / 2), count);
+  std::snprintf(name, sizeof name, "R %.1f mm, %s%s%.0f ± %.1f deg%s, mean of %d, sd %.1f deg",
+                1e3 * double(radius), relaxing ? "relaxing, " : "",
+                material.empty() ? "" : (material + " ").c_str(), double(theta),
+                double(hysteresis / 2), count, placements, double(sd));
   // Published k for sessile drops: 1 (Furmidge 1962), 4/pi (Extrand & Gent 1990),
   // 48/pi^3 = 1.55 (ElSherbini & Jacobi 2006). The reference is the middle one; the tolerance
   // spans all three and the noise of a 500-particle drop's angles (+-5 deg on each angle is
@@ -143,14 +175,15 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
   record({"sliding onset", name, "critical tilt", alpha_c, alpha_f, 5.0, false});
   const std::string path = validation::data_path(data_name);
   if (!path.empty()) {
+    // The first placement's runs (the plot's speed against tilt), the ensemble's onset.
     std::ofstream out(path);
-    out << "# tilt_deg speed_mm_s slid adv_deg rec_deg (" << name << ")\n";
-    std::sort(runs.begin(), runs.end(),
+    out << "# tilt_deg speed_mm_s slid adv_deg rec_deg (" << name << ", placement 0)\n";
+    std::sort(first_runs.begin(), first_runs.end(),
               [](const TiltRun& a, const TiltRun& b) { return a.tilt < b.tilt; });
-    for (const TiltRun& r : runs)
+    for (const TiltRun& r : first_runs)
       out << r.tilt << " " << 1e3 * r.speed << " " << r.slid << " " << r.adv << " " << r.rec
           << "\n";
-    out << "# critical " << alpha_c << " furmidge_k1 " << alpha_f << "\n";
+    out << "# critical " << alpha_c << " furmidge_k1 " << alpha_f << " sd " << sd << "\n";
   }
 }
 
@@ -294,8 +327,10 @@ TEST(SlidingValidation, OnsetOnTheRelaxingLiquidAtOtherResolutions) {
   // published angles there (k_ca from the 110 deg curve measured at 3.3), and 115 +- 10 deg at
   // R/s 4.0 (268 particles), where no curve was measured in angle or resolution (k_ca from all
   // four, blended in log(R/s) and then in angle).
-  onset_case(0, 0, "ptfe", kRadius, "sliding_ptfe_relaxing_33.dat", 3.3f, LiquidModel::kRelaxing);
-  onset_case(115, 20, "", kRadius, "sliding_115_relaxing_40.dat", 4.0f, LiquidModel::kRelaxing);
+  // The smaller drops' onsets scatter most with placement, and cost least: eight each.
+  onset_case(0, 0, "ptfe", kRadius, "sliding_ptfe_relaxing_33.dat", 3.3f, LiquidModel::kRelaxing,
+             8);
+  onset_case(115, 20, "", kRadius, "sliding_115_relaxing_40.dat", 4.0f, LiquidModel::kRelaxing, 8);
 }
 
 }  // namespace
