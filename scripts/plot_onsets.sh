@@ -21,9 +21,15 @@ trap 'rm -f "$points"' EXIT
 # | sliding onset | NAME | critical tilt | MEASURED | REFERENCE | ERROR | TOL | RESULT |
 awk -F'|' '$2 ~ /sliding onset/ && $4 ~ /critical tilt/ {
   name = $3; gsub(/^ +| +$/, "", name); gsub(/"/, "", name)
+  # an ensemble row ("..., mean of 4, sd 1.2 deg"): the sd as an error bar, not in the label
+  sd = 0
+  if (match(name, /, mean of [0-9]+, sd [0-9.]+ deg/)) {
+    tail = substr(name, RSTART, RLENGTH); sub(/.* sd /, "", tail); sd = tail + 0
+    name = substr(name, 1, RSTART - 1) substr(name, RSTART + RLENGTH)
+  }
   sub(/^R /, "", name); gsub(/ deg/, "", name)
   pass = ($9 ~ /pass/) ? 1 : 0
-  n++; x[n] = $6 + 0; y[n] = $5 + 0; p[n] = pass; l[n] = name
+  n++; x[n] = $6 + 0; y[n] = $5 + 0; p[n] = pass; l[n] = name; e[n] = sd
 }
 END {
   # side: 1 left, 0 right; a label that would run into a point beside it (within 1 deg in
@@ -32,7 +38,7 @@ END {
     side = y[i] > x[i]
     for (j = 1; j <= n; j++)
       if (j != i && (y[j] - y[i]) ^ 2 < 1 && (x[j] - x[i]) ^ 2 < 36) side = x[j] > x[i]
-    printf "%s %s %d \"%s\" %d\n", x[i], y[i], p[i], l[i], side
+    printf "%s %s %d \"%s\" %d %s\n", x[i], y[i], p[i], l[i], side, e[i]
   }
 }' "$table" > "$points"
 if [[ ! -s "$points" ]]; then
@@ -45,12 +51,12 @@ set output "$out"
 set title "Sliding onset: measured critical tilt against Furmidge (k = 1, asked angles)"
 set xlabel "Furmidge's critical tilt [deg]"; set ylabel "measured critical tilt [deg]"
 set grid; set key top left
-set xrange [10:35]; set yrange [10:35]; set size ratio -1
+set xrange [10:40]; set yrange [10:40]; set size ratio -1
 plot x + 5 with lines dt 2 lc rgb "gray50" title "tolerance, 5 deg", \
      x - 5 with lines dt 2 lc rgb "gray50" notitle, \
      x with lines lc rgb "black" title "measured = Furmidge", \
-     "$points" using 1:(\$3 > 0.5 ? \$2 : 1/0) with points pt 7 ps 1.5 lc rgb "#1f77b4" title "pass", \
-     "" using 1:(\$3 > 0.5 ? 1/0 : \$2) with points pt 5 ps 1.5 lc rgb "#d62728" title "fail", \
+     "$points" using 1:(\$3 > 0.5 ? \$2 : 1/0):6 with yerrorbars pt 7 ps 1.5 lc rgb "#1f77b4" title "pass (bar: sd over placements)", \
+     "" using 1:(\$3 > 0.5 ? 1/0 : \$2):6 with yerrorbars pt 5 ps 1.5 lc rgb "#d62728" title "fail", \
      "" using 1:(\$5 > 0.5 ? 1/0 : \$2):4 with labels left offset 1,0 font ",9" notitle, \
      "" using 1:(\$5 > 0.5 ? \$2 : 1/0):4 with labels right offset -1,0 font ",9" notitle
 GP

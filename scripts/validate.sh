@@ -95,12 +95,12 @@ set terminal pngcairo size 800,500 font ",11"
 set output "$root/docs/images/validation_sliding.png"
 set title "Sliding onset: 2 mm drop, 90 deg, 20 deg hysteresis"
 set xlabel "plate tilt [deg]"; set ylabel "downhill speed [mm/s]"
-set key top left; set grid
+set key bottom right; set grid
 set arrow from $crit, graph 0 to $crit, graph 1 nohead lw 2 lc rgb "black"
-set label "measured onset" at $crit, graph 0.92 offset 0.5,0
+set label "measured onset (mean of the placements)" at $crit, graph 0.92 offset 0.5,0
 set arrow from $furm, graph 0 to $furm, graph 1 nohead dt 2 lw 2 lc rgb "red"
 set label "Furmidge, k = 1, asked angles" at $furm, graph 0.84 offset 0.5,0 tc rgb "red"
-plot "$data/sliding_onset.dat" index 0 using 1:2 with linespoints pt 7 title "with hysteresis", \
+plot "$data/sliding_onset.dat" index 0 using 1:2 with linespoints pt 7 title "with hysteresis (placement 0)", \
      "" index 1 using 1:2 with points pt 5 ps 1.5 title "without hysteresis"
 GP
 } || echo "validate: a plot failed (see above); the table is still written"
