@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -138,8 +139,7 @@ TEST_F(Cli, BadCalibrationValuesAreNamed) {
       {"calibrate --resolutions 3.3 --placements 0", "--placements: must be from 1 to 64, got 0"},
       {"calibrate --relaxing-betas 0.5,0.9 --placements 0",
        "--placements: must be from 1 to 64, got 0"},
-      {"calibrate --k-ca 0.2 --placements 3",
-       "--placements: only for the angle tables, not with --k-ca"},
+      {"calibrate --k-ca 0.2 --placements 65", "--placements: must be from 1 to 64, got 65"},
       {"calibrate --relaxing-colours 0.5,3.5",
        "--relaxing-colours: colour must be from 0 to 3, got 3.5"},
       {"calibrate --relaxing-colours 1", "--relaxing-colours: give at least two values"},
@@ -235,6 +235,28 @@ TEST_F(Cli, RelaxingTableByTheOtherFitSaysToRemeasureItsPartner) {
                           "--young-laplace too"),
             std::string::npos)
       << r.output;
+}
+
+// calibrate --k-ca --placements: each k_ca's onset is the mean over drops put down at other
+// spots of the plate. A 65-particle drop (R/s 2.5, about 10 s on 2 threads): the two
+// placements' onsets differ (the sd is not 0), so the second drop did stand elsewhere.
+TEST_F(Cli, SlidingOnsetAsAMeanOverPlacements) {
+  const Result r = run_shizuku("calibrate --k-ca 0.3 --resolutions 2.5 --placements 2 --threads 2");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("(65 particles), each row the mean of 2 placements"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("k_ca 0.300 (placement 1) -> onset"), std::string::npos) << r.output;
+  const std::size_t row = r.output.find("\n   0.300 ");
+  ASSERT_NE(row, std::string::npos) << r.output;
+  std::istringstream in(r.output.substr(row + 1));
+  double k_ca, held, slid, sd, width, retention;
+  std::string count;
+  in >> k_ca >> held >> slid >> sd >> width >> retention >> count;
+  EXPECT_EQ(count, "2/2") << r.output;
+  EXPECT_GT(sd, 0.1) << r.output;
+  EXPECT_LT(held, slid) << r.output;
+  EXPECT_GT(retention, 0.1) << r.output;
+  EXPECT_NE(r.output.find("no curve fitted"), std::string::npos) << r.output;
 }
 
 TEST_F(Cli, ColourThatReversesTheWallNormalIsNoted) {

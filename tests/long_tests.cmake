@@ -38,9 +38,12 @@ shizuku_apply_costs(shizuku_long_tests LABELS long)
 # The validation cases (label `validation`, scripts/validate.sh): their seconds in the whole
 # suite run with `-j2` of 2026-12-19 (commit 6887d8f, 2235 s on the 2-core AMD EPYC host; the
 # two ensembles on 2 threads beside another test), as COST only, so that a fresh build
-# directory, which has no cost data yet, also starts the longest first. Check with
-# `ctest -N -L validation` (28 tests).
+# directory, which has no cost data yet, also starts the longest first; the sliding-onset
+# tests, means of placements since 2026-12-21, from their times in a `-R` run that day divided
+# by 2.26 (that host against this one: the calibration case's 415 s against 4 x 46). Check with
+# `ctest -N -L validation` (30 of its 32: the two added 2026-12-20 not yet timed alone).
 set(shizuku_validation_costs
+  SlidingValidation.OnsetOnTheRelaxingLiquid 369
   RelaxingValidation.SameAngleAtTwoResolutions 604
   RelaxingValidation.ShapesMatchYoungLaplace 493
   KineticHysteresisValidation.PushLeftEnsembleOnTheRelaxingLiquid 377
@@ -50,6 +53,7 @@ set(shizuku_validation_costs
   RelaxingValidation.ShapesMatchYoungLaplaceAt150Deg 219
   WettingValidation.ShapesMatchYoungLaplaceAt45Deg 204
   WettingValidation.ShapesMatchYoungLaplaceAt75Deg 179
+  SlidingValidation.OnsetOnTheRelaxingLiquidAtOtherResolutions 198
   RelaxingValidation.LowAngleAtTwoResolutions 169
   WettingValidation.ShapesMatchYoungLaplaceAt100Deg 169
   WettingValidation.ShapesMatchYoungLaplaceAt125Deg 163
@@ -58,14 +62,14 @@ set(shizuku_validation_costs
   WettingValidation.SameAngleAtTwoResolutions1200Particles 124
   SlidingValidation.RetentionCurveReproduces 115
   WettingValidation.SettledAngleDoesNotDependOnTheDeposit 95
-  SlidingValidation.OnsetAt110DegBetweenTheCurvesResolutions 67
+  SlidingValidation.OnsetAt110DegBetweenTheCurvesResolutions 227
   WettingValidation.SameAngleAtTwoResolutions150Particles 63
   RelaxingValidation.LowAngleDoesNotDependOnTheDeposit 62
-  SlidingValidation.OnsetOnPtfeByItsPublishedAngles 49
-  SlidingValidation.OnsetOfTheCalibrationCase 46
-  SlidingValidation.OnsetBelow90Deg 39
-  SlidingValidation.OnsetBetweenTheAnglesItsCurvesWereMeasuredAt 38
-  SlidingValidation.OnsetOfALargerDropWithMoreHysteresis 29
+  SlidingValidation.OnsetOnPtfeByItsPublishedAngles 186
+  SlidingValidation.OnsetOfTheCalibrationCase 184
+  SlidingValidation.OnsetBelow90Deg 188
+  SlidingValidation.OnsetBetweenTheAnglesItsCurvesWereMeasuredAt 183
+  SlidingValidation.OnsetOfALargerDropWithMoreHysteresis 130
   WettingValidation.FastAngleAt1200Particles 21
   WettingValidation.FreeHemisphereRoundsUpIntoASphere 13
   SlidingValidation.FastHysteresisHoldsWhatTiltRunsWithoutIt 11)

@@ -10,8 +10,9 @@
 //    liquid, which has no such curve; docs/calibration.md).
 // With --check, each table is checked: for each angle a fresh experiment at the interpolated
 // constant, measured against target. With --placements M, each point of the k_ift table (and
-// each check) is the mean over M placements of the drop on the plate, and each cap of a point
-// of the relaxing tables the mean over M placements.
+// each check) is the mean over M placements of the drop on the plate, each cap of a point
+// of the relaxing tables the mean over M placements, and each k_ca's retention the mean of M
+// onsets.
 #include <omp.h>
 
 #include <algorithm>
@@ -105,7 +106,8 @@ void check_table(const calibration::Table& table, const std::vector<float>& reso
 /// The k_ca table (calibration::kRetentionCurves): for each k_ca, the critical tilt of the
 /// incline experiment (a 2 mm drop at calibration::kinetic_angle, 500 particles unless
 /// --resolutions gives its one R/s) by bisection, and the retention m g sin(alpha_c) / (gamma w)
-/// it stands for. Prints the table and the fitted curve.
+/// it stands for; with --placements M, the mean over M placements of the drop (their onsets
+/// bracketed in 5-50 deg). Prints the table and the fitted curve.
 int calibrate_kinetic(const CalibrateOptions& opt) {
   if (opt.liquid != "cohesive" && opt.liquid != "relaxing") {
     std::fprintf(stderr, "shizuku: --liquid: expected cohesive or relaxing, got '%s'\n",
@@ -134,60 +136,89 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
       std::fprintf(stderr, "shizuku: --k-ca: must be from 0 to 10 gamma s, got %g\n", double(k));
       return kExitBadInput;
     }
-  const int total = int(opt.k_ca.size());
-  std::vector<calibration::Onset> onsets(opt.k_ca.size());
+  // One job per k_ca and placement; a k_ca's retention is the mean over its placements.
+  const int np = opt.placements;
+  const int total = int(opt.k_ca.size()) * np;
+  std::vector<calibration::Onset> onsets(static_cast<std::size_t>(total));
   const auto t0 = Clock::now();
   int done = 0;
   const int threads = opt.threads > 0 ? opt.threads : omp_get_max_threads();
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (int i = 0; i < total; ++i) {
-    const SceneConfig sc = calibration::incline_experiment_with_k_ca(opt.k_ca[std::size_t(i)],
-                                                                     liquid, resolution, angle);
+  for (int job = 0; job < total; ++job) {
+    const int i = job / np, placement = job % np;
+    const SceneConfig sc = calibration::incline_experiment_with_k_ca(
+        opt.k_ca[std::size_t(i)], liquid, resolution, angle, placement);
     const float k_ca = sc.solids[0].wetting.k_ca;
-    onsets[std::size_t(i)] =
+    char who[48];
+    std::snprintf(who, sizeof who, np > 1 ? "k_ca %.3f (placement %d)" : "k_ca %.3f", double(k_ca),
+                  placement);
+    onsets[std::size_t(job)] =
         calibration::sliding_onset(sc, 2.5f, 1, [&](const calibration::TiltRun& r) {
 #pragma omp critical
-          std::fprintf(stderr, "  k_ca %.3f at %4.1f deg: %s (%.2f mm/s)  (%.0f s)\n", double(k_ca),
-                       double(r.tilt), r.slid ? "slid" : "held", 1e3 * r.speed,
+          std::fprintf(stderr, "  %s at %4.1f deg: %s (%.2f mm/s)  (%.0f s)\n", who, double(r.tilt),
+                       r.slid ? "slid" : "held", 1e3 * r.speed,
                        std::chrono::duration<double>(Clock::now() - t0).count());
         });
 #pragma omp critical
     {
-      const calibration::Onset& o = onsets[std::size_t(i)];
-      char what[96];
+      const calibration::Onset& o = onsets[std::size_t(job)];
+      char what[128];
       if (o.bracketed)
-        std::snprintf(what, sizeof what, "k_ca %.3f -> onset %.1f deg", double(k_ca),
-                      double(o.critical()));
+        std::snprintf(what, sizeof what, "%s -> onset %.1f deg", who, double(o.critical()));
       else
-        std::snprintf(what, sizeof what, "k_ca %.3f -> no onset in 5-50 deg (%s)", double(k_ca),
+        std::snprintf(what, sizeof what, "%s -> no onset in 5-50 deg (%s)", who,
                       o.runs[0].slid ? "slid at 5" : "held at 50");
       report(++done, total, std::chrono::duration<double>(Clock::now() - t0).count(), what);
     }
   }
-  std::printf("sliding onset of the %s liquid: a 2 mm drop at %.0f deg, R/s %.3f (%d particles)\n",
-              opt.liquid.c_str(), double(angle), double(resolution), probe.drops[0].particles);
-  std::printf("%8s %10s %10s %10s %10s\n", "k_ca", "held_deg", "slid_deg", "width_mm", "retention");
+  std::printf(
+      "sliding onset of the %s liquid: a 2 mm drop at %.0f deg, R/s %.3f (%d particles)%s\n",
+      opt.liquid.c_str(), double(angle), double(resolution), probe.drops[0].particles,
+      np > 1 ? (", each row the mean of " + std::to_string(np) + " placements").c_str() : "");
+  std::printf("%8s %10s %10s %10s %10s %10s %10s\n", "k_ca", "held_deg", "slid_deg", "onset_sd",
+              "width_mm", "retention", "placements");
   const float gamma = probe.fluid.surface_tension;
   std::vector<std::pair<float, float>> points;
-  for (std::size_t i = 0; i < onsets.size(); ++i) {
-    const calibration::Onset& o = onsets[i];
-    if (!o.bracketed) {
+  for (std::size_t i = 0; i < opt.k_ca.size(); ++i) {
+    double held = 0, slid = 0, width = 0, ret = 0;
+    std::vector<float> critical;
+    int slid_at_5 = 0;
+    for (int p = 0; p < np; ++p) {
+      const calibration::Onset& o = onsets[i * std::size_t(np) + std::size_t(p)];
+      if (!o.bracketed) {
+        slid_at_5 += o.runs[0].slid;
+        continue;
+      }
+      held += o.held.tilt;
+      slid += o.slid.tilt;
+      width += o.held.width;
+      ret += o.retention(gamma);
+      critical.push_back(o.critical());
+    }
+    const int n = int(critical.size());
+    if (n == 0) {
       std::printf("%8.3f  no onset between 5 and 50 deg (%s)\n", double(opt.k_ca[i]),
-                  o.runs[0].slid ? "slid at 5" : "held at 50");
+                  slid_at_5 == np  ? "slid at 5"
+                  : slid_at_5 == 0 ? "held at 50"
+                                   : "slid at 5 or held at 50");
       continue;
     }
-    const double ret = o.retention(gamma);
-    std::printf("%8.3f %10.2f %10.2f %10.3f %10.3f\n", double(opt.k_ca[i]), double(o.held.tilt),
-                double(o.slid.tilt), 1e3 * o.held.width, ret);
-    points.push_back({opt.k_ca[i], float(ret)});
+    const float sd = calibration::mean_and_sd(critical).second;
+    std::printf("%8.3f %10.2f %10.2f %10.2f %10.3f %10.3f %7d/%d\n", double(opt.k_ca[i]), held / n,
+                slid / n, double(sd), 1e3 * width / n, ret / n, n, np);
+    points.push_back({opt.k_ca[i], float(ret / n)});
   }
   if (points.empty()) {
     std::fprintf(stderr, "shizuku: calibrate --k-ca: no onset measured; nothing to fit\n");
     return 1;
   }
-  if (2 * points.size() < onsets.size())
+  if (2 * points.size() < opt.k_ca.size())
     std::printf("\nnote: only %zu of %zu k_ca values have an onset between 5 and 50 deg\n",
-                points.size(), onsets.size());
+                points.size(), opt.k_ca.size());
+  if (points.size() < 2) {  // max (1 - exp(-k / scale)) has two constants: one point fits any
+    std::printf("\n(one k_ca with an onset: no curve fitted; give two or more)\n");
+    return 0;
+  }
   const calibration::RetentionCurve fit = calibration::RetentionCurve::fit(points);
   double sse = 0;
   for (const auto& [k, r] : points) sse += (fit.at(k) - r) * (fit.at(k) - r);
@@ -367,10 +398,6 @@ int calibrate_command(const CalibrateOptions& opt) {
                  !opt.k_ca.empty()            ? "--k-ca"
                  : opt.relaxing_betas.empty() ? "--relaxing-colours"
                                               : "--relaxing-betas");
-    return kExitBadInput;
-  }
-  if (!opt.k_ca.empty() && opt.placements_given) {
-    std::fprintf(stderr, "shizuku: --placements: only for the angle tables, not with --k-ca\n");
     return kExitBadInput;
   }
   if (opt.placements < 1 || opt.placements > 64) {

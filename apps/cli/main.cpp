@@ -63,8 +63,8 @@ int main(int argc, char** argv) {
                     "Angle tables: measure each drop by the Young-Laplace fit instead of the "
                     "spherical-cap fit the shipped tables were measured with");
   cal_cmd->add_option("--placements", cal.placements,
-                      "Angle tables: drops per point (and per cap of the relaxing tables) at "
-                      "other spots of the plate; the table holds their mean angle (default 1)");
+                      "Drops per point (per cap of the relaxing tables, per k_ca with --k-ca) at "
+                      "other spots of the plate; a point is their mean (default 1)");
   cal_cmd
       ->add_option("--k-ca", cal.k_ca,
                    "Calibrate hysteresis instead: sliding onset for each k_ca [gamma s], at one "

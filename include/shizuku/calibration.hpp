@@ -243,10 +243,11 @@ SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radi
                                float resolution = kInclineResolution, int placement = 0);
 /// The drop a liquid's sliding onset is measured on (kRetention: the cohesive one): the incline
 /// experiment at kinetic_angle(liquid), or at `angle_deg` if > 0, (k_ift or beta from the angle
-/// table) with k_ca given directly. Throws std::invalid_argument if the table misses that angle.
+/// table) with k_ca given directly, the drop at `placement` (incline_experiment). Throws
+/// std::invalid_argument if the table misses that angle.
 SceneConfig incline_experiment_with_k_ca(float k_ca, LiquidModel liquid = LiquidModel::kCohesive,
                                          float resolution = kInclineResolution,
-                                         float angle_deg = -1.0f);
+                                         float angle_deg = -1.0f, int placement = 0);
 
 /// One tilt of the sliding experiment: settled 0.2 s on the level plate, tilted (gravity
 /// turned about z, downhill +x), 0.15 s for the transient, then measured over a 0.3 s window
