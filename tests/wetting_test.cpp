@@ -932,6 +932,57 @@ TEST(ContactAngleTable, RelaxingInclineExperimentUsesItsOwnLiquidAndTable) {
   EXPECT_EQ(sc.drops[0].particles, 500);
 }
 
+TEST(ContactAngleTable, InclinePlacementMovesTheDropWithinOneLatticeCell) {
+  const SceneConfig a = calibration::incline_experiment(110, 20);
+  const float s = a.simulation.particle_spacing;
+  EXPECT_FLOAT_EQ(a.drops[0].center.x, 0.0f) << "placement 0 is the centre, as before";
+  EXPECT_FLOAT_EQ(a.drops[0].center.z, 0.0f);
+  for (int p = 1; p < 4; ++p) {
+    const SceneConfig b = calibration::incline_experiment(110, 20, 2.0e-3f, LiquidModel::kCohesive,
+                                                          calibration::kInclineResolution, p);
+    const auto [ox, oz] = calibration::placement_offset(p);
+    EXPECT_FLOAT_EQ(b.drops[0].center.x, ox * s) << p;
+    EXPECT_FLOAT_EQ(b.drops[0].center.z, oz * s) << p;
+    EXPECT_FLOAT_EQ(b.drops[0].center.y, a.drops[0].center.y) << p;
+    EXPECT_GT(std::hypot(b.drops[0].center.x, b.drops[0].center.z), 0.05f * s) << p;
+    EXPECT_LT(std::max(b.drops[0].center.x, b.drops[0].center.z), 0.5f * s) << p;
+  }
+  const SceneConfig k = calibration::incline_experiment_with_k_ca(
+      0.3f, LiquidModel::kCohesive, calibration::kInclineResolution, -1.0f, 2);
+  EXPECT_FLOAT_EQ(k.drops[0].center.x, calibration::placement_offset(2).first * s);
+}
+
+TEST(ContactAngleTable, OnsetMeanOverPlacementsSaysWhenOneHadNoOnset) {
+  auto onset = [](float held, float slid, bool bracketed) {
+    calibration::Onset o;
+    o.held.tilt = held;
+    o.slid.tilt = slid;
+    o.held.width = 5e-3;
+    o.held.weight = 3.3e-4;
+    o.bracketed = bracketed;
+    return o;
+  };
+  const float gamma = 0.0728f;
+  const std::vector<calibration::Onset> two{onset(20, 22, true), onset(24, 26, true)};
+  const calibration::OnsetMean m = calibration::mean_onset(two, gamma);
+  EXPECT_TRUE(m.complete());
+  EXPECT_EQ(m.bracketed, 2);
+  EXPECT_FLOAT_EQ(m.held, 22.0f);
+  EXPECT_FLOAT_EQ(m.slid, 24.0f);
+  EXPECT_NEAR(m.sd, std::sqrt(8.0f), 1e-5f);  // criticals 21 and 25
+  EXPECT_NEAR(m.retention, 0.5 * (two[0].retention(gamma) + two[1].retention(gamma)), 1e-12);
+  EXPECT_DOUBLE_EQ(m.width, 5e-3);
+  // A placement that held at 50 deg: left out of the means, and the point is not complete.
+  const std::vector<calibration::Onset> three{two[0], two[1], onset(50, 50, false)};
+  const calibration::OnsetMean p = calibration::mean_onset(three, gamma);
+  EXPECT_FALSE(p.complete());
+  EXPECT_EQ(p.placements, 3);
+  EXPECT_EQ(p.bracketed, 2);
+  EXPECT_FLOAT_EQ(p.held, 22.0f);
+  EXPECT_FALSE(calibration::mean_onset({onset(50, 50, false)}, gamma).complete());
+  EXPECT_FALSE(calibration::mean_onset({}, gamma).complete());
+}
+
 TEST(ContactAngleTable, RetentionFitRecoversItsCurve) {
   const calibration::RetentionCurve c{0.5f, 0.3f, 0.9f};
   std::vector<std::pair<float, float>> pts;

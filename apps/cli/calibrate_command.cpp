@@ -179,44 +179,44 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
               "width_mm", "retention", "placements");
   const float gamma = probe.fluid.surface_tension;
   std::vector<std::pair<float, float>> points;
+  int partial = 0;  // k_ca with an onset at some placements only
   for (std::size_t i = 0; i < opt.k_ca.size(); ++i) {
-    double held = 0, slid = 0, width = 0, ret = 0;
-    std::vector<float> critical;
-    int slid_at_5 = 0;
-    for (int p = 0; p < np; ++p) {
-      const calibration::Onset& o = onsets[i * std::size_t(np) + std::size_t(p)];
-      if (!o.bracketed) {
-        slid_at_5 += o.runs[0].slid;
-        continue;
-      }
-      held += o.held.tilt;
-      slid += o.slid.tilt;
-      width += o.held.width;
-      ret += o.retention(gamma);
-      critical.push_back(o.critical());
-    }
-    const int n = int(critical.size());
-    if (n == 0) {
+    const auto first = onsets.begin() + std::ptrdiff_t(i) * np;
+    const std::vector<calibration::Onset> of_k(first, first + np);
+    const calibration::OnsetMean m = calibration::mean_onset(of_k, gamma);
+    if (m.bracketed == 0) {
+      int slid_at_5 = 0;
+      for (const calibration::Onset& o : of_k) slid_at_5 += o.runs[0].slid;
       std::printf("%8.3f  no onset between 5 and 50 deg (%s)\n", double(opt.k_ca[i]),
                   slid_at_5 == np  ? "slid at 5"
                   : slid_at_5 == 0 ? "held at 50"
                                    : "slid at 5 or held at 50");
       continue;
     }
-    const float sd = calibration::mean_and_sd(critical).second;
-    std::printf("%8.3f %10.2f %10.2f %10.2f %10.3f %10.3f %7d/%d\n", double(opt.k_ca[i]), held / n,
-                slid / n, double(sd), 1e3 * width / n, ret / n, n, np);
-    points.push_back({opt.k_ca[i], float(ret / n)});
+    std::printf("%8.3f %10.2f %10.2f %10.2f %10.3f %10.3f %7d/%d\n", double(opt.k_ca[i]),
+                double(m.held), double(m.slid), double(m.sd), 1e3 * m.width, m.retention,
+                m.bracketed, np);
+    // A point that some placements missed is shown, not fitted (OnsetMean::complete).
+    if (m.complete())
+      points.push_back({opt.k_ca[i], float(m.retention)});
+    else
+      ++partial;
   }
+  if (partial > 0)
+    std::printf(
+        "\n(%d k_ca with an onset at only some placements: left out of the fit, since their "
+        "mean leaves out the drops that held at 50 deg or slid at 5)\n",
+        partial);
   if (points.empty()) {
-    std::fprintf(stderr, "shizuku: calibrate --k-ca: no onset measured; nothing to fit\n");
+    std::fprintf(stderr, "shizuku: calibrate --k-ca: no onset measured%s; nothing to fit\n",
+                 partial > 0 ? " at every placement" : "");
     return 1;
   }
   if (2 * points.size() < opt.k_ca.size())
-    std::printf("\nnote: only %zu of %zu k_ca values have an onset between 5 and 50 deg\n",
-                points.size(), opt.k_ca.size());
+    std::printf("\nnote: only %zu of %zu k_ca values have an onset between 5 and 50 deg%s\n",
+                points.size(), opt.k_ca.size(), np > 1 ? " at every placement" : "");
   if (points.size() < 2) {  // max (1 - exp(-k / scale)) has two constants: one point fits any
-    std::printf("\n(one k_ca with an onset: no curve fitted; give two or more)\n");
+    std::printf("\n(one k_ca to fit: no curve fitted; give two or more)\n");
     return 0;
   }
   const calibration::RetentionCurve fit = calibration::RetentionCurve::fit(points);

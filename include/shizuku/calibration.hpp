@@ -276,6 +276,19 @@ struct Onset {
   /// m g sin(alpha_c) / (gamma w), w the width of the steepest drop that held.
   double retention(float gamma) const;
 };
+/// The onsets of one drop at several placements (incline_experiment's `placement`), as one
+/// point of a sliding-onset curve: means over the placements that bracketed an onset.
+struct OnsetMean {
+  int placements = 0, bracketed = 0;
+  float held = 0, slid = 0;  ///< mean tilts [deg]
+  float sd = 0;              ///< of the critical tilts [deg]
+  double width = 0;          ///< mean width of the steepest drops that held [m]
+  double retention = 0;      ///< mean Onset::retention
+  /// Every placement bracketed an onset. Otherwise the means leave out the drops that held at
+  /// 50 deg (or slid at 5) and are biased: such a point is not fitted.
+  bool complete() const { return placements > 0 && bracketed == placements; }
+};
+OnsetMean mean_onset(const std::vector<Onset>& onsets, float gamma);
 /// `on_run`, if given, is called after every tilt run (a progress line: at 4000 particles each
 /// takes minutes).
 Onset sliding_onset(const SceneConfig& scene, float precision_deg = 2.5f, int threads = 0,

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "shizuku/calibration.hpp"
 #include "shizuku/world.hpp"
@@ -87,6 +88,29 @@ TiltRun tilt_run(const SceneConfig& sc, float tilt_deg, int threads) {
 double Onset::retention(float gamma) const {
   const double rad = std::numbers::pi / 180.0;
   return held.weight * std::sin(double(critical()) * rad) / (double(gamma) * held.width);
+}
+
+OnsetMean mean_onset(const std::vector<Onset>& onsets, float gamma) {
+  OnsetMean m;
+  m.placements = int(onsets.size());
+  std::vector<float> critical;
+  for (const Onset& o : onsets) {
+    if (!o.bracketed) continue;
+    m.held += o.held.tilt;
+    m.slid += o.slid.tilt;
+    m.width += o.held.width;
+    m.retention += o.retention(gamma);
+    critical.push_back(o.critical());
+  }
+  m.bracketed = int(critical.size());
+  if (m.bracketed == 0) return m;
+  const float n = float(m.bracketed);
+  m.held /= n;
+  m.slid /= n;
+  m.width /= n;
+  m.retention /= n;
+  m.sd = mean_and_sd(critical).second;
+  return m;
 }
 
 Onset sliding_onset(const SceneConfig& sc, float precision_deg, int threads,
