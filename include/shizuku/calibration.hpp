@@ -192,7 +192,7 @@ float max_hysteresis_deg(float static_deg, float resolution = kInclineResolution
 /// particles) by `calibrate --k-ca 0.1,0.2,0.3,0.4,0.5,0.6,0.8 --liquid relaxing --angle A`
 /// (2026-12-20, 3 min each on 2 cores; single onsets) and at R/s 3.3 (151 particles, the
 /// paper's scale) by `calibrate --k-ca 0.1,0.15,...,0.5(,0.55,0.6,0.7,0.8) --liquid relaxing
-/// --angle A --resolutions 3.3 --placements 4` (2026-12-21, 6 and 15 min on 2 cores: each
+/// --angle A --resolutions 3.3 --placements 4` (2026-12-21, 9 and 15 min on 2 cores: each
 /// point the mean of four placements, fitted where all four had an onset; docs/calibration.md).
 /// Sorted by angle, then by resolution.
 inline constexpr RetentionAtAngle kRelaxingRetention[] = {
