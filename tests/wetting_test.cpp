@@ -587,7 +587,7 @@ TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
       << "the nearest curve outside them";
   // At a measured resolution that curve alone, up to its own largest k_ca: 38 deg around 110
   // asks for a retention of 0.62, which the 500-particle curve reaches at k_ca 0.5 (< 0.6) and
-  // the 151-particle one not at all (its fit stops at 0.45).
+  // the 151-particle one not at all (its fit stops at 0.35).
   EXPECT_NEAR(calibration::relaxing_k_ca_for(110, 38, 4.924f), 0.50f, 0.02f);
   EXPECT_TRUE(std::isnan(calibration::relaxing_k_ca_for(110, 38, 3.3f)));
   ASSERT_EQ(calibration::resolve_degrees(hyst, fluid, 3.3f, "w"), "");
