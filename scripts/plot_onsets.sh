@@ -35,11 +35,21 @@ END {
   # side: 1 left, 0 right; a label that would run into a point beside it (within 1 deg in
   # height, 6 deg across) goes to the side away from that point
   for (i = 1; i <= n; i++) {
-    side = y[i] > x[i]
+    side[i] = y[i] > x[i]
     for (j = 1; j <= n; j++)
-      if (j != i && (y[j] - y[i]) ^ 2 < 1 && (x[j] - x[i]) ^ 2 < 36) side = x[j] > x[i]
-    printf "%s %s %d \"%s\" %d %s\n", x[i], y[i], p[i], l[i], side, e[i]
+      if (j != i && (y[j] - y[i]) ^ 2 < 1 && (x[j] - x[i]) ^ 2 < 36) side[i] = x[j] > x[i]
+    ly[i] = y[i]
   }
+  # two labels on one side within 1 deg in height (and 6 across) would overprint: the upper
+  # one moves up and the lower one down, to 1.2 deg apart
+  for (i = 1; i <= n; i++)
+    for (j = i + 1; j <= n; j++)
+      if (side[i] == side[j] && (ly[j] - ly[i]) ^ 2 < 1 && (x[j] - x[i]) ^ 2 < 36) {
+        up = ly[i] >= ly[j] ? i : j; down = up == i ? j : i; mid = 0.5 * (ly[i] + ly[j])
+        ly[up] = mid + 0.6; ly[down] = mid - 0.6
+      }
+  for (i = 1; i <= n; i++)
+    printf "%s %s %d \"%s\" %d %s %s\n", x[i], y[i], p[i], l[i], side[i], e[i], ly[i]
 }' "$table" > "$points"
 if [[ ! -s "$points" ]]; then
   echo "plot_onsets: $table has no sliding-onset critical-tilt rows; nothing plotted" >&2
@@ -57,7 +67,7 @@ plot x + 5 with lines dt 2 lc rgb "gray50" title "tolerance, 5 deg", \
      x with lines lc rgb "black" title "measured = Furmidge", \
      "$points" using 1:(\$3 > 0.5 ? \$2 : 1/0):6 with yerrorbars pt 7 ps 1.5 lc rgb "#1f77b4" title "pass (bar: sd over placements)", \
      "" using 1:(\$3 > 0.5 ? 1/0 : \$2):6 with yerrorbars pt 5 ps 1.5 lc rgb "#d62728" title "fail", \
-     "" using 1:(\$5 > 0.5 ? 1/0 : \$2):4 with labels left offset 1,0 font ",9" notitle, \
-     "" using 1:(\$5 > 0.5 ? \$2 : 1/0):4 with labels right offset -1,0 font ",9" notitle
+     "" using 1:(\$5 > 0.5 ? 1/0 : \$7):4 with labels left offset 1,0 font ",9" notitle, \
+     "" using 1:(\$5 > 0.5 ? \$7 : 1/0):4 with labels right offset -1,0 font ",9" notitle
 GP
 echo "plot_onsets: wrote $out ($(wc -l < "$points") cases)"
