@@ -39,9 +39,9 @@ shizuku_apply_costs(shizuku_long_tests LABELS long)
 # suite run with `-j2` of 2026-12-19 (commit 6887d8f, 2235 s on the 2-core AMD EPYC host; the
 # two ensembles on 2 threads beside another test), as COST only, so that a fresh build
 # directory, which has no cost data yet, also starts the longest first; the sliding-onset
-# tests, means of placements since 2026-12-21, from their times in a `-R` run that day divided
-# by 2.26 (that host against this one: the calibration case's 415 s against 4 x 46). Check with
-# `ctest -N -L validation` (30 of its 32: the two added 2026-12-20 not yet timed alone).
+# tests, means of placements since 2026-12-21, and the two tests added 2026-12-20, from their
+# times in `-R` runs of 2026-12-21 divided by 2.26 (that host against this one: the
+# calibration case's 415 s against 4 x 46). Check with `ctest -N -L validation` (32 tests).
 set(shizuku_validation_costs
   SlidingValidation.OnsetOnTheRelaxingLiquid 369
   RelaxingValidation.SameAngleAtTwoResolutions 604
@@ -58,7 +58,9 @@ set(shizuku_validation_costs
   WettingValidation.ShapesMatchYoungLaplaceAt100Deg 169
   WettingValidation.ShapesMatchYoungLaplaceAt125Deg 163
   WettingValidation.PtfeDropHasItsPublishedShape 161
+  RelaxingValidation.SameAngleAt150Particles 138
   SlidingValidation.KineticModelRaisesAdvancingMinusRecedingAtEverySpeed 130
+  SlidingValidation.KineticModelOnTheRelaxingLiquid 107
   WettingValidation.SameAngleAtTwoResolutions1200Particles 124
   SlidingValidation.RetentionCurveReproduces 115
   WettingValidation.SettledAngleDoesNotDependOnTheDeposit 95
