@@ -63,9 +63,10 @@ touch "$rows"
 # Plots, where their data were written.
 # The kinetic sweep of one liquid: plot_kinetic DATA OUT TITLE. One line per k_ca (titled
 # from the data's "# k_ca K (hysteresis H deg)" lines): sliding runs as filled symbols, pinned
-# ones (speed ~0) open.
+# ones (speed ~0) open; and, dashed, the line through the drops without the term that the
+# same-speed rows compare with (the data's "# free line A B VMIN VMAX"), over the speeds used.
 plot_kinetic() {
-  local f="$1" out="$2" title="$3" clauses="" i=0 k h t
+  local f="$1" out="$2" title="$3" clauses="" i=0 k h t a b v0 v1
   [[ -s "$f" ]] || return 0
   while read -r k h; do
     t=$(printf "k_{ca} = %.2f (hysteresis %s deg)" "$k" "$h")
@@ -73,20 +74,24 @@ plot_kinetic() {
     clauses+="\"$f\" index $i using 2:(\$4 > 0 ? 1/0 : \$3) with points pt 6 ps 1.5 lc $((i + 1)) notitle, "
     i=$((i + 1))
   done < <(awk '/^# k_ca/ {gsub(/[()]/, ""); print $3, $5}' "$f")
+  if read -r a b v0 v1 < <(awk '/^# free line/ {print $4, $5, $6, $7}' "$f") && [[ -n "$v1" ]]; then
+    clauses+="(x >= $v0 && x <= $v1 ? $a + ($b) * x : 1/0) with lines dt 2 lw 2 lc 1 "
+    clauses+="title \"without the term: least-squares line (the same-speed reference)\", "
+  fi
   { gnuplot <<GP
 set terminal pngcairo size 800,500 font ",11"
 set output "$root/docs/images/$out"
 set title "$title"
 set xlabel "downhill speed [mm/s]"; set ylabel "advancing - receding [deg]"
-set key top right; set grid; set yrange [0:*]; set xrange [-5:*]
+set key top right; set grid; set yrange [0:*]; set xrange [-5:*]; set samples 500
 plot ${clauses%, }
 GP
 } || echo "validate: a plot failed (see above); the table is still written"
 }
 plot_kinetic "$data/kinetic_sweep.dat" validation_kinetic.png \
-  "Sliding 2 mm drop, 90 deg, tilts 15-45 deg: advancing - receding (open: pinned)"
+  "Sliding 2 mm drop, 90 deg, tilts 5-45 deg: advancing - receding (open: pinned)"
 plot_kinetic "$data/kinetic_sweep_relaxing.dat" validation_kinetic_relaxing.png \
-  "Relaxing liquid: sliding 2 mm drop, 120 deg, tilts 15-45 deg: advancing - receding (open: pinned)"
+  "Relaxing liquid: sliding 2 mm drop, 120 deg, tilts 5-45 deg: advancing - receding (open: pinned)"
 if [[ -s "$data/sliding_onset.dat" ]]; then
   crit=$(awk '/^# critical/ {print $3}' "$data/sliding_onset.dat")
   furm=$(awk '/^# critical/ {print $5}' "$data/sliding_onset.dat")

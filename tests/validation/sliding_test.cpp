@@ -249,11 +249,15 @@ TEST(SlidingValidation, OnsetOnPtfeByItsPublishedAngles) {
 }
 
 /// The kinetic model's sweep: the 2 mm drop of `liquid` at static angle `theta`, for k_ca 0 and
-/// the k_ca of each of two hysteresis values, at seven tilts (15-45 deg): the sliding drop's
-/// advancing - receding against its speed, written to `data_name` for the plot. At each tilt,
-/// every sliding drop with k_ca > 0 shows at least 5 deg more advancing - receding than the
-/// drop without the kinetic term (one-sided rows, the case naming both speeds), and more k_ca
-/// slows the drop.
+/// the k_ca of each of two hysteresis values, at seven tilts (15-45 deg; the drop without the
+/// term also at 5 and 10 deg, slower): the sliding drop's advancing - receding against its
+/// speed, written to `data_name` for the plot. Two comparisons, one-sided rows of at least 5 deg:
+///  - at the same tilt, every sliding drop with k_ca > 0 against the drop without the term (the
+///    case naming both speeds), and more k_ca slows the drop;
+///  - at the same speed: every sliding drop with k_ca > 0 whose speed lies within those of the
+///    drops without the term, against the least-squares line of their advancing - receding over
+///    speed at that speed. The same tilt sets a slow kinetic drop beside a fast free one, and a
+///    faster drop has more dynamic hysteresis of its own; at the same speed only the term differs.
 void kinetic_sweep(LiquidModel liquid, float theta, const float (&hysteresis)[2],
                    const std::string& tag, const std::string& data_name) {
   const std::vector<float> tilts{15, 20, 25, 30, 35, 40, 45};
@@ -264,16 +268,25 @@ void kinetic_sweep(LiquidModel liquid, float theta, const float (&hysteresis)[2]
     for (float t : tilts)
       runs.push_back(
           tilt_run(incline_scene(theta, h, kRadius, calibration::kInclineResolution, liquid), t));
+  // The drop without the term at gentler tilts too, so that its speeds reach down towards the
+  // kinetic drops' (each of those is held to a crawl at 15-20 deg).
+  std::vector<TiltRun> free_runs;
+  for (float t : {5.0f, 10.0f})
+    free_runs.push_back(
+        tilt_run(incline_scene(theta, 0, kRadius, calibration::kInclineResolution, liquid), t));
+  free_runs.insert(free_runs.end(), runs.begin(), runs.begin() + std::ptrdiff_t(nt));
   const std::string path = validation::data_path(data_name);
   if (!path.empty()) {
     std::ofstream out(path);
     for (std::size_t hi = 0; hi < 3; ++hi) {
       out << "# k_ca " << runs[nt * hi].k_ca << " (hysteresis " << h3[hi]
           << " deg): tilt_deg speed_mm_s adv_minus_rec_deg slid\n";
-      for (std::size_t ti = 0; ti < nt; ++ti) {
-        const TiltRun& r = runs[nt * hi + ti];
+      const auto block = hi == 0
+                             ? std::vector<TiltRun>(free_runs)
+                             : std::vector<TiltRun>(runs.begin() + std::ptrdiff_t(nt * hi),
+                                                    runs.begin() + std::ptrdiff_t(nt * hi + nt));
+      for (const TiltRun& r : block)
         out << r.tilt << " " << 1e3 * r.speed << " " << r.adv - r.rec << " " << r.slid << "\n";
-      }
       out << "\n\n";
     }
   }
@@ -296,6 +309,52 @@ void kinetic_sweep(LiquidModel liquid, float theta, const float (&hysteresis)[2]
     }
   }
   EXPECT_GE(compared, 6) << "too few of the kinetic drops slid to compare";
+
+  // At the same speed: the line through the free drops' advancing - receding over speed, used
+  // only within their speeds (no extrapolation).
+  std::vector<double> v, d;
+  for (const TiltRun& r : free_runs)
+    if (r.slid) {
+      v.push_back(r.speed);
+      d.push_back(r.adv - r.rec);
+    }
+  ASSERT_GE(v.size(), 3u) << "too few drops without the term slid to fit a line";
+  const double n = double(v.size());
+  double sv = 0, sd = 0, svv = 0, svd = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    sv += v[i];
+    sd += d[i];
+    svv += v[i] * v[i];
+    svd += v[i] * d[i];
+  }
+  const double slope = (n * svd - sv * sd) / (n * svv - sv * sv);
+  const double intercept = (sd - slope * sv) / n;
+  const double v_min = *std::min_element(v.begin(), v.end());
+  const double v_max = *std::max_element(v.begin(), v.end());
+  std::printf(
+      "  without the term: adv - rec = %.2f + %.4f deg per mm/s, %zu drops, %.1f-%.1f mm/s\n",
+      intercept, slope / 1e3, v.size(), 1e3 * v_min, 1e3 * v_max);
+  if (!path.empty())  // for the plot: the line, over the speeds it is used at
+    std::ofstream(path, std::ios::app) << "# free line " << intercept << " " << slope / 1e3 << " "
+                                       << 1e3 * v_min << " " << 1e3 * v_max << "\n";
+  int at_speed = 0;
+  for (std::size_t i = nt; i < runs.size(); ++i) {
+    const TiltRun& r = runs[i];
+    if (!r.slid || r.speed < v_min || r.speed > v_max) continue;
+    ++at_speed;
+    const double hyst = h3[i / nt];
+    char name[200];
+    std::snprintf(name, sizeof name,
+                  "%sR 2.0 mm, %.0f deg, k_ca %.2f (%.0f deg), tilt %.0f deg, %.1f mm/s, against "
+                  "the line through %zu drops without (%.0f-%.0f mm/s)",
+                  tag.c_str(), double(theta), r.k_ca, hyst, double(r.tilt), 1e3 * r.speed, v.size(),
+                  1e3 * v_min, 1e3 * v_max);
+    validation::record({"kinetic sweep, same speed", name, "adv - rec, with - without",
+                        (r.adv - r.rec) - (intercept + slope * r.speed), 5.0, 0.0, false, "°",
+                        true});
+  }
+  EXPECT_GE(at_speed, 1) << "no kinetic drop slid as fast as the slowest drop without the term ("
+                         << 1e3 * v_min << " mm/s)";
 }
 
 TEST(SlidingValidation, KineticModelRaisesAdvancingMinusRecedingAtEverySpeed) {
