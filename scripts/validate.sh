@@ -79,11 +79,11 @@ plot_kinetic() {
     clauses+="title \"without the term: least-squares line (the same-speed reference)\", "
   fi
   { gnuplot <<GP
-set terminal pngcairo size 800,500 font ",11"
+set terminal pngcairo size 800,560 font ",11"
 set output "$root/docs/images/$out"
 set title "$title"
 set xlabel "downhill speed [mm/s]"; set ylabel "advancing - receding [deg]"
-set key top right; set grid; set yrange [0:*]; set xrange [-5:*]; set samples 500
+set key below; set grid; set yrange [0:*]; set xrange [-5:*]; set samples 500
 plot ${clauses%, }
 GP
 } || echo "validate: a plot failed (see above); the table is still written"
