@@ -128,9 +128,8 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
   // creeps at a few mm/s; the pinned drop's angles are no guide: it holds with its contact
   // line frozen in whatever shape it settled to). k is the ratio of their sums, so that one
   // placement whose two angles happen to nearly agree does not dominate it.
-  std::vector<float> critical;
-  double driving = 0, pinning = 0, held_width = 0, weight = 0;
-  std::vector<TiltRun> first_runs;
+  std::vector<calibration::Onset> onsets;
+  double driving = 0, pinning = 0, weight = 0;
   for (int p = 0; p < placements; ++p) {
     const SceneConfig sp = scene(p);
     const auto [ox, oz] = calibration::placement_offset(p);
@@ -139,17 +138,20 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
     ASSERT_TRUE(o.bracketed) << "placement " << p;
     const TiltRun& hi = o.slid;
     const double alpha_c = o.critical();
-    critical.push_back(o.critical());
     driving += o.held.weight * std::sin(alpha_c * kDeg);
     pinning += gamma * hi.width * (cosd(hi.rec) - cosd(hi.adv));
-    held_width += o.held.width / placements;
     weight += o.held.weight / placements;
     std::printf("placement %d: critical tilt %.2f deg, Furmidge k %.2f\n", p, alpha_c,
                 o.held.weight * std::sin(alpha_c * kDeg) /
                     (gamma * hi.width * (cosd(hi.rec) - cosd(hi.adv))));
-    if (p == 0) first_runs = o.runs;
+    onsets.push_back(o);
   }
-  const auto [alpha_c, sd] = calibration::mean_and_sd(critical);
+  // The mean critical tilt, its sd and the mean width of the drops that held: the same mean
+  // the sliding-onset curves are fitted to (`calibrate --k-ca --placements`).
+  const calibration::OnsetMean mean = calibration::mean_onset(onsets, float(gamma));
+  const float alpha_c = 0.5f * (mean.held + mean.slid), sd = mean.sd;
+  const double held_width = mean.width;
+  std::vector<TiltRun> first_runs = onsets[0].runs;  // sorted by tilt for the plot
   const double k = driving / pinning;
   // Furmidge with k = 1 and the hysteresis the scene asked for (what k_ca is calibrated to).
   const double asked =
