@@ -189,6 +189,11 @@ if(SHIZUKU_BUILD_TESTS)
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/validation_summary_test.sh
                    ${CMAKE_SOURCE_DIR}/scripts/validation_summary.sh)
   set_tests_properties(validation_summary PROPERTIES LABELS quick TIMEOUT 60)
+  # The order of docs/validation.md's rows (scripts/validation_sort.sh) on rows out of order.
+  add_test(NAME validation_sort
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/validation_sort_test.sh
+                   ${CMAKE_SOURCE_DIR}/scripts/validation_sort.sh)
+  set_tests_properties(validation_sort PROPERTIES LABELS quick TIMEOUT 60)
   # Labels and costs of the long runs, applied after the discovered tests are defined.
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
                ${CMAKE_CURRENT_SOURCE_DIR}/tests/long_tests.cmake)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Installs, builds and runs the long validation tests (CTest label `validation`; with -j2, 40
-# min on the 2-core AMD EPYC host of 2026-12-19, 88 min on the slower one of 2026-12-18,
+# Installs, builds and runs the long validation tests (CTest label `validation`; with -j2, 51
+# min on the 2-core AMD EPYC host of 2026-12-22, about 2.3x that on a slower one,
 # docs/calibration.md#validation): the
 # kinetic contact-angle ensemble, the wetting-physics cases (angles at two resolutions, shapes
 # against Young-Laplace, puddle height, for the cohesive and the relaxing liquid) and the
@@ -182,26 +182,8 @@ fi
 
 pass=$(grep -c '| pass |' "$rows" || true)
 total=$(grep -c '^| ' "$rows" || true)
-# Rows grouped as the cases are listed in calibration.md, whatever order the tests finished
-# in (ctest -j): a drop's Young-Laplace, shape, cap and puddle rows stay together, the
-# cohesive liquid's before the relaxing one's, by target angle and then Bond number.
-awk -F' [|] ' -v OFS='\t' '
-  BEGIN { split("resolution liquid young-laplace relaxing material sliding k_ca kinetic", order, " ")
-          for (i in order) rank[order[i]] = i }
-  { g = substr($1, 3); r = rank[g]; if (g == "shape" || g == "spherical-cap" || g == "puddle") r = rank["young-laplace"]
-    if (g ~ /^material/) r = rank["material"]; if (g ~ /^sliding/) r = rank["sliding"]; if (g ~ /^k_ca/) r = rank["k_ca"]
-    if (g ~ /^kinetic/) r = rank["kinetic"]; if (r == "") r = 9
-    # the incline sweeps first (the cohesive one, then the relaxing one), then the ensembles
-    if (r == rank["kinetic"]) liquid = 2 * (g ~ /ensemble/) + ($2 ~ /^relaxing/); else liquid = 0
-    if (r == rank["material"]) liquid = ($2 ~ /^relaxing/)
-    angle = 0; bo = 0
-    if (r == rank["young-laplace"]) {
-      liquid = ($2 ~ /^relaxing/)
-      if (match($2, /target [0-9.]+ deg/)) angle = substr($2, RSTART + 7, RLENGTH - 11) + 0
-      if (match($2, /Bo [0-9.]+/)) bo = substr($2, RSTART + 3, RLENGTH - 3) + 0
-    }
-    print r, liquid, angle, bo, NR, $0 }' "$rows" |
-  sort -t$'\t' -k1,1n -k2,2n -k3,3n -k4,4n -k5,5n | cut -f6- >"$rows.sorted"
+# Rows grouped as the cases are listed in calibration.md, whatever order the tests finished in.
+bash scripts/validation_sort.sh "$rows" >"$rows.sorted"
 tmp="$report.tmp"
 {
   echo "# Validation: measured against reference"
