@@ -36,42 +36,40 @@ set(shizuku_long_tests
 shizuku_apply_costs(shizuku_long_tests LABELS long)
 
 # The validation cases (label `validation`, scripts/validate.sh): their seconds in the whole
-# suite run with `-j2` of 2026-12-19 (commit 6887d8f, 2235 s on the 2-core AMD EPYC host; the
-# two ensembles on 2 threads beside another test), as COST only, so that a fresh build
-# directory, which has no cost data yet, also starts the longest first; the sliding-onset
-# tests, means of placements since 2026-12-21, and the two tests added 2026-12-20, from their
-# times in `-R` runs of 2026-12-21 divided by 2.26 (that host against this one: the
-# calibration case's 415 s against 4 x 46). Check with `ctest -N -L validation` (32 tests).
+# suite run with `-j2` of 2026-12-22 (commit 6781144, 3080 s on a 2-core AMD EPYC host, for
+# 6155 s of test time; the two ensembles on 2 threads beside another test), as COST only, so
+# that a fresh build directory, which has no cost data yet, also starts the longest first.
+# Check with `ctest -N -L validation` (32 tests).
 set(shizuku_validation_costs
-  SlidingValidation.OnsetOnTheRelaxingLiquid 369
-  RelaxingValidation.SameAngleAtTwoResolutions 604
-  RelaxingValidation.ShapesMatchYoungLaplace 493
-  KineticHysteresisValidation.PushLeftEnsembleOnTheRelaxingLiquid 377
-  KineticHysteresisValidation.PushLeftEnsembleAdvancingExceedsRecedingWithKca 296
-  RelaxingValidation.ShapesMatchYoungLaplaceAt45Deg 267
-  RelaxingValidation.ShapesMatchYoungLaplaceAt75Deg 258
-  RelaxingValidation.ShapesMatchYoungLaplaceAt150Deg 219
-  WettingValidation.ShapesMatchYoungLaplaceAt45Deg 204
-  WettingValidation.ShapesMatchYoungLaplaceAt75Deg 179
-  SlidingValidation.OnsetOnTheRelaxingLiquidAtOtherResolutions 198
-  RelaxingValidation.LowAngleAtTwoResolutions 169
-  WettingValidation.ShapesMatchYoungLaplaceAt100Deg 169
+  RelaxingValidation.SameAngleAtTwoResolutions 605
+  RelaxingValidation.ShapesMatchYoungLaplace 466
+  SlidingValidation.OnsetOnTheRelaxingLiquid 422
+  KineticHysteresisValidation.PushLeftEnsembleOnTheRelaxingLiquid 415
+  KineticHysteresisValidation.PushLeftEnsembleAdvancingExceedsRecedingWithKca 293
+  RelaxingValidation.ShapesMatchYoungLaplaceAt45Deg 266
+  RelaxingValidation.ShapesMatchYoungLaplaceAt75Deg 261
+  SlidingValidation.OnsetOnTheRelaxingLiquidAtOtherResolutions 258
+  SlidingValidation.OnsetAt110DegBetweenTheCurvesResolutions 229
+  RelaxingValidation.ShapesMatchYoungLaplaceAt150Deg 223
+  WettingValidation.ShapesMatchYoungLaplaceAt45Deg 201
+  SlidingValidation.OnsetOnPtfeByItsPublishedAngles 190
+  WettingValidation.ShapesMatchYoungLaplaceAt75Deg 181
+  WettingValidation.ShapesMatchYoungLaplaceAt100Deg 168
+  RelaxingValidation.LowAngleAtTwoResolutions 165
+  WettingValidation.PtfeDropHasItsPublishedShape 165
   WettingValidation.ShapesMatchYoungLaplaceAt125Deg 163
-  WettingValidation.PtfeDropHasItsPublishedShape 161
-  RelaxingValidation.SameAngleAt150Particles 138
-  SlidingValidation.KineticModelRaisesAdvancingMinusRecedingAtEverySpeed 130
-  SlidingValidation.KineticModelOnTheRelaxingLiquid 107
-  WettingValidation.SameAngleAtTwoResolutions1200Particles 124
-  SlidingValidation.RetentionCurveReproduces 115
-  WettingValidation.SettledAngleDoesNotDependOnTheDeposit 95
-  SlidingValidation.OnsetAt110DegBetweenTheCurvesResolutions 227
+  RelaxingValidation.SameAngleAt150Particles 157
+  SlidingValidation.OnsetOfTheCalibrationCase 154
+  SlidingValidation.OnsetBelow90Deg 152
+  SlidingValidation.OnsetBetweenTheAnglesItsCurvesWereMeasuredAt 147
+  SlidingValidation.KineticModelOnTheRelaxingLiquid 146
+  SlidingValidation.KineticModelRaisesAdvancingMinusRecedingAtEverySpeed 121
+  WettingValidation.SameAngleAtTwoResolutions1200Particles 120
+  SlidingValidation.OnsetOfALargerDropWithMoreHysteresis 112
+  SlidingValidation.RetentionCurveReproduces 110
+  WettingValidation.SettledAngleDoesNotDependOnTheDeposit 97
   WettingValidation.SameAngleAtTwoResolutions150Particles 63
-  RelaxingValidation.LowAngleDoesNotDependOnTheDeposit 62
-  SlidingValidation.OnsetOnPtfeByItsPublishedAngles 186
-  SlidingValidation.OnsetOfTheCalibrationCase 184
-  SlidingValidation.OnsetBelow90Deg 188
-  SlidingValidation.OnsetBetweenTheAnglesItsCurvesWereMeasuredAt 183
-  SlidingValidation.OnsetOfALargerDropWithMoreHysteresis 130
+  RelaxingValidation.LowAngleDoesNotDependOnTheDeposit 63
   WettingValidation.FastAngleAt1200Particles 21
   WettingValidation.FreeHemisphereRoundsUpIntoASphere 13
   SlidingValidation.FastHysteresisHoldsWhatTiltRunsWithoutIt 11)
