@@ -204,18 +204,27 @@ TEST(SlidingValidation, OnsetOfTheCalibrationCase) {
 
 TEST(SlidingValidation, RetentionCurveReproduces) {
   // Remeasures calibration::kRetention between its points: at three k_ca (given directly) that
-  // the fit did not use, the critical tilt of the 90 deg, 2 mm drop gives the retention
-  // m g sin(alpha_c) / (gamma w), against the fitted curve. Single onsets scatter by up to 14 %
-  // about it (docs/calibration.md).
+  // the fit did not use, the retention m g sin(alpha_c) / (gamma w) of the 90 deg, 2 mm drop,
+  // as the mean over kOnsetPlacements placements (calibration::mean_onset, as every onset row
+  // is), against the fitted curve. The curve was fitted to single onsets, which scatter by up
+  // to 14 % about it (docs/calibration.md).
   for (float k_ca : {0.25f, 0.42f, 0.57f}) {
-    const SceneConfig sc = calibration::incline_experiment_with_k_ca(k_ca);
-    const calibration::Onset o = onset(sc);
-    ASSERT_TRUE(o.bracketed);
-    char name[64];
-    std::snprintf(name, sizeof name, "k_ca %.3f, onset %.1f deg", double(k_ca),
-                  double(o.critical()));
-    record({"k_ca curve", name, "retention", o.retention(sc.fluid.surface_tension),
-            calibration::kRetention.at(k_ca), 0.20, true});
+    std::vector<calibration::Onset> onsets;
+    float gamma = 0;
+    for (int p = 0; p < kOnsetPlacements; ++p) {  // placement 0: the single onset of before
+      const SceneConfig sc = calibration::incline_experiment_with_k_ca(
+          k_ca, LiquidModel::kCohesive, calibration::kInclineResolution, -1.0f, p);
+      gamma = sc.fluid.surface_tension;
+      std::printf("k_ca %.3f, placement %d:\n", double(k_ca), p);
+      onsets.push_back(onset(sc));
+      ASSERT_TRUE(onsets.back().bracketed) << "k_ca " << k_ca << ", placement " << p;
+    }
+    const calibration::OnsetMean m = calibration::mean_onset(onsets, gamma);
+    char name[96];
+    std::snprintf(name, sizeof name, "k_ca %.3f, onset %.1f deg, mean of %d, sd %.1f deg",
+                  double(k_ca), 0.5 * double(m.held + m.slid), m.placements, double(m.sd));
+    record({"k_ca curve", name, "retention", m.retention, calibration::kRetention.at(k_ca), 0.20,
+            true});
   }
 }
 
