@@ -39,12 +39,15 @@ shizuku_apply_costs(shizuku_long_tests LABELS long)
 # suite run with `-j2` of 2026-12-22 (commit 6781144, 3080 s on a 2-core AMD EPYC host, for
 # 6155 s of test time; the two ensembles on 2 threads beside another test), as COST only, so
 # that a fresh build directory, which has no cost data yet, also starts the longest first.
+# RetentionCurveReproduces, four placements since that run: 4x its 110 s of single onsets there
+# (alone on 2 threads it took 302 s).
 # Check with `ctest -N -L validation` (32 tests).
 set(shizuku_validation_costs
   RelaxingValidation.SameAngleAtTwoResolutions 605
   RelaxingValidation.ShapesMatchYoungLaplace 466
   SlidingValidation.OnsetOnTheRelaxingLiquid 422
   KineticHysteresisValidation.PushLeftEnsembleOnTheRelaxingLiquid 415
+  SlidingValidation.RetentionCurveReproduces 440
   KineticHysteresisValidation.PushLeftEnsembleAdvancingExceedsRecedingWithKca 293
   RelaxingValidation.ShapesMatchYoungLaplaceAt45Deg 266
   RelaxingValidation.ShapesMatchYoungLaplaceAt75Deg 261
@@ -66,7 +69,6 @@ set(shizuku_validation_costs
   SlidingValidation.KineticModelRaisesAdvancingMinusRecedingAtEverySpeed 121
   WettingValidation.SameAngleAtTwoResolutions1200Particles 120
   SlidingValidation.OnsetOfALargerDropWithMoreHysteresis 112
-  SlidingValidation.RetentionCurveReproduces 110
   WettingValidation.SettledAngleDoesNotDependOnTheDeposit 97
   WettingValidation.SameAngleAtTwoResolutions150Particles 63
   RelaxingValidation.LowAngleDoesNotDependOnTheDeposit 63
