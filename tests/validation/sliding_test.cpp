@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iterator>
 #include <numbers>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -292,10 +293,9 @@ void kinetic_sweep(LiquidModel liquid, float theta, const float (&hysteresis)[2]
     for (std::size_t hi = 0; hi < 3; ++hi) {
       out << "# k_ca " << runs[nt * hi].k_ca << " (hysteresis " << h3[hi]
           << " deg): tilt_deg speed_mm_s adv_minus_rec_deg slid\n";
-      const auto block = hi == 0
-                             ? std::vector<TiltRun>(free_runs)
-                             : std::vector<TiltRun>(runs.begin() + std::ptrdiff_t(nt * hi),
-                                                    runs.begin() + std::ptrdiff_t(nt * hi + nt));
+      const std::span<const TiltRun> block =
+          hi == 0 ? std::span<const TiltRun>(free_runs)
+                  : std::span<const TiltRun>(runs).subspan(nt * hi, nt);
       for (const TiltRun& r : block)
         out << r.tilt << " " << 1e3 * r.speed << " " << r.adv - r.rec << " " << r.slid << "\n";
       out << "\n\n";
