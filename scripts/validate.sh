@@ -61,19 +61,20 @@ fi
 touch "$rows"
 
 # Plots, where their data were written.
-# The kinetic sweep of one liquid: plot_kinetic DATA OUT TITLE. One line per k_ca (titled
-# from the data's "# k_ca K (hysteresis H deg)" lines): sliding runs as filled symbols, pinned
-# ones (speed ~0) open; and, dashed, the line through the drops without the term that the
-# same-speed rows compare with (the data's "# free line A B VMIN VMAX"), over the speeds used.
+# The kinetic sweep or push-left ensemble of one liquid: plot_kinetic DATA OUT TITLE. One line
+# per k_ca (titled from the data's "# k_ca K (WHAT):" lines, e.g. "(hysteresis 20 deg)"):
+# sliding runs as filled symbols, pinned ones (speed ~0) open; and, dashed, the line through
+# the drops without the term that the same-speed rows compare with (the data's
+# "# free line A B VMIN VMAX"), over the speeds used.
 plot_kinetic() {
   local f="$1" out="$2" title="$3" clauses="" i=0 k h t a b v0 v1
   [[ -s "$f" ]] || return 0
   while read -r k h; do
-    t=$(printf "k_{ca} = %.2f (hysteresis %s deg)" "$k" "$h")
+    t=$(printf "k_{ca} = %.2f (%s)" "$k" "$h")
     clauses+="\"$f\" index $i using 2:(\$4 > 0 ? \$3 : 1/0) with linespoints pt 7 lc $((i + 1)) title \"$t\", "
     clauses+="\"$f\" index $i using 2:(\$4 > 0 ? 1/0 : \$3) with points pt 6 ps 1.5 lc $((i + 1)) notitle, "
     i=$((i + 1))
-  done < <(awk '/^# k_ca/ {gsub(/[()]/, ""); print $3, $5}' "$f")
+  done < <(sed -n 's/^# k_ca \([^ ]*\) (\([^)]*\)).*/\1 \2/p' "$f")
   if read -r a b v0 v1 < <(awk '/^# free line/ {print $4, $5, $6, $7}' "$f") && [[ -n "$v1" ]]; then
     clauses+="(x >= $v0 && x <= $v1 ? $a + ($b) * x : 1/0) with lines dt 2 lw 2 lc 1 "
     clauses+="title \"without the term: least-squares line (the same-speed reference)\", "
@@ -92,6 +93,10 @@ plot_kinetic "$data/kinetic_sweep.dat" validation_kinetic.png \
   "Sliding 2 mm drop, 90 deg, tilts 5-45 deg: advancing - receding (open: pinned)"
 plot_kinetic "$data/kinetic_sweep_relaxing.dat" validation_kinetic_relaxing.png \
   "Relaxing liquid: sliding 2 mm drop, 120 deg, tilts 5-45 deg: advancing - receding (open: pinned)"
+plot_kinetic "$data/kinetic_ensemble.dat" validation_kinetic_ensemble.png \
+  "Push-left, 1000 particles, 6 starts: advancing - receding while pushed (open: held)"
+plot_kinetic "$data/kinetic_ensemble_relaxing.dat" validation_kinetic_ensemble_relaxing.png \
+  "Relaxing liquid, 110 deg: push-left, 1000 particles, 6 starts: advancing - receding while pushed (open: held)"
 if [[ -s "$data/sliding_onset.dat" ]]; then
   crit=$(awk '/^# critical/ {print $3}' "$data/sliding_onset.dat")
   furm=$(awk '/^# critical/ {print $5}' "$data/sliding_onset.dat")
@@ -209,7 +214,8 @@ tmp="$report.tmp"
   echo "$pass of $total rows pass."
   [[ -n "$incomplete" ]] && { echo; echo "**Incomplete:** these tests stopped before writing all their rows: ${incomplete//;/, }."; }
   for img in validation_shapes validation_shapes_relaxing validation_shapes_relaxing_low \
-    validation_shapes_relaxing_150 validation_ptfe validation_sliding validation_onsets validation_kinetic validation_kinetic_relaxing; do
+    validation_shapes_relaxing_150 validation_ptfe validation_sliding validation_onsets validation_kinetic validation_kinetic_relaxing \
+    validation_kinetic_ensemble validation_kinetic_ensemble_relaxing; do
     [[ -s "docs/images/$img.png" ]] && { echo; echo "![$img]($images/$img.png)"; }
   done
 } > "$tmp"
