@@ -14,19 +14,22 @@
 // scatters by about 3 deg per start; it is run at k_ca 0.07 (its test says why), and fails
 // since its kinetic term holds the whole wetted footprint (docs/models.md).
 // Under the same push the term also slows the drop, and a slower drop has less dynamic
-// hysteresis of its own; so each ensemble is also compared at the same speed, against drops
+// hysteresis of its own; so each start is also compared at the same speed, against the drop
 // without the term pushed more gently (ensemble()).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "drop_fixture.hpp"
 #include "report.hpp"
 #include "shizuku/io/scene_reader.hpp"
-#include "speed_line.hpp"
 
 namespace shizuku {
 namespace {
@@ -61,9 +64,55 @@ Hysteresis run(SceneConfig sc) {
   return h;
 }
 
-/// The drops without the term are also pushed at these fractions of the push, so that their
-/// speeds reach down to those of the drops with it (which the term slows to about half).
-constexpr float kGentlerPushes[] = {0.5f, 0.75f};
+/// The same speed, for the drop without the term: the push (an acceleration along `direction`,
+/// up to `full_push` [m/s^2], whose run is `full`) that moves it within kSpeedMatch of `target`
+/// [m/s], in at most kMatchRuns more runs; returns the run closest in speed and its push. Each
+/// next push is read off the line through the two sliding runs nearest `target` in speed (the
+/// line through the origin while only one has slid), and halves the bracket instead where that
+/// falls outside it: near its depinning push a drop's speed drops to zero, which a line
+/// through held runs would only creep towards.
+constexpr double kSpeedMatch = 0.10;    // stop within 10 %
+constexpr double kSpeedCompare = 0.20;  // a start is compared within 20 %
+constexpr int kMatchRuns = 5;
+std::pair<Hysteresis, float> matched(SceneConfig sc, Vec3 direction, float full_push,
+                                     const Hysteresis& full, double target) {
+  struct Tried {
+    double push, speed;  // speed 0 where held
+    Hysteresis h;
+  };
+  std::vector<Tried> tried{{full_push, full.slid() ? full.speed : 0, full}};
+  auto off = [&](const Tried& t) { return std::fabs(t.speed / target - 1); };
+  auto best = [&] {
+    return *std::min_element(tried.begin(), tried.end(),
+                             [&](const Tried& x, const Tried& y) { return off(x) < off(y); });
+  };
+  for (int k = 0; k < kMatchRuns && off(best()) > kSpeedMatch; ++k) {
+    double lo = 0, hi = full_push;  // the bracket: slower than target at lo, faster at hi
+    std::vector<const Tried*> sliding;
+    for (const Tried& t : tried) {
+      if (t.speed < target) lo = std::max(lo, t.push);
+      if (t.speed > target) hi = std::min(hi, t.push);
+      if (t.speed > 0) sliding.push_back(&t);
+    }
+    if (hi <= lo) break;  // not bracketed (the drop with the term is the faster)
+    std::sort(sliding.begin(), sliding.end(), [&](const Tried* x, const Tried* y) {
+      return std::fabs(x->speed - target) < std::fabs(y->speed - target);
+    });
+    double a = std::numeric_limits<double>::quiet_NaN();
+    if (sliding.size() >= 2) {
+      const Tried &p = *sliding[0], &q = *sliding[1];
+      a = p.push + (target - p.speed) * (q.push - p.push) / (q.speed - p.speed);
+    } else if (sliding.size() == 1) {
+      a = sliding[0]->push * target / sliding[0]->speed;
+    }
+    if (!(a > lo && a < hi)) a = 0.5 * (lo + hi);
+    sc.forces[0].acceleration = direction * static_cast<float>(a);
+    const Hysteresis h = run(sc);
+    tried.push_back({a, h.slid() ? h.speed : 0, h});
+  }
+  const Tried b = best();
+  return {b.h, static_cast<float>(b.push)};
+}
 
 /// The ensemble: the scene at six start offsets, with `k_ca` and without the term. Two
 /// comparisons, each of two one-sided rows (at least 5 deg), the mean adv - rec while sliding
@@ -72,20 +121,25 @@ constexpr float kGentlerPushes[] = {0.5f, 0.75f};
 ///    than ten moving frames: held by k_ca, or pinned) has no "while sliding" to compare: it is
 ///    left out of the means, and the case's name says how many were (NaN rows, failing, if all
 ///    were);
-///  - at the same speed: the drops without the term also at kGentlerPushes (18 runs in all), and
-///    each sliding drop with the term whose speed lies within theirs against the least-squares
-///    line of theirs over speed (speed_line.hpp), as the incline sweep's same-speed rows do.
-///    The same push sets a kinetic drop beside a faster free one, with more dynamic hysteresis
-///    of its own.
-/// `data_name` gets every run's speed and adv - rec, and the lines, for the plot.
+///  - at the same speed: at each start that slid, the drop without the term pushed more gently,
+///    so that it slides as fast as the drop with it (matched()), against that drop. Under the
+///    same push the term slows the drop, and a slower drop has less dynamic hysteresis of its
+///    own; at the same start and speed only the term differs. A start whose match came no
+///    closer than kSpeedCompare is left out, and named.
+/// `data_name` gets every run's speed and adv - rec, for the plot.
 void ensemble(const SceneConfig& scene, float k_ca, const std::string& name,
               const std::string& data_name) {
   const float s = scene.simulation.particle_spacing;
   const float offsets[6][2] = {{0, 0},       {0.3f, 0.1f},  {0.15f, 0.35f},
                                {0.4f, 0.2f}, {0.1f, 0.45f}, {0.45f, 0.3f}};
   const Vec3 push = scene.forces.at(0).acceleration;
-  std::vector<Hysteresis> with, without;  // without: at the full push, then the gentler ones
-  std::vector<float> without_push;        // |acceleration| of each run without [m/s^2]
+  const float full_push = length(push);
+  struct Start {
+    SceneConfig scene;  // without the term
+    Hysteresis with, without, matched;
+    float matched_push = 0;
+  };
+  std::vector<Start> starts;
   double with_change = 0, without_change = 0, with_moving = 0, without_moving = 0;
   int slid = 0;
   for (const auto& o : offsets) {
@@ -96,9 +150,7 @@ void ensemble(const SceneConfig& scene, float k_ca, const std::string& name,
     const Hysteresis a = run(sc);
     sc.solids[0].wetting.k_ca = 0;
     const Hysteresis b = run(sc);
-    with.push_back(a);
-    without.push_back(b);
-    without_push.push_back(length(push));
+    starts.push_back({sc, a, b, {}, 0});
     if (!a.slid() || !b.slid()) {
       std::printf("offset (%.2f, %.2f) s: held (%d moving frames with k_ca, %d without)\n",
                   double(o[0]), double(o[1]), a.moving_frames, b.moving_frames);
@@ -129,79 +181,65 @@ void ensemble(const SceneConfig& scene, float k_ca, const std::string& name,
                       with_change - without_change, 5.0, 0.0, false, "°", true});
 
   // At the same speed.
-  for (float f : kGentlerPushes)
-    for (const auto& o : offsets) {
-      SceneConfig sc = scene;
-      sc.drops[0].center = {o[0] * s, 1.5e-3f, o[1] * s};
-      sc.solids[0].wetting.k_ca = 0;
-      sc.forces[0].acceleration = push * f;
-      sc.simulation.threads = 2;
-      const Hysteresis b = run(sc);
-      std::printf("offset (%.2f, %.2f) s, push %.1f m/s^2, without: ", double(o[0]), double(o[1]),
-                  double(length(push) * f));
-      if (b.slid())
-        std::printf("adv - rec while sliding %.1f (change %.1f, %.1f mm/s)\n", b.moving, b.change(),
-                    1e3 * b.speed);
-      else
-        std::printf("held (%d moving frames)\n", b.moving_frames);
-      without.push_back(b);
-      without_push.push_back(length(push) * f);
-    }
-  std::vector<double> v, moving, change;
-  for (const Hysteresis& b : without)
-    if (b.slid()) v.push_back(b.speed), moving.push_back(b.moving), change.push_back(b.change());
-  ASSERT_GE(v.size(), 3u) << "too few drops without the term slid to fit a line";
-  const validation::SpeedLine moving_line = validation::fit_speed_line(v, moving);
-  const validation::SpeedLine change_line = validation::fit_speed_line(v, change);
-  std::printf(
-      "without the term, %zu sliding drops, %.1f-%.1f mm/s: adv - rec = %.2f + %.4f deg per "
-      "mm/s, its change = %.2f + %.4f deg per mm/s\n",
-      v.size(), 1e3 * moving_line.v_min, 1e3 * moving_line.v_max, moving_line.intercept,
-      moving_line.slope / 1e3, change_line.intercept, change_line.slope / 1e3);
-  double above_moving = 0, above_change = 0;
+  double above_moving = 0, above_change = 0, worst = 0;
+  float push_min = full_push, push_max = 0;
   int compared = 0;
-  for (const Hysteresis& a : with) {
-    if (!a.slid() || !moving_line.covers(a.speed)) continue;
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    Start& st = starts[i];
+    if (!st.with.slid() || !st.without.slid()) continue;
+    std::tie(st.matched, st.matched_push) =
+        matched(st.scene, push / full_push, full_push, st.without, st.with.speed);
+    const double mismatch = (st.matched.slid() ? st.matched.speed : 0) / st.with.speed - 1;
+    std::printf(
+        "offset %zu: without the term at %.2f m/s^2: %s %.1f mm/s against %.1f with it "
+        "(%+.0f %%), adv - rec %.1f (change %.1f) against %.1f (%.1f)\n",
+        i, double(st.matched_push), st.matched.slid() ? "slides at" : "held,",
+        1e3 * st.matched.speed, 1e3 * st.with.speed, 100 * mismatch, st.matched.moving,
+        st.matched.change(), st.with.moving, st.with.change());
+    if (!st.matched.slid() || std::fabs(mismatch) > kSpeedCompare) continue;
     ++compared;
-    above_moving += a.moving - moving_line.at(a.speed);
-    above_change += a.change() - change_line.at(a.speed);
+    above_moving += st.with.moving - st.matched.moving;
+    above_change += st.with.change() - st.matched.change();
+    push_min = std::min(push_min, st.matched_push);
+    push_max = std::max(push_max, st.matched_push);
+    worst = std::max(worst, std::fabs(mismatch));
   }
-  EXPECT_GE(compared, 1) << "no drop with the term slid as fast as the slowest drop without it ("
-                         << 1e3 * moving_line.v_min << " mm/s)";
+  EXPECT_GE(compared, 1) << "no drop without the term was matched in speed";
   const double m = compared > 0 ? compared : std::numeric_limits<double>::quiet_NaN();
   char same[240];
   std::snprintf(same, sizeof same,
-                "%s: %d of 6 within the speeds of the line through %zu drops without (%.0f-%.0f "
-                "m/s^2, %.0f-%.0f mm/s)",
-                name.c_str(), compared, v.size(), double(length(push) * kGentlerPushes[0]),
-                double(length(push)), 1e3 * moving_line.v_min, 1e3 * moving_line.v_max);
-  validation::record({"kinetic ensemble, same speed", same, "adv - rec sliding, with - line",
+                "%s, %d of 6 starts: without the term pushed at %.1f-%.1f m/s^2, speeds within "
+                "%.0f %%",
+                name.c_str(), compared, double(push_min), double(push_max), 100 * worst);
+  validation::record({"kinetic ensemble, same speed", same, "adv - rec sliding, with - without",
                       above_moving / m, 5.0, 0.0, false, "°", true});
-  validation::record({"kinetic ensemble, same speed", same, "change from before push, with - line",
-                      above_change / m, 5.0, 0.0, false, "°", true});
+  validation::record({"kinetic ensemble, same speed", same,
+                      "change from before push, with - without", above_change / m, 5.0, 0.0, false,
+                      "°", true});
 
   const std::string path = validation::data_path(data_name);
   if (path.empty()) return;
-  // The format of the incline sweep's (scripts/validate.sh, plot_kinetic): speed 0 and the
-  // adv - rec before the push for a run that did not slide.
+  // The incline sweep's format (scripts/validate.sh, plot_kinetic); a run that did not slide
+  // at speed 0, with its adv - rec before the push.
   std::ofstream out(path);
-  auto block = [&](const char* title, const std::vector<Hysteresis>& runs, auto push_of) {
+  auto block = [&](const std::string& title, auto pick) {
     out << "# " << title << ": push_m_s2 speed_mm_s adv_minus_rec_sliding_deg slid\n";
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-      const Hysteresis& r = runs[i];
-      out << push_of(i) << " " << (r.slid() ? 1e3 * r.speed : 0.0) << " "
-          << (r.slid() ? r.moving : r.before) << " " << r.slid() << "\n";
+    for (const Start& st : starts) {
+      const auto [h, a] = pick(st);
+      if (a <= 0) continue;  // not run
+      out << a << " " << (h.slid() ? 1e3 * h.speed : 0.0) << " " << (h.slid() ? h.moving : h.before)
+          << " " << h.slid() << "\n";
     }
     out << "\n\n";
   };
-  char title[80];
-  std::snprintf(title, sizeof title, "k_ca 0 (%.0f-%.0f m/s^2)",
-                double(length(push) * kGentlerPushes[0]), double(length(push)));
-  block(title, without, [&](std::size_t i) { return without_push[i]; });
-  std::snprintf(title, sizeof title, "k_ca %g (%.0f m/s^2)", double(k_ca), double(length(push)));
-  block(title, with, [&](std::size_t) { return length(push); });
-  out << "# free line " << moving_line.intercept << " " << moving_line.slope / 1e3 << " "
-      << 1e3 * moving_line.v_min << " " << 1e3 * moving_line.v_max << "\n";
+  char t[96];
+  std::snprintf(t, sizeof t, "k_ca 0 (%.0f m/s^2)", double(full_push));
+  block(t, [&](const Start& st) { return std::pair{st.without, full_push}; });
+  block("k_ca 0 (pushed at the speed of the drop with the term)", [&](const Start& st) {
+    return std::pair{st.matched, st.matched_push};
+  });
+  std::snprintf(t, sizeof t, "k_ca %g (%.0f m/s^2)", double(k_ca), double(full_push));
+  block(t, [&](const Start& st) { return std::pair{st.with, full_push}; });
 }
 
 SceneConfig push_left_1000() {

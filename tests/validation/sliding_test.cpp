@@ -22,7 +22,6 @@
 #include "drop_fixture.hpp"
 #include "report.hpp"
 #include "shizuku/calibration.hpp"
-#include "speed_line.hpp"
 #include "wetting/materials.hpp"
 
 namespace shizuku {
@@ -331,18 +330,28 @@ void kinetic_sweep(LiquidModel liquid, float theta, const float (&hysteresis)[2]
       d.push_back(r.adv - r.rec);
     }
   ASSERT_GE(v.size(), 3u) << "too few drops without the term slid to fit a line";
-  const validation::SpeedLine line = validation::fit_speed_line(v, d);
+  const double n = double(v.size());
+  double sv = 0, sd = 0, svv = 0, svd = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    sv += v[i];
+    sd += d[i];
+    svv += v[i] * v[i];
+    svd += v[i] * d[i];
+  }
+  const double slope = (n * svd - sv * sd) / (n * svv - sv * sv);
+  const double intercept = (sd - slope * sv) / n;
+  const double v_min = *std::min_element(v.begin(), v.end());
+  const double v_max = *std::max_element(v.begin(), v.end());
   std::printf(
       "  without the term: adv - rec = %.2f + %.4f deg per mm/s, %zu drops, %.1f-%.1f mm/s\n",
-      line.intercept, line.slope / 1e3, v.size(), 1e3 * line.v_min, 1e3 * line.v_max);
+      intercept, slope / 1e3, v.size(), 1e3 * v_min, 1e3 * v_max);
   if (!path.empty())  // for the plot: the line, over the speeds it is used at
-    std::ofstream(path, std::ios::app)
-        << "# free line " << line.intercept << " " << line.slope / 1e3 << " " << 1e3 * line.v_min
-        << " " << 1e3 * line.v_max << "\n";
+    std::ofstream(path, std::ios::app) << "# free line " << intercept << " " << slope / 1e3 << " "
+                                       << 1e3 * v_min << " " << 1e3 * v_max << "\n";
   int at_speed = 0;
   for (std::size_t i = nt; i < runs.size(); ++i) {
     const TiltRun& r = runs[i];
-    if (!r.slid || !line.covers(r.speed)) continue;
+    if (!r.slid || r.speed < v_min || r.speed > v_max) continue;
     ++at_speed;
     const double hyst = h3[i / nt];
     char name[200];
@@ -350,12 +359,13 @@ void kinetic_sweep(LiquidModel liquid, float theta, const float (&hysteresis)[2]
                   "%sR 2.0 mm, %.0f deg, k_ca %.2f (%.0f deg), tilt %.0f deg, %.1f mm/s, against "
                   "the line through %zu drops without (%.0f-%.0f mm/s)",
                   tag.c_str(), double(theta), r.k_ca, hyst, double(r.tilt), 1e3 * r.speed, v.size(),
-                  1e3 * line.v_min, 1e3 * line.v_max);
+                  1e3 * v_min, 1e3 * v_max);
     validation::record({"kinetic sweep, same speed", name, "adv - rec, with - without",
-                        (r.adv - r.rec) - line.at(r.speed), 5.0, 0.0, false, "°", true});
+                        (r.adv - r.rec) - (intercept + slope * r.speed), 5.0, 0.0, false, "°",
+                        true});
   }
   EXPECT_GE(at_speed, 1) << "no kinetic drop slid as fast as the slowest drop without the term ("
-                         << 1e3 * line.v_min << " mm/s)";
+                         << 1e3 * v_min << " mm/s)";
 }
 
 TEST(SlidingValidation, KineticModelRaisesAdvancingMinusRecedingAtEverySpeed) {
