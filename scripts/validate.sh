@@ -61,17 +61,21 @@ fi
 touch "$rows"
 
 # Plots, where their data were written.
-# The kinetic sweep or push-left ensemble of one liquid: plot_kinetic DATA OUT TITLE. One line
-# per k_ca (titled from the data's "# k_ca K (WHAT):" lines, e.g. "(hysteresis 20 deg)"):
-# sliding runs as filled symbols, pinned ones (speed ~0) open; and, dashed, the line through
-# the drops without the term that the same-speed rows compare with (the data's
-# "# free line A B VMIN VMAX"), over the speeds used.
+# The kinetic sweep or push-left ensemble of one liquid: plot_kinetic DATA OUT TITLE [STYLE].
+# One data block per k_ca (titled from the data's "# k_ca K (WHAT):" lines, e.g. "(hysteresis
+# 20 deg)"): sliding runs as filled symbols, joined in the data's order (a sweep, by tilt) or,
+# with STYLE points (an ensemble, whose starts have no order), not joined and with negative
+# values shown; pinned ones (speed ~0) open; and, dashed, the line through the drops without
+# the term that the sweep's same-speed rows compare with (the data's "# free line A B VMIN
+# VMAX"), over the speeds used.
 plot_kinetic() {
-  local f="$1" out="$2" title="$3" clauses="" i=0 k h t a b v0 v1
+  local f="$1" out="$2" title="$3" style="${4:-linespoints}" clauses="" i=0 k h t a b v0 v1
+  local yrange="[0:*]" xlabel="downhill speed [mm/s]"
+  [[ "$style" == points ]] && yrange="[*:*]" xlabel="speed while pushed [mm/s]"
   [[ -s "$f" ]] || return 0
   while read -r k h; do
     t=$(printf "k_{ca} = %.2f (%s)" "$k" "$h")
-    clauses+="\"$f\" index $i using 2:(\$4 > 0 ? \$3 : 1/0) with linespoints pt 7 lc $((i + 1)) title \"$t\", "
+    clauses+="\"$f\" index $i using 2:(\$4 > 0 ? \$3 : 1/0) with $style pt 7 lc $((i + 1)) title \"$t\", "
     clauses+="\"$f\" index $i using 2:(\$4 > 0 ? 1/0 : \$3) with points pt 6 ps 1.5 lc $((i + 1)) notitle, "
     i=$((i + 1))
   done < <(sed -n 's/^# k_ca \([^ ]*\) (\([^)]*\)).*/\1 \2/p' "$f")
@@ -83,8 +87,8 @@ plot_kinetic() {
 set terminal pngcairo size 800,560 font ",11"
 set output "$root/docs/images/$out"
 set title "$title"
-set xlabel "downhill speed [mm/s]"; set ylabel "advancing - receding [deg]"
-set key below; set grid; set yrange [0:*]; set xrange [-5:*]; set samples 500
+set xlabel "$xlabel"; set ylabel "advancing - receding [deg]"
+set key below; set grid; set yrange $yrange; set xrange [-5:*]; set samples 500
 plot ${clauses%, }
 GP
 } || echo "validate: a plot failed (see above); the table is still written"
@@ -94,9 +98,9 @@ plot_kinetic "$data/kinetic_sweep.dat" validation_kinetic.png \
 plot_kinetic "$data/kinetic_sweep_relaxing.dat" validation_kinetic_relaxing.png \
   "Relaxing liquid: sliding 2 mm drop, 120 deg, tilts 5-45 deg: advancing - receding (open: pinned)"
 plot_kinetic "$data/kinetic_ensemble.dat" validation_kinetic_ensemble.png \
-  "Push-left, 1000 particles, 6 starts: advancing - receding while pushed (open: held)"
+  "Push-left, 1000 particles, 6 starts: advancing - receding while pushed (open: held)" points
 plot_kinetic "$data/kinetic_ensemble_relaxing.dat" validation_kinetic_ensemble_relaxing.png \
-  "Relaxing liquid, 110 deg: push-left, 1000 particles, 6 starts: advancing - receding while pushed (open: held)"
+  "Relaxing liquid, 110 deg, push-left, 1000 p, 6 starts: adv - rec while pushed (open: held)" points
 if [[ -s "$data/sliding_onset.dat" ]]; then
   crit=$(awk '/^# critical/ {print $3}' "$data/sliding_onset.dat")
   furm=$(awk '/^# critical/ {print $5}' "$data/sliding_onset.dat")
