@@ -73,7 +73,7 @@ Hysteresis run(SceneConfig sc) {
 /// through held runs would only creep towards.
 constexpr double kSpeedMatch = 0.10;    // stop within 10 %
 constexpr double kSpeedCompare = 0.20;  // a start is compared within 20 %
-constexpr int kMatchRuns = 5;
+constexpr int kMatchRuns = 8;           // 5 left 3 of the relaxing liquid's 5 starts beyond 20 %
 std::pair<Hysteresis, float> matched(SceneConfig sc, Vec3 direction, float full_push,
                                      const Hysteresis& full, double target) {
   struct Tried {
@@ -109,6 +109,8 @@ std::pair<Hysteresis, float> matched(SceneConfig sc, Vec3 direction, float full_
     sc.forces[0].acceleration = direction * static_cast<float>(a);
     const Hysteresis h = run(sc);
     tried.push_back({a, h.slid() ? h.speed : 0, h});
+    std::printf("  matching %.1f mm/s: at %.3f m/s^2 %.1f mm/s\n", 1e3 * target, a,
+                1e3 * tried.back().speed);
   }
   const Tried b = best();
   return {b.h, static_cast<float>(b.push)};
