@@ -550,9 +550,9 @@ TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
   ASSERT_EQ(calibration::resolve_degrees(ptfe, fluid, 4.924f, "w"), "");
   EXPECT_FLOAT_EQ(ptfe.k_ift, 0.0f);
   EXPECT_FLOAT_EQ(ptfe.k_ca, calibration::relaxing_k_ca_for(110, 26));
-  // cos 97 - cos 123 = 0.423, which 1.646 (1 - exp(-k / 1.057)) holds at k = 0.314
+  // cos 97 - cos 123 = 0.423, which 1.065 (1 - exp(-k / 0.623)) holds at k = 0.315
   EXPECT_NEAR(calibration::relaxing_retention(ptfe.k_ca, 110), 0.4227f, 1e-3f);
-  EXPECT_NEAR(ptfe.k_ca, 0.314f, 0.002f);
+  EXPECT_NEAR(ptfe.k_ca, 0.315f, 0.002f);
   // Between the two angles, linear; more hysteresis, more k_ca; too much is refused.
   EXPECT_NEAR(calibration::relaxing_retention(0.3f, 115),
               0.5f * (calibration::relaxing_retention(0.3f, 110) +
@@ -585,11 +585,13 @@ TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
   EXPECT_FLOAT_EQ(calibration::relaxing_retention(0.3f, 120, 2.5f),
                   calibration::relaxing_retention(0.3f, 120, 3.3f))
       << "the nearest curve outside them";
-  // At a measured resolution that curve alone, up to its own largest k_ca: 38 deg around 110
-  // asks for a retention of 0.62, which the 500-particle curve reaches at k_ca 0.5 (< 0.6) and
-  // the 151-particle one not at all (its fit stops at 0.35).
-  EXPECT_NEAR(calibration::relaxing_k_ca_for(110, 38, 4.924f), 0.50f, 0.02f);
-  EXPECT_TRUE(std::isnan(calibration::relaxing_k_ca_for(110, 38, 3.3f)));
+  // At a measured resolution that curve alone, up to its own largest k_ca: 35 deg around 110
+  // asks for a retention of 0.565, which the 500-particle curve reaches at k_ca 0.47 (< 0.5)
+  // and the 151-particle one not at all (its fit stops at 0.35, retention 0.52); 38 deg (0.61)
+  // is beyond both.
+  EXPECT_NEAR(calibration::relaxing_k_ca_for(110, 35, 4.924f), 0.47f, 0.01f);
+  EXPECT_TRUE(std::isnan(calibration::relaxing_k_ca_for(110, 35, 3.3f)));
+  EXPECT_TRUE(std::isnan(calibration::relaxing_k_ca_for(110, 38, 4.924f)));
   ASSERT_EQ(calibration::resolve_degrees(hyst, fluid, 3.3f, "w"), "");
   EXPECT_FLOAT_EQ(hyst.k_ca, calibration::relaxing_k_ca_for(120, 10, 3.3f));
   EXPECT_NE(hyst.k_ca, calibration::relaxing_k_ca_for(120, 10, 4.924f));

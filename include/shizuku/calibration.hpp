@@ -189,17 +189,17 @@ float max_hysteresis_deg(float static_deg, float resolution = kInclineResolution
 
 /// The relaxing liquid's sliding-onset curves (its kinetic term acts on every particle near
 /// the solid: kinetic_contact_angle::receives_resistance), measured at R/s 4.924 (500
-/// particles) by `calibrate --k-ca 0.1,0.2,0.3,0.4,0.5,0.6,0.8 --liquid relaxing --angle A`
-/// (2026-12-20, 3 min each on 2 cores; single onsets) and at R/s 3.3 (151 particles, the
+/// particles) by `calibrate --k-ca 0.1,0.2,0.3,0.4,0.5,0.6(,0.8) --liquid relaxing --angle A
+/// --placements 4` (2026-12-22, 10 and 13 min on 2 cores) and at R/s 3.3 (151 particles, the
 /// paper's scale) by `calibrate --k-ca 0.1,0.15,...,0.5(,0.55,0.6,0.7,0.8) --liquid relaxing
-/// --angle A --resolutions 3.3 --placements 4` (2026-12-21, 9 and 15 min on 2 cores: each
-/// point the mean of four placements, fitted where all four had an onset; docs/calibration.md).
+/// --angle A --resolutions 3.3 --placements 4` (2026-12-21, 9 and 15 min on 2 cores): each
+/// point the mean of four placements, fitted where all four had an onset (docs/calibration.md).
 /// Sorted by angle, then by resolution.
 inline constexpr RetentionAtAngle kRelaxingRetention[] = {
     {110.0f, 3.300f, {1.585f, 0.885f, 0.35f}},  // rms 0.012; at 0.4, 0.45 two of four held
-    {110.0f, 4.924f, {1.646f, 1.057f, 0.6f}},   // rms residual 0.031; k_ca 0.8 holds at 50 deg
+    {110.0f, 4.924f, {1.065f, 0.623f, 0.5f}},   // rms 0.030; at 0.6 two of four had an onset
     {120.0f, 3.300f, {1.058f, 0.828f, 0.6f}},   // rms 0.019; at 0.7, 0.8 two of four held
-    {120.0f, 4.924f, {0.968f, 0.767f, 0.8f}},   // rms residual 0.048; 1, 2, 4 hold at 50 deg
+    {120.0f, 4.924f, {0.803f, 0.651f, 0.8f}},   // rms 0.025; at 0.1 three of four had an onset
 };
 /// Where they are used: static angles within 10 deg of a measured one (100-130 deg), and drops
 /// from 10 % below the coarsest resolution an angle was measured at to 10 % above its finest;

@@ -262,10 +262,11 @@ TEST(KineticHysteresisValidation, PushLeftEnsembleOnTheRelaxingLiquid) {
   // deposited drop keeps no frozen asymmetry, so a start's result scatters less (sd 3 deg per
   // start at k_ca 0.15 against 15 on the paper's liquid, with the term on Abe's set). Since its
   // kinetic term acts on every particle near the solid (2026-12-20) k_ca 0.4, and 0.2, hold the
-  // drop against the push at every start. k_ca 0.07 is taken from its sliding-onset curve
-  // (calibration::kRelaxingRetention, 110 deg: retention 0.10, which holds the 2 mm drop to
+  // drop against the push at every start. k_ca 0.07 was taken from its sliding-onset curve of
+  // single onsets (110 deg, 500 particles: retention 0.10; the curve of means that replaced it
+  // in calibration::kRelaxingRetention gives 0.11), which holds the 2 mm drop to
   // 1.1 m/s^2 and, with weight over width as R^2, this 1.24 mm one to about 3 m/s^2, half the
-  // push), so that the pushed drop slides. Chosen before its run; the rows fail (about -0.5 and
+  // push, so that the pushed drop slides. Chosen before its run; the rows fail (about -0.5 and
   // -2.6 deg over the five starts that slide, docs/models.md).
   SceneConfig sc = push_left_1000();
   sc.fluid = relaxing_liquid();
