@@ -40,15 +40,16 @@ shizuku_apply_costs(shizuku_long_tests LABELS long)
 # 6155 s of test time; the two ensembles on 2 threads beside another test), as COST only, so
 # that a fresh build directory, which has no cost data yet, also starts the longest first.
 # RetentionCurveReproduces, four placements since that run: 4x its 110 s of single onsets there
-# (alone on 2 threads it took 302 s).
+# (alone on 2 threads it took 302 s). The two ensembles, which also compare at the same speed
+# since then: their seconds beside each other in `-R PushLeftEnsemble` runs of 2026-12-22.
 # Check with `ctest -N -L validation` (32 tests).
 set(shizuku_validation_costs
+  KineticHysteresisValidation.PushLeftEnsembleOnTheRelaxingLiquid 1350
   RelaxingValidation.SameAngleAtTwoResolutions 605
+  KineticHysteresisValidation.PushLeftEnsembleAdvancingExceedsRecedingWithKca 518
   RelaxingValidation.ShapesMatchYoungLaplace 466
   SlidingValidation.OnsetOnTheRelaxingLiquid 422
-  KineticHysteresisValidation.PushLeftEnsembleOnTheRelaxingLiquid 415
   SlidingValidation.RetentionCurveReproduces 440
-  KineticHysteresisValidation.PushLeftEnsembleAdvancingExceedsRecedingWithKca 293
   RelaxingValidation.ShapesMatchYoungLaplaceAt45Deg 266
   RelaxingValidation.ShapesMatchYoungLaplaceAt75Deg 261
   SlidingValidation.OnsetOnTheRelaxingLiquidAtOtherResolutions 258
