@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <tuple>
@@ -40,6 +41,7 @@ struct Hysteresis {
   double speed = 0;   ///< mean centroid speed over those frames [m/s]
   int moving_frames = 0;
   bool slid() const { return moving_frames >= 10; }
+  double sliding_speed() const { return slid() ? speed : 0; }  ///< 0 where held
   double change() const { return moving - before; }
 };
 
@@ -77,11 +79,11 @@ constexpr int kMatchRuns = 8;           // 5 left 3 of the relaxing liquid's 5 s
 std::pair<Hysteresis, float> matched(SceneConfig sc, Vec3 direction, float full_push,
                                      const Hysteresis& full, double target) {
   struct Tried {
-    double push, speed;  // speed 0 where held
+    double push;
     Hysteresis h;
   };
-  std::vector<Tried> tried{{full_push, full.slid() ? full.speed : 0, full}};
-  auto off = [&](const Tried& t) { return std::fabs(t.speed / target - 1); };
+  std::vector<Tried> tried{{full_push, full}};
+  auto off = [&](const Tried& t) { return std::fabs(t.h.sliding_speed() / target - 1); };
   auto best = [&] {
     return *std::min_element(tried.begin(), tried.end(),
                              [&](const Tried& x, const Tried& y) { return off(x) < off(y); });
@@ -90,27 +92,28 @@ std::pair<Hysteresis, float> matched(SceneConfig sc, Vec3 direction, float full_
     double lo = 0, hi = full_push;  // the bracket: slower than target at lo, faster at hi
     std::vector<const Tried*> sliding;
     for (const Tried& t : tried) {
-      if (t.speed < target) lo = std::max(lo, t.push);
-      if (t.speed > target) hi = std::min(hi, t.push);
-      if (t.speed > 0) sliding.push_back(&t);
+      const double v = t.h.sliding_speed();
+      if (v < target) lo = std::max(lo, t.push);
+      if (v > target) hi = std::min(hi, t.push);
+      if (v > 0) sliding.push_back(&t);
     }
     if (hi <= lo) break;  // not bracketed (the drop with the term is the faster)
     std::sort(sliding.begin(), sliding.end(), [&](const Tried* x, const Tried* y) {
-      return std::fabs(x->speed - target) < std::fabs(y->speed - target);
+      return std::fabs(x->h.speed - target) < std::fabs(y->h.speed - target);
     });
     double a = std::numeric_limits<double>::quiet_NaN();
     if (sliding.size() >= 2) {
       const Tried &p = *sliding[0], &q = *sliding[1];
-      a = p.push + (target - p.speed) * (q.push - p.push) / (q.speed - p.speed);
+      a = p.push + (target - p.h.speed) * (q.push - p.push) / (q.h.speed - p.h.speed);
     } else if (sliding.size() == 1) {
-      a = sliding[0]->push * target / sliding[0]->speed;
+      a = sliding[0]->push * target / sliding[0]->h.speed;
     }
     if (!(a > lo && a < hi)) a = 0.5 * (lo + hi);
     sc.forces[0].acceleration = direction * static_cast<float>(a);
     const Hysteresis h = run(sc);
-    tried.push_back({a, h.slid() ? h.speed : 0, h});
+    tried.push_back({a, h});
     std::printf("  matching %.1f mm/s: at %.3f m/s^2 %.1f mm/s\n", 1e3 * target, a,
-                1e3 * tried.back().speed);
+                1e3 * h.sliding_speed());
   }
   const Tried b = best();
   return {b.h, static_cast<float>(b.push)};
@@ -191,7 +194,7 @@ void ensemble(const SceneConfig& scene, float k_ca, const std::string& name,
     if (!st.with.slid() || !st.without.slid()) continue;
     std::tie(st.matched, st.matched_push) =
         matched(st.scene, push / full_push, full_push, st.without, st.with.speed);
-    const double mismatch = (st.matched.slid() ? st.matched.speed : 0) / st.with.speed - 1;
+    const double mismatch = st.matched.sliding_speed() / st.with.speed - 1;
     std::printf(
         "offset %zu: without the term at %.2f m/s^2: %s %.1f mm/s against %.1f with it "
         "(%+.0f %%), adv - rec %.1f (change %.1f) against %.1f (%.1f)\n",
@@ -229,8 +232,8 @@ void ensemble(const SceneConfig& scene, float k_ca, const std::string& name,
     for (const Start& st : starts) {
       const auto [h, a] = pick(st);
       if (a <= 0) continue;  // not run
-      out << a << " " << (h.slid() ? 1e3 * h.speed : 0.0) << " " << (h.slid() ? h.moving : h.before)
-          << " " << h.slid() << "\n";
+      out << a << " " << 1e3 * h.sliding_speed() << " " << (h.slid() ? h.moving : h.before) << " "
+          << h.slid() << "\n";
     }
     out << "\n\n";
   };
