@@ -101,6 +101,8 @@ plot_kinetic "$data/kinetic_ensemble.dat" validation_kinetic_ensemble.png \
   "Push-left, 1000 particles, 6 starts: advancing - receding while pushed (open: held)" points
 plot_kinetic "$data/kinetic_ensemble_relaxing.dat" validation_kinetic_ensemble_relaxing.png \
   "Relaxing liquid, 110 deg, push-left, 1000 p, 6 starts: adv - rec while pushed (open: held)" points
+plot_kinetic "$data/kinetic_ensemble_flat.dat" validation_kinetic_ensemble_flat.png \
+  "The sweep's 2 mm drop, 90 deg, 500 p, pushed on a flat plate, 6 starts: adv - rec (open: held)" points
 if [[ -s "$data/sliding_onset.dat" ]]; then
   crit=$(awk '/^# critical/ {print $3}' "$data/sliding_onset.dat")
   furm=$(awk '/^# critical/ {print $5}' "$data/sliding_onset.dat")
@@ -219,7 +221,7 @@ tmp="$report.tmp"
   [[ -n "$incomplete" ]] && { echo; echo "**Incomplete:** these tests stopped before writing all their rows: ${incomplete//;/, }."; }
   for img in validation_shapes validation_shapes_relaxing validation_shapes_relaxing_low \
     validation_shapes_relaxing_150 validation_ptfe validation_sliding validation_onsets validation_kinetic validation_kinetic_relaxing \
-    validation_kinetic_ensemble validation_kinetic_ensemble_relaxing; do
+    validation_kinetic_ensemble validation_kinetic_ensemble_relaxing validation_kinetic_ensemble_flat; do
     [[ -s "docs/images/$img.png" ]] && { echo; echo "![$img]($images/$img.png)"; }
   done
 } > "$tmp"

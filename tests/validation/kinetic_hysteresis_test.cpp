@@ -16,6 +16,9 @@
 // Under the same push the term also slows the drop, and a slower drop has less dynamic
 // hysteresis of its own; so each start is also compared at the same speed, against the drop
 // without the term pushed more gently (ensemble()).
+// The incline sweep's 2 mm drop, pushed along a flat plate the same way, does show the split
+// (FlatPushOfTheInclineSweepsDrop): it is the push-left drop's size, not the flat plate, that
+// hides it (docs/models.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -30,6 +33,7 @@
 
 #include "drop_fixture.hpp"
 #include "report.hpp"
+#include "shizuku/calibration.hpp"
 #include "shizuku/io/scene_reader.hpp"
 
 namespace shizuku {
@@ -149,7 +153,7 @@ void ensemble(const SceneConfig& scene, float k_ca, const std::string& name,
   int slid = 0;
   for (const auto& o : offsets) {
     SceneConfig sc = scene;
-    sc.drops[0].center = {o[0] * s, 1.5e-3f, o[1] * s};
+    sc.drops[0].center = {o[0] * s, scene.drops[0].center.y, o[1] * s};
     sc.solids[0].wetting.k_ca = k_ca;
     sc.simulation.threads = 2;  // results do not depend on it
     const Hysteresis a = run(sc);
@@ -250,6 +254,7 @@ void ensemble(const SceneConfig& scene, float k_ca, const std::string& name,
 SceneConfig push_left_1000() {
   SceneConfig sc = io::load_scene(std::string(SHIZUKU_SOURCE_DIR) + "/scenes/push_left.json");
   sc.drops[0].particles = 1000;
+  sc.drops[0].center.y = 1.5e-3f;  // the 1.24 mm drop a spacing and a bit above the plate
   return sc;
 }
 
@@ -278,6 +283,26 @@ TEST(KineticHysteresisValidation, PushLeftEnsembleOnTheRelaxingLiquid) {
   sc.solids[0].wetting.contact_angle_deg = 110;
   ensemble(sc, 0.07f, "push-left, relaxing 110 deg, 1000 p, 6 starts, k_ca 0.07 vs 0",
            "kinetic_ensemble_relaxing.dat");
+}
+
+TEST(KineticHysteresisValidation, FlatPushOfTheInclineSweepsDrop) {
+  // The incline sweep's drop (SlidingValidation.KineticModelRaisesAdvancingMinusReceding...:
+  // 2 mm, 90 deg, 500 particles, k_ca for 20 deg of hysteresis), on a flat plate, pushed along
+  // it at the push-left's 6 m/s^2 for 0.3 s from rest. On the incline that drop shows the
+  // paper's split at every tilt where it slides; the push-left drop on a flat plate does not.
+  // A turned gravity is a push along the plate with less weight on it, so this separates the
+  // plate from the drop: the flat push keeps the push-left's protocol and takes the sweep's
+  // drop. A scratch run of this loop preceded the test (docs/models.md).
+  SceneConfig sc = calibration::incline_experiment(90, -1);  // k_ift from 90 deg; k_ca given
+  sc.name = "flat-push";
+  sc.solids[0].max.x = 40 * 2.0e-3f;  // 6 m/s^2 free: about 60 mm in the 0.3 s
+  sc.simulation.duration = 0.5f;
+  sc.forces = {{{6.0f, 0, 0}, 0.2f, 0.5f}};
+  const float k_ca = calibration::k_ca_for(90, 20);
+  char name[96];
+  std::snprintf(name, sizeof name, "flat push, R 2.0 mm, 90 deg, 500 p, 6 starts, k_ca %.2f vs 0",
+                double(k_ca));
+  ensemble(sc, k_ca, name, "kinetic_ensemble_flat.dat");
 }
 
 }  // namespace
