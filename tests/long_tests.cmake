@@ -42,8 +42,8 @@ shizuku_apply_costs(shizuku_long_tests LABELS long)
 # RetentionCurveReproduces, four placements since that run: 4x its 110 s of single onsets there
 # (alone on 2 threads it took 302 s). The two ensembles, which also compare at the same speed
 # since then: their seconds beside each other in `-R PushLeftEnsemble` runs of 2026-12-22.
-# FlatPushOfTheInclineSweepsDrop (2026-12-22, later): 69 s alone on 2 threads, counted as 100
-# beside another test. Check with `ctest -N -L validation` (33 tests).
+# FlatPushOfTheInclineSweepsDrop (2026-12-22, later): 130 s in `-R FlatPush` (one thread, as
+# under -j2; 69 s on 2 threads). Check with `ctest -N -L validation` (33 tests).
 set(shizuku_validation_costs
   KineticHysteresisValidation.PushLeftEnsembleOnTheRelaxingLiquid 1350
   RelaxingValidation.SameAngleAtTwoResolutions 605
@@ -68,10 +68,10 @@ set(shizuku_validation_costs
   SlidingValidation.OnsetBelow90Deg 152
   SlidingValidation.OnsetBetweenTheAnglesItsCurvesWereMeasuredAt 147
   SlidingValidation.KineticModelOnTheRelaxingLiquid 146
+  KineticHysteresisValidation.FlatPushOfTheInclineSweepsDrop 130
   SlidingValidation.KineticModelRaisesAdvancingMinusRecedingAtEverySpeed 121
   WettingValidation.SameAngleAtTwoResolutions1200Particles 120
   SlidingValidation.OnsetOfALargerDropWithMoreHysteresis 112
-  KineticHysteresisValidation.FlatPushOfTheInclineSweepsDrop 100
   WettingValidation.SettledAngleDoesNotDependOnTheDeposit 97
   WettingValidation.SameAngleAtTwoResolutions150Particles 63
   RelaxingValidation.LowAngleDoesNotDependOnTheDeposit 63
