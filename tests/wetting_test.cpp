@@ -4,7 +4,8 @@
 //  - the threshold c: a drop larger than the capillary length ends flatter with it than without;
 //  - Sato et al. kinetic contact angle: it acts only on the particles that receive the
 //    interfacial tension, opposes their motion, is strongest at the front and back of a moving
-//    drop, pins a gently pushed drop and slows a strongly pushed one (scenes/push_left.json).
+//    drop, pins a gently pushed drop and slows a strongly pushed one (scenes/push_left.json),
+//    and makes the advancing angle of a pushed 2 mm drop exceed its receding one.
 //    The particles that receive the interfacial tension sit at the contact line.
 #include <gtest/gtest.h>
 
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "drop_fixture.hpp"
+#include "pushed_drop.hpp"
 #include "shizuku/calibration.hpp"
 #include "shizuku/io/scene_reader.hpp"
 #include "wetting/kinetic_contact_angle.hpp"
@@ -219,6 +221,35 @@ TEST(KineticContactAngle, SlowsTheDropInThePushLeftExperiment) {
   std::printf("push-left speed: %.3g m/s with k_ca = 0.04, %.3g m/s without\n", with, without);
   EXPECT_GT(with, 0.002) << "with k_ca = 0.04 the drop still slides under 6 m/s^2";
   EXPECT_LT(with, 0.6 * without);
+}
+
+TEST(KineticContactAngle, SplitsTheAnglesOfAPushedTwoMillimetreDrop) {
+  // The paper's claim, on a drop large enough to show it: the incline sweep's 2 mm, 90 deg drop
+  // (500 particles), pushed along a flat plate at 6 m/s^2, with the k_ca of 20 deg of
+  // hysteresis against none, at two of the validation ensemble's six starts
+  // (KineticHysteresisValidation.FlatPushOfTheInclineSweepsDrop, where the term reads 34-49 deg
+  // of advancing - receding while pushed and the free drop -4 to 29 deg; with - without at
+  // these two starts 15.4 and 43.6 deg). A single start is chaotic, so each must show the
+  // ensemble's 5 deg, not its mean. The 150-particle push-left drop cannot: carrying a 6 m/s^2
+  // push at its contact line needs only ~3 deg of split (docs/models.md).
+  const float k_ca = calibration::k_ca_for(90, 20);
+  for (const auto& [ox, oz] : {std::pair{0.0f, 0.0f}, std::pair{0.3f, 0.1f}}) {
+    SceneConfig sc = testing::flat_push_scene();
+    const float s = sc.simulation.particle_spacing;
+    sc.drops[0].center.x = ox * s, sc.drops[0].center.z = oz * s;
+    sc.solids[0].wetting.k_ca = k_ca;
+    const testing::Hysteresis with = testing::pushed_hysteresis(sc);
+    sc.solids[0].wetting.k_ca = 0;
+    const testing::Hysteresis without = testing::pushed_hysteresis(sc);
+    std::printf(
+        "start (%.1f, %.1f) s: adv - rec while pushed %.1f deg at %.1f mm/s with k_ca %.2f, "
+        "%.1f deg at %.1f mm/s without\n",
+        double(ox), double(oz), with.moving, 1e3 * with.speed, double(k_ca), without.moving,
+        1e3 * without.speed);
+    ASSERT_TRUE(with.slid() && without.slid()) << "both drops slide under 6 m/s^2";
+    EXPECT_GE(with.moving - without.moving, 5.0) << "start (" << ox << ", " << oz << ")";
+    EXPECT_LT(with.speed, 0.5 * without.speed) << "the term slows the drop";
+  }
 }
 
 TEST(ContactAngleTable, DegreesMapToKiftAndOutOfRangeIsRefused) {

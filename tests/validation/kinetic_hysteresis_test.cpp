@@ -31,7 +31,7 @@
 #include <utility>
 #include <vector>
 
-#include "drop_fixture.hpp"
+#include "pushed_drop.hpp"
 #include "report.hpp"
 #include "shizuku/calibration.hpp"
 #include "shizuku/io/scene_reader.hpp"
@@ -39,36 +39,8 @@
 namespace shizuku {
 namespace {
 
-struct Hysteresis {
-  double before = 0;  ///< mean adv - rec over the 0.1 s before the push
-  double moving = 0;  ///< mean adv - rec while the drop is pushed and slides
-  double speed = 0;   ///< mean centroid speed over those frames [m/s]
-  int moving_frames = 0;
-  bool slid() const { return moving_frames >= 10; }
-  double sliding_speed() const { return slid() ? speed : 0; }  ///< 0 where held
-  double change() const { return moving - before; }
-};
-
-Hysteresis run(SceneConfig sc) {
-  World w(sc);
-  const Vec3 push = sc.forces.at(0).acceleration;
-  Hysteresis h;
-  int nb = 0;
-  for (int frame = 1; frame * 0.01 <= sc.simulation.duration + 1e-6; ++frame) {
-    testing::run_until(w, frame * 0.01);
-    const DropMetrics m = w.measure(push, false);  // adv and rec only
-    const double t = w.time();
-    if (t > sc.forces[0].start - 0.1 && t <= sc.forces[0].start + 1e-6)
-      h.before += m.advancing_angle - m.receding_angle, ++nb;
-    if (t > sc.forces[0].start + 0.02 && length(m.centroid_velocity) > 2e-3f) {
-      h.moving += m.advancing_angle - m.receding_angle, ++h.moving_frames;
-      h.speed += length(m.centroid_velocity);
-    }
-  }
-  if (nb > 0) h.before /= nb;
-  if (h.moving_frames > 0) h.moving /= h.moving_frames, h.speed /= h.moving_frames;
-  return h;
-}
+using testing::Hysteresis;
+using testing::pushed_hysteresis;
 
 /// The same speed, for the drop without the term: the push (an acceleration along `direction`,
 /// up to `full_push` [m/s^2], whose run is `full`) that moves it within kSpeedMatch of `target`
@@ -114,7 +86,7 @@ std::pair<Hysteresis, float> matched(SceneConfig sc, Vec3 direction, float full_
     }
     if (!(a > lo && a < hi)) a = 0.5 * (lo + hi);
     sc.forces[0].acceleration = direction * static_cast<float>(a);
-    const Hysteresis h = run(sc);
+    const Hysteresis h = pushed_hysteresis(sc);
     tried.push_back({a, h});
     std::printf("  matching %.1f mm/s: at %.3f m/s^2 %.1f mm/s\n", 1e3 * target, a,
                 1e3 * h.sliding_speed());
@@ -156,9 +128,9 @@ void ensemble(const SceneConfig& scene, float k_ca, const std::string& name,
     sc.drops[0].center = {o[0] * s, scene.drops[0].center.y, o[1] * s};
     sc.solids[0].wetting.k_ca = k_ca;
     sc.simulation.threads = 2;  // results do not depend on it
-    const Hysteresis a = run(sc);
+    const Hysteresis a = pushed_hysteresis(sc);
     sc.solids[0].wetting.k_ca = 0;
-    const Hysteresis b = run(sc);
+    const Hysteresis b = pushed_hysteresis(sc);
     starts.push_back({sc, a, b, {}, 0});
     if (!a.slid() || !b.slid()) {
       std::printf("offset (%.2f, %.2f) s: held (%d moving frames with k_ca, %d without)\n",
@@ -293,11 +265,7 @@ TEST(KineticHysteresisValidation, FlatPushOfTheInclineSweepsDrop) {
   // A turned gravity is a push along the plate with less weight on it, so this separates the
   // plate from the drop: the flat push keeps the push-left's protocol and takes the sweep's
   // drop. A scratch run of this loop preceded the test (docs/models.md).
-  SceneConfig sc = calibration::incline_experiment(90, -1);  // k_ift from 90 deg; k_ca given
-  sc.name = "flat-push";
-  sc.solids[0].max.x = 40 * 2.0e-3f;  // 6 m/s^2 free: about 60 mm in the 0.3 s
-  sc.simulation.duration = 0.5f;
-  sc.forces = {{{6.0f, 0, 0}, 0.2f, 0.5f}};
+  const SceneConfig sc = testing::flat_push_scene();
   const float k_ca = calibration::k_ca_for(90, 20);
   char name[96];
   std::snprintf(name, sizeof name, "flat push, R 2.0 mm, 90 deg, 500 p, 6 starts, k_ca %.2f vs 0",
