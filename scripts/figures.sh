@@ -7,8 +7,13 @@
 #                           particles receive the interfacial tension (and the kinetic force).
 #   push_left_angles.png    advancing / receding / static angle of the kinetic run (gnuplot).
 #   push_left_shape.png     its height and footprint radius.
-# Two runs of one to ten minutes each (idle or busy 2-core machine) plus six renders of about
-# 10 s CPU each; WORK=dir keeps the runs elsewhere, REUSE_RUNS=1 reuses finished ones.
+#   kinetic_comparison_2mm.png  the same comparison on a drop large enough to show the term's
+#                           split (scenes/flat_push.json: 2 mm, 90 deg, 500 particles, pushed
+#                           left at 6 m/s^2; hysteresis_deg 0, top, and 20, bottom: k_ca 0.25),
+#                           at t = 0.2, 0.3 and 0.4 s.
+# Two runs of one to ten minutes each (idle or busy 2-core machine), two of a few seconds, and
+# twelve renders of about 10 s CPU each; WORK=dir keeps the runs elsewhere, REUSE_RUNS=1 reuses
+# finished ones.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=./build/shizuku
@@ -43,4 +48,26 @@ $bin plot "$work/push_left" --out "$work/plots" --width 800 --height 450 \
   --title "push-left, 250 particles, k_ca = 0.04" --quiet
 cp "$work/plots/angles.png" docs/images/push_left_angles.png
 cp "$work/plots/shape.png" docs/images/push_left_shape.png
-echo "wrote docs/images/kinetic_comparison.png, push_left_angles.png, push_left_shape.png"
+
+# The 2 mm drop: without the term (hysteresis 0) and with it (the scene's 20 deg).
+panels=()
+for h in 0 20; do
+  run="$work/flat_push_h$h"
+  if [ "${REUSE_RUNS:-0}" != 1 ] || [ ! -f "$run/summary.json" ]; then
+    $bin run scenes/flat_push.json --out "$run" --set solids.0.wetting.hysteresis_deg=$h \
+      --set output.pov=true --set output.vtk=false --quiet
+  fi
+  [ "$h" = 0 ] && model="2 mm, k_ca = 0" || model="2 mm, k_ca = 0.25"
+  for frame in 20 30 40; do
+    t=$(printf '%d.%02d' $((frame / 100)) $((frame % 100)))
+    png="$work/flat_push_h${h}_$frame.png"
+    $bin render "$run" --frame "$frame" --out "$png" "${size[@]}" --ift \
+      --label "$model, t = $t s" --quiet
+    panels+=(-i "$png")
+  done
+done
+ffmpeg -nostdin -y -v error "${panels[@]}" -filter_complex \
+  "[0][1][2]hstack=inputs=3[top];[3][4][5]hstack=inputs=3[bottom];[top][bottom]vstack=inputs=2" \
+  -frames:v 1 -update 1 docs/images/kinetic_comparison_2mm.png
+echo "wrote docs/images/kinetic_comparison.png, kinetic_comparison_2mm.png, push_left_angles.png,"
+echo "  push_left_shape.png"

@@ -1,5 +1,5 @@
 // Scene reader (src/io/scene_reader.cpp): defaults, every class of error with its one-line
-// message naming the key path, --set overrides, and OBJ meshes.
+// message naming the key path, --set overrides, OBJ meshes, and the bundled scenes.
 
 #include "shizuku/io/scene_reader.hpp"
 
@@ -10,6 +10,8 @@
 #include <fstream>
 #include <functional>
 #include <string>
+
+#include "shizuku/world.hpp"
 
 namespace shizuku::io {
 namespace {
@@ -594,6 +596,27 @@ TEST(SceneReaderObj, EmptyAndBrokenMeshes) {
       e.find("scenes/x.json: solids[0].file: cannot load mesh: " + empty.path() + ": no triangles"),
       std::string::npos)
       << e;
+}
+
+TEST(SceneReader, EveryBundledSceneLoadsAndBuildsItsWorld) {
+  // The scenes users start from (README, "Scenes"): each parses, resolves its wetting (degrees
+  // included) and builds a world, so none is left broken by a change of keys or tables.
+  int scenes = 0;
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(SHIZUKU_SOURCE_DIR) + "/scenes")) {
+    if (e.path().extension() != ".json") continue;
+    ++scenes;
+    SCOPED_TRACE(e.path().string());
+    const SceneConfig sc = load_scene(e.path().string());
+    const World w(sc);
+    EXPECT_GT(w.boundary().size(), 0u);
+    for (const SolidConfig& solid : w.scene().solids)
+      EXPECT_GE(solid.wetting.k_ca, 0.0f) << "k_ca resolved";
+    if (sc.name == "flat-push") {  // 20 deg of hysteresis at 90 deg: the incline sweep's k_ca
+      EXPECT_NEAR(w.scene().solids[0].wetting.k_ca, 0.25f, 0.01f);
+    }
+  }
+  EXPECT_GE(scenes, 9);
 }
 
 }  // namespace
