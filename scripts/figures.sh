@@ -20,54 +20,50 @@ bin=./build/shizuku
 work=${WORK:-build/figures}
 size=(--width 400 --height 300)
 mkdir -p "$work" docs/images
-for scene in push_left_no_kinetic push_left; do
-  # REUSE_RUNS=1 keeps finished runs and only renders and plots again.
-  [ "${REUSE_RUNS:-0}" = 1 ] && [ -f "$work/$scene/summary.json" ] && continue
-  $bin run "scenes/$scene.json" --out "$work/$scene" --set drops.0.particles=250 \
-    --set output.pov=true --set output.vtk=false
-done
+# run SCENE OUT ARGS...: a run with POV-Ray frames (REUSE_RUNS=1 keeps a finished one).
+run() {
+  local scene="$1" out="$2"
+  shift 2
+  [ "${REUSE_RUNS:-0}" = 1 ] && [ -f "$out/summary.json" ] && return 0
+  $bin run "$scene" --out "$out" --set output.pov=true --set output.vtk=false "$@"
+}
+# stack OUT.png "FRAME FRAME FRAME" RUN_TOP LABEL_TOP RUN_BOTTOM LABEL_BOTTOM: three frames of
+# each run rendered with the IFT particles red, captioned, top row above bottom row.
 # Frame k is at t = k * output.every = k * 0.01 s.
-panels=()
-for scene in push_left_no_kinetic push_left; do
-  case $scene in
-    push_left_no_kinetic) model="Abe, k_ca = 0" ;;
-    *) model="Abe with kinetic, k_ca = 0.04" ;;
-  esac
-  for frame in 20 35 50; do
-    t=$(printf '%d.%02d' $((frame / 100)) $((frame % 100)))
-    png="$work/${scene}_$frame.png"
-    $bin render "$work/$scene" --frame "$frame" --out "$png" "${size[@]}" --ift \
-      --label "$model, t = $t s" --quiet
-    panels+=(-i "$png")
+stack() {
+  local out="$1" frames="$2" panels=() run label frame t png
+  shift 2
+  while [ $# -gt 0 ]; do
+    run="$1" label="$2"
+    shift 2
+    for frame in $frames; do
+      t=$(printf '%d.%02d' $((frame / 100)) $((frame % 100)))
+      png="$run/figure_$frame.png"
+      $bin render "$run" --frame "$frame" --out "$png" "${size[@]}" --ift \
+        --label "$label, t = $t s" --quiet
+      panels+=(-i "$png")
+    done
   done
+  ffmpeg -nostdin -y -v error "${panels[@]}" -filter_complex \
+    "[0][1][2]hstack=inputs=3[top];[3][4][5]hstack=inputs=3[bottom];[top][bottom]vstack=inputs=2" \
+    -frames:v 1 -update 1 "$out"
+}
+
+for scene in push_left_no_kinetic push_left; do
+  run "scenes/$scene.json" "$work/$scene" --set drops.0.particles=250
 done
-ffmpeg -nostdin -y -v error "${panels[@]}" -filter_complex \
-  "[0][1][2]hstack=inputs=3[top];[3][4][5]hstack=inputs=3[bottom];[top][bottom]vstack=inputs=2" \
-  -frames:v 1 -update 1 docs/images/kinetic_comparison.png
+stack docs/images/kinetic_comparison.png "20 35 50" \
+  "$work/push_left_no_kinetic" "Abe, k_ca = 0" "$work/push_left" "Abe with kinetic, k_ca = 0.04"
 $bin plot "$work/push_left" --out "$work/plots" --width 800 --height 450 \
   --title "push-left, 250 particles, k_ca = 0.04" --quiet
 cp "$work/plots/angles.png" docs/images/push_left_angles.png
 cp "$work/plots/shape.png" docs/images/push_left_shape.png
 
-# The 2 mm drop: without the term (hysteresis 0) and with it (the scene's 20 deg).
-panels=()
+# The 2 mm drop: without the term (hysteresis 0) and with it (the scene's 20 deg: k_ca 0.25).
 for h in 0 20; do
-  run="$work/flat_push_h$h"
-  if [ "${REUSE_RUNS:-0}" != 1 ] || [ ! -f "$run/summary.json" ]; then
-    $bin run scenes/flat_push.json --out "$run" --set solids.0.wetting.hysteresis_deg=$h \
-      --set output.pov=true --set output.vtk=false --quiet
-  fi
-  [ "$h" = 0 ] && model="2 mm, k_ca = 0" || model="2 mm, k_ca = 0.25"
-  for frame in 20 30 40; do
-    t=$(printf '%d.%02d' $((frame / 100)) $((frame % 100)))
-    png="$work/flat_push_h${h}_$frame.png"
-    $bin render "$run" --frame "$frame" --out "$png" "${size[@]}" --ift \
-      --label "$model, t = $t s" --quiet
-    panels+=(-i "$png")
-  done
+  run scenes/flat_push.json "$work/flat_push_h$h" --set solids.0.wetting.hysteresis_deg=$h --quiet
 done
-ffmpeg -nostdin -y -v error "${panels[@]}" -filter_complex \
-  "[0][1][2]hstack=inputs=3[top];[3][4][5]hstack=inputs=3[bottom];[top][bottom]vstack=inputs=2" \
-  -frames:v 1 -update 1 docs/images/kinetic_comparison_2mm.png
+stack docs/images/kinetic_comparison_2mm.png "20 30 40" \
+  "$work/flat_push_h0" "2 mm, k_ca = 0" "$work/flat_push_h20" "2 mm, k_ca = 0.25"
 echo "wrote docs/images/kinetic_comparison.png, kinetic_comparison_2mm.png, push_left_angles.png,"
 echo "  push_left_shape.png"

@@ -31,8 +31,8 @@ set(shizuku_long_tests
   RestingDrop.SettlesWithSmallDensityErrorAndNoLeak 42
   RelaxingLiquid.KineticTermResistsSlidingWithoutTheAbeForce 37
   FreeDrop.RelaxingLiquidRoundsAHemisphereIntoASphere 24
-  KineticContactAngle.SplitsTheAnglesOfAPushedTwoMillimetreDrop 17
   ViewerHeadless.SkippingBuriedParticlesChangesAlmostNoPixel 24
+  KineticContactAngle.SplitsTheAnglesOfAPushedTwoMillimetreDrop 17
   FreeDrop.RelaxingLiquidRoundsTheMergedDropUp 15)
 shizuku_apply_costs(shizuku_long_tests LABELS long)
 

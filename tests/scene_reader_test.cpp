@@ -611,12 +611,12 @@ TEST(SceneReader, EveryBundledSceneLoadsAndBuildsItsWorld) {
     const World w(sc);
     EXPECT_GT(w.boundary().size(), 0u);
     for (const SolidConfig& solid : w.scene().solids)
-      EXPECT_GE(solid.wetting.k_ca, 0.0f) << "k_ca resolved";
+      EXPECT_GE(solid.wetting.k_ca, 0.0f) << "k_ca negative or NaN";
     if (sc.name == "flat-push") {  // 20 deg of hysteresis at 90 deg: the incline sweep's k_ca
       EXPECT_NEAR(w.scene().solids[0].wetting.k_ca, 0.25f, 0.01f);
     }
   }
-  EXPECT_GE(scenes, 9);
+  EXPECT_GE(scenes, 9) << "the README lists nine scenes";
 }
 
 }  // namespace

@@ -229,11 +229,12 @@ TEST(KineticContactAngle, SplitsTheAnglesOfAPushedTwoMillimetreDrop) {
   // hysteresis against none, at two of the validation ensemble's six starts
   // (KineticHysteresisValidation.FlatPushOfTheInclineSweepsDrop, where the term reads 34-49 deg
   // of advancing - receding while pushed and the free drop -4 to 29 deg; with - without at
-  // these two starts 15.4 and 43.6 deg). A single start is chaotic, so each must show the
-  // ensemble's 5 deg, not its mean. The 150-particle push-left drop cannot: carrying a 6 m/s^2
-  // push at its contact line needs only ~3 deg of split (docs/models.md).
+  // these two starts 15.4 and 43.6 deg). Each start must pass the ensemble's 5 deg threshold
+  // on its own. The 150-particle push-left drop could not: carrying a 6 m/s^2 push at its
+  // contact line needs only ~3 deg of split (docs/models.md).
   const float k_ca = calibration::k_ca_for(90, 20);
-  for (const auto& [ox, oz] : {std::pair{0.0f, 0.0f}, std::pair{0.3f, 0.1f}}) {
+  for (const int start : {0, 1}) {
+    const float ox = testing::kStartOffsets[start][0], oz = testing::kStartOffsets[start][1];
     SceneConfig sc = testing::flat_push_scene();
     const float s = sc.simulation.particle_spacing;
     sc.drops[0].center.x = ox * s, sc.drops[0].center.z = oz * s;
@@ -247,6 +248,7 @@ TEST(KineticContactAngle, SplitsTheAnglesOfAPushedTwoMillimetreDrop) {
         double(ox), double(oz), with.moving, 1e3 * with.speed, double(k_ca), without.moving,
         1e3 * without.speed);
     ASSERT_TRUE(with.slid() && without.slid()) << "both drops slide under 6 m/s^2";
+    EXPECT_FALSE(with.near_end || without.near_end) << "the plate is too short for the push";
     EXPECT_GE(with.moving - without.moving, 5.0) << "start (" << ox << ", " << oz << ")";
     EXPECT_LT(with.speed, 0.5 * without.speed) << "the term slows the drop";
   }

@@ -9,7 +9,7 @@
 // positions at 1000 particles average that scatter down, to about +-6 deg (sd 15 deg per start);
 // the ensemble's two means are rows of the validation table (one-sided: at least 5 deg more
 // with the term). It fails since the -ffp-contract=off build (+0.0 / +2.3 deg; 18 starts give
-// +2.6 +- 3.5 deg): the effect on a flat plate is smaller than the chaos (docs/models.md).
+// +2.6 +- 3.5 deg): on this 1.24 mm drop the effect is smaller than the chaos (docs/models.md).
 // The same experiment on the relaxing liquid, which has no yield stress to freeze a deposit,
 // scatters by about 3 deg per start; it is run at k_ca 0.07 (its test says why), and fails
 // since its kinetic term holds the whole wetted footprint (docs/models.md).
@@ -17,8 +17,8 @@
 // hysteresis of its own; so each start is also compared at the same speed, against the drop
 // without the term pushed more gently (ensemble()).
 // The incline sweep's 2 mm drop, pushed along a flat plate the same way, does show the split
-// (FlatPushOfTheInclineSweepsDrop): it is the push-left drop's size, not the flat plate, that
-// hides it (docs/models.md).
+// (FlatPushOfTheInclineSweepsDrop): it is the push-left drop (its size, with its k_ca and k_ift),
+// not the flat plate, that hides it (docs/models.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -87,6 +87,7 @@ std::pair<Hysteresis, float> matched(SceneConfig sc, Vec3 direction, float full_
     if (!(a > lo && a < hi)) a = 0.5 * (lo + hi);
     sc.forces[0].acceleration = direction * static_cast<float>(a);
     const Hysteresis h = pushed_hysteresis(sc);
+    EXPECT_FALSE(h.near_end) << "the plate is too short for the push";
     tried.push_back({a, h});
     std::printf("  matching %.1f mm/s: at %.3f m/s^2 %.1f mm/s\n", 1e3 * target, a,
                 1e3 * h.sliding_speed());
@@ -111,8 +112,6 @@ std::pair<Hysteresis, float> matched(SceneConfig sc, Vec3 direction, float full_
 void ensemble(const SceneConfig& scene, float k_ca, const std::string& name,
               const std::string& data_name) {
   const float s = scene.simulation.particle_spacing;
-  const float offsets[6][2] = {{0, 0},       {0.3f, 0.1f},  {0.15f, 0.35f},
-                               {0.4f, 0.2f}, {0.1f, 0.45f}, {0.45f, 0.3f}};
   const Vec3 push = scene.forces.at(0).acceleration;
   const float full_push = length(push);
   struct Start {
@@ -123,7 +122,7 @@ void ensemble(const SceneConfig& scene, float k_ca, const std::string& name,
   std::vector<Start> starts;
   double with_change = 0, without_change = 0, with_moving = 0, without_moving = 0;
   int slid = 0;
-  for (const auto& o : offsets) {
+  for (const auto& o : testing::kStartOffsets) {
     SceneConfig sc = scene;
     sc.drops[0].center = {o[0] * s, scene.drops[0].center.y, o[1] * s};
     sc.solids[0].wetting.k_ca = k_ca;
@@ -131,6 +130,7 @@ void ensemble(const SceneConfig& scene, float k_ca, const std::string& name,
     const Hysteresis a = pushed_hysteresis(sc);
     sc.solids[0].wetting.k_ca = 0;
     const Hysteresis b = pushed_hysteresis(sc);
+    EXPECT_FALSE(a.near_end || b.near_end) << "the plate is too short for the push";
     starts.push_back({sc, a, b, {}, 0});
     if (!a.slid() || !b.slid()) {
       std::printf("offset (%.2f, %.2f) s: held (%d moving frames with k_ca, %d without)\n",
@@ -227,6 +227,10 @@ SceneConfig push_left_1000() {
   SceneConfig sc = io::load_scene(std::string(SHIZUKU_SOURCE_DIR) + "/scenes/push_left.json");
   sc.drops[0].particles = 1000;
   sc.drops[0].center.y = 1.5e-3f;  // the 1.24 mm drop a spacing and a bit above the plate
+  // The scene's 25 mm of plate suit its 150 particles. Without the term this drop slides at
+  // about 130 mm/s and reached that end before the push ended, where its front was held (rows
+  // before 2026-12-22, later): about 40 mm of plate are needed.
+  sc.solids[0].min.x = -0.05f;
   return sc;
 }
 
