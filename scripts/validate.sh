@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Installs, builds and runs the long validation tests (CTest label `validation`; with -j2, 51
-# min on the 2-core AMD EPYC host of 2026-12-22, about 2.3x that on a slower one,
-# docs/calibration.md#validation): the
-# kinetic contact-angle ensemble, the wetting-physics cases (angles at two resolutions, shapes
+# Installs, builds and runs the long validation tests (CTest label `validation`; with -j2, 66
+# min on the 2-core AMD EPYC host of 2026-12-22, a minute or two more since, about 2.3x that on
+# a slower one, docs/calibration.md#validation): the
+# kinetic contact-angle ensembles of pushed drops, the wetting-physics cases (angles at two resolutions, shapes
 # against Young-Laplace, puddle height, for the cohesive and the relaxing liquid) and the
 # incline cases (sliding onset against Furmidge, the kinetic model's advancing - receding
 # against speed). Writes

@@ -42,13 +42,14 @@ shizuku_apply_costs(shizuku_long_tests LABELS long)
 # that a fresh build directory, which has no cost data yet, also starts the longest first.
 # RetentionCurveReproduces, four placements since that run: 4x its 110 s of single onsets there
 # (alone on 2 threads it took 302 s). The two ensembles, which also compare at the same speed
-# since then: their seconds beside each other in `-R PushLeftEnsemble` runs of 2026-12-22.
+# since then: their seconds beside each other and the flat push in the
+# `-R 'PushLeftEnsemble|FlatPush'` run of 2026-12-22 on a 50 mm plate.
 # FlatPushOfTheInclineSweepsDrop (2026-12-22, later): 130 s in `-R FlatPush` (one thread, as
 # under -j2; 69 s on 2 threads). Check with `ctest -N -L validation` (33 tests).
 set(shizuku_validation_costs
-  KineticHysteresisValidation.PushLeftEnsembleOnTheRelaxingLiquid 1350
+  KineticHysteresisValidation.PushLeftEnsembleOnTheRelaxingLiquid 1592
   RelaxingValidation.SameAngleAtTwoResolutions 605
-  KineticHysteresisValidation.PushLeftEnsembleAdvancingExceedsRecedingWithKca 518
+  KineticHysteresisValidation.PushLeftEnsembleAdvancingExceedsRecedingWithKca 602
   RelaxingValidation.ShapesMatchYoungLaplace 466
   SlidingValidation.OnsetOnTheRelaxingLiquid 422
   SlidingValidation.RetentionCurveReproduces 440

@@ -8,8 +8,9 @@
 // comparison passed in one build and failed in the next (docs/models.md). Six starting
 // positions at 1000 particles average that scatter down, to about +-6 deg (sd 15 deg per start);
 // the ensemble's two means are rows of the validation table (one-sided: at least 5 deg more
-// with the term). It fails since the -ffp-contract=off build (+0.0 / +2.3 deg; 18 starts give
-// +2.6 +- 3.5 deg): on this 1.24 mm drop the effect is smaller than the chaos (docs/models.md).
+// with the term). It fails since the -ffp-contract=off build (+0.0 / +2.3 deg; 18 starts gave
+// +2.6 +- 3.5 deg; since its plate was lengthened, -11.9 / -9.3 deg with sd 19 deg per start):
+// on this 1.24 mm drop the effect is smaller than the chaos (docs/models.md).
 // The same experiment on the relaxing liquid, which has no yield stress to freeze a deposit,
 // scatters by about 3 deg per start; it is run at k_ca 0.07 (its test says why), and fails
 // since its kinetic term holds the whole wetted footprint (docs/models.md).
@@ -250,8 +251,10 @@ TEST(KineticHysteresisValidation, PushLeftEnsembleOnTheRelaxingLiquid) {
   // single onsets (110 deg, 500 particles: retention 0.10; the curve of means that replaced it
   // in calibration::kRelaxingRetention gives 0.11), which holds the 2 mm drop to
   // 1.1 m/s^2 and, with weight over width as R^2, this 1.24 mm one to about 3 m/s^2, half the
-  // push, so that the pushed drop slides. Chosen before its run; the rows fail (about -0.5 and
-  // -2.6 deg over the five starts that slide, docs/models.md).
+  // push, so that the pushed drop slides. Chosen before its run; under the same push the rows
+  // fail (-0.5 and -2.6 deg over the five starts that slid on the 25 mm plate; +0.0 and -0.5 over
+  // all six on 50 mm), at the same speed the 50 mm rows pass (+7.3, +6.0 over three matched
+  // starts; docs/models.md).
   SceneConfig sc = push_left_1000();
   sc.fluid = relaxing_liquid();
   sc.solids[0].wetting = {};
