@@ -24,6 +24,6 @@ print("at 6 m/s^2 carrying its push at the contact line needs only ~3 deg more a
 print("receding (Furmidge: it grows as the radius squared), so one pair of runs is not evidence")
 print("either way. bash scripts/validate.sh measures the term on ensembles: +22 deg on a 2 mm")
 print("drop pushed the same way, within the scatter on a 1.24 mm one (docs/models.md, kinetic")
-print("contact angle).")
+print("contact angle). To see it in one run: ./build/shizuku run scenes/flat_push.json (2 mm).")
 print("results: out/push_left/ and out/push_left_no_kinetic/ (summary.json, metrics.csv, frames/)")
 PY
