@@ -4,9 +4,7 @@
 #pragma once
 
 #include <algorithm>
-#include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "drop_fixture.hpp"
 #include "shizuku/calibration.hpp"
@@ -46,12 +44,7 @@ inline Hysteresis pushed_hysteresis(const SceneConfig& sc) {
   World w(sc);
   const Vec3 push = sc.forces.at(0).acceleration;
   const Vec3 along = push / length(push);
-  const DropConfig& drop = sc.drops.at(0);
-  const float radius =
-      drop.particles > 0
-          ? sc.simulation.particle_spacing *
-                std::cbrt(3.0f * float(drop.particles) / (4.0f * std::numbers::pi_v<float>))
-          : drop.radius;
+  const float radius = calibration::scene_resolution(sc) * sc.simulation.particle_spacing;
   Hysteresis h;
   int nb = 0;
   for (int frame = 1; frame * 0.01 <= sc.simulation.duration + 1e-6; ++frame) {
