@@ -20,9 +20,7 @@ struct DropOnPlate {
   float duration = 0.3f;
   int threads = 0;
 
-  float drop_radius() const {
-    return spacing * std::cbrt(3.0f * float(particles) / (4.0f * std::numbers::pi_v<float>));
-  }
+  float drop_radius() const { return spacing * sphere_radius_in_spacings(particles); }
 
   SceneConfig scene() const {
     SceneConfig sc;

@@ -56,7 +56,7 @@ std::pair<float, float> merge_two_drops(const FluidConfig& fluid, double t) {
   const float s = sc.simulation.particle_spacing;
   DropConfig a, b;
   a.particles = b.particles = 150;
-  const float r = s * std::cbrt(3.0f * 150.0f / (4.0f * 3.14159265f));
+  const float r = s * sphere_radius_in_spacings(150);
   // Outermost particle centres of each lattice ball sit about r - s/2 from its centre: place
   // the balls so that their surfaces touch (1 s between the nearest centres).
   a.center = {-(r - 0.25f * s), 0, 0};

@@ -78,8 +78,7 @@ bool Session::drop_at(Vec3 surface_point, std::string* error) {
   }
   const float s = world_->constants().spacing;
   // Radius of the drop as sampled: from its particle count when given that way.
-  float r = d.radius;
-  if (d.particles > 0) r = std::cbrt(3.0f * float(d.particles) / (4.0f * 3.14159265f)) * s;
+  const float r = equivalent_radius(d, s);
   d.center = surface_point + plane.normal * (r + s);
   d.velocity = {};
   try {

@@ -88,6 +88,13 @@ struct DropConfig {
   float cap_angle_deg = -1.0f;
 };
 
+/// Radius, in spacings, of the sphere that `particles` particles of volume s^3 fill.
+float sphere_radius_in_spacings(int particles);
+
+/// The drop's radius [m] at particle spacing `spacing`: the sphere its particle count fills,
+/// or `radius` when it is given by radius (particles 0).
+float equivalent_radius(const DropConfig& d, float spacing);
+
 /// A uniform acceleration [m/s^2] applied to all fluid particles for start <= t < end [s].
 struct ForceConfig {
   Vec3 acceleration{0, 0, 0};

@@ -647,9 +647,7 @@ float scene_resolution(const SceneConfig& sc) {
   const float s = sc.simulation.particle_spacing;
   float r = 0;
   for (const DropConfig& d : sc.drops)
-    r = std::max(r, d.particles > 0
-                        ? std::cbrt(3.0f * float(d.particles) / (4.0f * std::numbers::pi_v<float>))
-                        : d.radius / s);
+    r = std::max(r, d.particles > 0 ? sphere_radius_in_spacings(d.particles) : d.radius / s);
   return r;
 }
 
@@ -743,7 +741,7 @@ SceneConfig experiment(float resolution, float k_ift, float beta, float c, int p
   DropConfig d;
   d.particles = static_cast<int>(
       std::lround(4.0 / 3.0 * std::numbers::pi * std::pow(double(resolution), 3.0)));
-  const float r = s * std::cbrt(3.0f * float(d.particles) / (4.0f * std::numbers::pi_v<float>));
+  const float r = equivalent_radius(d, s);
   const auto [ox, oz] = placement_offset(placement);
   d.center = {ox * s, r + s, oz * s};  // one spacing above the plate
   sc.drops.push_back(d);

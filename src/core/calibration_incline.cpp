@@ -24,8 +24,7 @@ SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radi
   sc.solids[0].max = {30 * radius, 0, 3 * radius};  // room to slide at 0.2 m/s for 0.3 s
   sc.solids[0].wetting.contact_angle_deg = angle_deg;
   sc.solids[0].wetting.hysteresis_deg = hysteresis_deg;
-  const float r =
-      s * std::cbrt(3.0f * float(sc.drops[0].particles) / (4.0f * std::numbers::pi_v<float>));
+  const float r = equivalent_radius(sc.drops[0], s);
   const auto [ox, oz] = placement_offset(placement);
   sc.drops[0].center = {ox * s, r + s, oz * s};
   return sc;

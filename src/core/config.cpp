@@ -9,6 +9,14 @@
 
 namespace shizuku {
 
+float sphere_radius_in_spacings(int particles) {
+  return std::cbrt(3.0f * float(particles) / (4.0f * std::numbers::pi_v<float>));
+}
+
+float equivalent_radius(const DropConfig& d, float spacing) {
+  return d.particles > 0 ? spacing * sphere_radius_in_spacings(d.particles) : d.radius;
+}
+
 Mat3 rotation_xyz_deg(Vec3 a) {
   const float k = std::numbers::pi_v<float> / 180.0f;
   const float cx = std::cos(a.x * k), sx = std::sin(a.x * k);
@@ -48,7 +56,7 @@ std::string num(float v) {
 SceneConfig resized_bench_scene(const SceneConfig& base, int particles) {
   SceneConfig sc = base;
   const float s = sc.simulation.particle_spacing;
-  const float r = s * std::cbrt(3.0f * float(particles) / (4.0f * std::numbers::pi_v<float>));
+  const float r = s * sphere_radius_in_spacings(particles);
   sc.drops.resize(1);
   sc.drops[0].particles = particles;
   sc.drops[0].center = {0, r + s, 0};

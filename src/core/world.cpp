@@ -374,10 +374,7 @@ World::Impl::Impl(const SceneConfig& sc) : scene(sc) {
   const float gamma = sc.fluid.surface_tension;
   float r_min = 1e30f, r_max = 0;
   for (const DropConfig& d : sc.drops) {
-    const float r =
-        d.particles > 0
-            ? s * std::cbrt(3.0f * float(d.particles) / (4.0f * std::numbers::pi_v<float>))
-            : d.radius;
+    const float r = equivalent_radius(d, s);
     r_min = std::min(r_min, r);
     r_max = std::max(r_max, r);
   }

@@ -67,8 +67,7 @@ MemoryEstimate estimate_memory(const SceneConfig& sc) {
   const double sb = 0.5 * s, h = 2.0 * s;  // boundary spacing s/2, support 2 s (world.cpp)
   Box box;
   for (const DropConfig& d : sc.drops) {
-    const double r = d.particles > 0 ? s * std::cbrt(3.0 * d.particles / (4.0 * std::numbers::pi))
-                                     : double(d.radius);
+    const double r = equivalent_radius(d, float(s));
     e.fluid_particles += d.particles > 0 ? double(d.particles)
                                          : 4.0 / 3.0 * std::numbers::pi * std::pow(r / s + 0.5, 3);
     box.grow(d.center, r + 2 * s);

@@ -55,7 +55,7 @@ DropMetrics settle(float radius, float resolution, float angle_deg, float durati
   sc.solids[0].max = {4 * radius, 0, 4 * radius};
   sc.solids[0].wetting.contact_angle_deg = material.empty() ? angle_deg : -1.0f;
   sc.solids[0].wetting.material = material;
-  const float r = s * std::cbrt(3.0f * float(sc.drops[0].particles) / (4.0f * 3.14159265f));
+  const float r = equivalent_radius(sc.drops[0], s);
   const auto [ox, oz] = calibration::placement_offset(placement);
   sc.drops[0].center = {ox * s, r + s, oz * s};
   if (deposit == Deposit::kGentle) sc.simulation.settle_time = 0.5f * duration;  // damping "auto"
