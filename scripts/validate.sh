@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs, builds and runs the long validation tests (CTest label `validation`; with -j2, 66
+# Installs, builds and runs the long validation tests (CTest label `validation`; with -j2, 70
 # min on the 2-core AMD EPYC host of 2026-12-22, a minute or two more since, about 2.3x that on
 # a slower one, docs/calibration.md#validation): the
 # kinetic contact-angle ensembles of pushed drops, the wetting-physics cases (angles at two resolutions, shapes
