@@ -10,7 +10,9 @@
 // the ensemble's two means are rows of the validation table (one-sided: at least 5 deg more
 // with the term). It fails since the -ffp-contract=off build (+0.0 / +2.3 deg; 18 starts gave
 // +2.6 +- 3.5 deg; since its plate was lengthened, -11.9 / -9.3 deg with sd 19 deg per start):
-// on this 1.24 mm drop the effect is smaller than the chaos (docs/models.md).
+// on this 1.24 mm drop the effect is smaller than the chaos, and the scene's raw k_ift 0.5
+// (chosen for 150 particles) makes a 101 deg drop that splits its angles by ~18 deg without the
+// term (docs/models.md, "Why the paper's liquid reads negative there").
 // The same experiment on the relaxing liquid, which has no yield stress to freeze a deposit,
 // scatters by about 3 deg per start; it is run at k_ca 0.07 (its test says why), and fails
 // since its kinetic term holds the whole wetted footprint (docs/models.md).
