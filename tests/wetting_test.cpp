@@ -21,6 +21,7 @@
 #include "pushed_drop.hpp"
 #include "shizuku/calibration.hpp"
 #include "shizuku/io/scene_reader.hpp"
+#include "surface_tension/wetted_layer.hpp"
 #include "wetting/kinetic_contact_angle.hpp"
 
 namespace shizuku {
@@ -731,6 +732,55 @@ TEST(RelaxingLiquid, ColouredSolidSettlesToALowAngleFromEitherCap) {
   EXPECT_NEAR(settled[0], 60.0f, 6.0f);
   EXPECT_NEAR(settled[1], 60.0f, 6.0f);
   EXPECT_NEAR(settled[0], settled[1], 7.0f) << "the settled angle does not depend on the deposit";
+}
+
+TEST(WettedLayer, ShareIsFullInTheFirstLayerNoneInTheThirdAndScalesWithColour) {
+  // c_i = min(1, colour) S(d / s): the first layer (1.0-1.1 s above the plate) fully, the
+  // second (1.9-2.0 s) by about half, the third (2.8-2.9 s) not; smooth and monotonic between.
+  using wetted_layer::share;
+  EXPECT_FLOAT_EQ(share(0.0f, 1.0f), 1.0f);
+  EXPECT_FLOAT_EQ(share(1.05f, 1.0f), 1.0f);
+  EXPECT_FLOAT_EQ(share(1.5f, 1.0f), 1.0f);
+  EXPECT_NEAR(share(2.0f, 1.0f), 0.5f, 1e-6f);
+  EXPECT_GT(share(1.95f, 1.0f), 0.5f);
+  EXPECT_FLOAT_EQ(share(2.5f, 1.0f), 0.0f);
+  EXPECT_FLOAT_EQ(share(2.85f, 1.0f), 0.0f);
+  float last = 1;
+  for (float d = 1.4f; d <= 2.6f; d += 0.01f) {
+    EXPECT_LE(share(d, 1.0f), last) << d;
+    EXPECT_LT(last - share(d, 1.0f), 0.02f) << "no jump at " << d;  // slope at most 1.5 per s
+    last = share(d, 1.0f);
+  }
+  EXPECT_FLOAT_EQ(share(1.0f, 0.0f), 0.0f) << "colour 0 (the beta table) is not cut";
+  EXPECT_FLOAT_EQ(share(1.0f, 0.4f), 0.4f);
+  EXPECT_FLOAT_EQ(share(2.0f, 0.4f), 0.2f);
+  EXPECT_FLOAT_EQ(share(1.0f, 1.78f), 1.0f) << "from colour 1 on the layer is cut fully";
+}
+
+TEST(RelaxingLiquid, LowAngleHasNoHistoryAt1200Particles) {
+  // 45 deg asked (the colour table: colour 1.48 at R/s 6.6), the 1 mm drop of 1204 particles
+  // deposited over-spread (a 25 deg cap) and under-spread (a 70 deg cap), 0.15 s. Without the
+  // wetted layer's cut of the curvature term the over-spread drop stopped at a receding end
+  // 6.3 deg below the other (40.2 / 46.5 deg), and 17.1 deg below at 4003 particles: a
+  // hysteresis that grew with resolution (docs/models.md, "Low angles"). With it: 46.6 / 42.9
+  // deg here and 43.4 / 45.2 at 4003 particles (2026-12-22), the spread of single runs.
+  std::array<float, 2> settled{};
+  const float caps[2] = {25.0f, 70.0f};
+  for (int i = 0; i < 2; ++i) {
+    SceneConfig sc = calibration::relaxing_experiment(6.6f, 0.0f, caps[i]);
+    sc.solids[0].wetting.contact_angle_deg = 45;
+    sc.simulation.duration = 0.15f;
+    World w(sc);
+    testing::run_until(w, sc.simulation.duration);
+    settled[std::size_t(i)] = w.measure().young_laplace_angle;
+    std::printf("colour %.3f, from a %.0f deg cap: %.1f deg\n",
+                double(w.scene().solids[0].wetting.colour), double(caps[i]),
+                double(settled[std::size_t(i)]));
+  }
+  EXPECT_GT(settled[0] - settled[1], -3.0f) << "the over-spread drop stops short: a history";
+  EXPECT_NEAR(settled[0], settled[1], 5.0f);
+  EXPECT_NEAR(settled[0], 45.0f, 5.0f);
+  EXPECT_NEAR(settled[1], 45.0f, 5.0f);
 }
 
 TEST(RelaxingLiquid, WallHoldsTheContactLineAtRestHeight) {

@@ -29,7 +29,14 @@ class Grid {
   /// search radius of p's cell (rows along x are contiguous), in a fixed order.
   template <class F>
   void for_each_neighbour_range(float px, float py, float pz, F&& f) const {
-    const int cx = coord(px, 0), cy = coord(py, 1), cz = coord(pz, 2), k = reach_;
+    for_each_range_within(px, py, pz, reach_, f);
+  }
+
+  /// for_each_neighbour_range with `k` cells searched on each side instead of reach(): every
+  /// point within k * cell_size() of p is visited.
+  template <class F>
+  void for_each_range_within(float px, float py, float pz, int k, F&& f) const {
+    const int cx = coord(px, 0), cy = coord(py, 1), cz = coord(pz, 2);
     const int x0 = std::max(cx - k, 0), x1 = std::min(cx + k, dims_[0] - 1);
     if (x0 > x1) return;
     const int y0 = std::max(cy - k, 0), y1 = std::min(cy + k, dims_[1] - 1);

@@ -32,6 +32,7 @@
 #include "solids.hpp"
 #include "sph/wcsph.hpp"
 #include "surface_tension/akinci2013.hpp"
+#include "surface_tension/wetted_layer.hpp"
 #include "wetting/abe2009_interfacial_tension.hpp"
 #include "wetting/kinetic_contact_angle.hpp"
 
@@ -196,6 +197,10 @@ struct World::Impl {
 
   // Per-step scratch (not state): nearest boundary particle of each fluid particle.
   std::vector<int32_t> nearest;
+  // ... and its share c_i of the wetted layer (wetted_layer.hpp); zeros where no solid is
+  // coloured or the curvature term is off.
+  std::vector<float> layer_share;
+  bool layer_share_zero = false;
   std::vector<uint32_t> order;
   std::vector<float> scratch_f;      // permutation scratch
   std::vector<uint32_t> scratch_u;   // permutation scratch
@@ -500,6 +505,24 @@ void World::Impl::phase_density() {
   const auto n = static_cast<std::int64_t>(f.size());
   const float h2 = kernel.h2, m = k.mass, half_s = 0.5f * k.spacing;
   const bool has_boundary = b.size() > 0;
+  // The wetted layer's share: needs the height above the solid up to kNoneAbove spacings, which
+  // is past h, so a particle with no boundary neighbour within h searches further.
+  bool layer_cut = has_boundary && scene.fluid.curvature != 0;
+  if (layer_cut) {
+    bool coloured = false;
+    for (const SolidWetting& w : wetting) coloured |= w.colour > 0;
+    layer_cut = coloured;
+  }
+  if (!layer_cut) {
+    if (!layer_share_zero || layer_share.size() != f.size()) layer_share.assign(f.size(), 0.0f);
+    layer_share_zero = true;
+  } else {
+    layer_share.resize(f.size());
+    layer_share_zero = false;
+  }
+  const float inv_s = 1.0f / k.spacing;
+  const float layer_r = wetted_layer::kNoneAbove * k.spacing, layer_r2 = layer_r * layer_r;
+  const int layer_reach = static_cast<int>(std::ceil(layer_r / boundary_grid.cell_size() - 1e-4f));
 #pragma omp parallel num_threads(thread_count())
   {
     std::vector<uint32_t> js(kMaskBits + neighbour_mask::kPad);
@@ -552,6 +575,32 @@ void World::Impl::phase_density() {
           }
         });
         rho += bsum;
+      }
+      if (layer_cut) {
+        int32_t j = near;
+        if (j < 0) {  // none within h: the nearest within layer_r (the plane is what counts)
+          float best2 = layer_r2;
+          boundary_grid.for_each_range_within(
+              xi, yi, zi, layer_reach, [&](uint32_t j0, uint32_t j1) {
+                for (uint32_t q = j0; q < j1; ++q) {
+                  const float dx = xi - b.x[q], dy = yi - b.y[q], dz = zi - b.z[q];
+                  const float r2 = dx * dx + dy * dy + dz * dz;
+                  if (r2 < best2) {
+                    best2 = r2;
+                    j = static_cast<int32_t>(q);
+                  }
+                }
+              });
+        }
+        float share = 0;
+        if (j >= 0) {
+          const auto q = static_cast<std::size_t>(j);
+          const float colour = wetting[static_cast<std::size_t>(b.solid[q])].colour;
+          const float d =
+              (xi - b.x[q]) * b.nx[q] + (yi - b.y[q]) * b.ny[q] + (zi - b.z[q]) * b.nz[q];
+          share = wetted_layer::share(std::max(0.0f, d) * inv_s, colour);
+        }
+        layer_share[i] = share;
       }
       f.density[i] = rho;
       f.pressure[i] = wcsph::tait_pressure(rho, k.rho0, k.stiffness, k.cohesion_pressure);
@@ -694,12 +743,14 @@ void World::Impl::phase_forces(float dt) {
     const float *pvx = f.vx.data(), *pvy = f.vy.data(), *pvz = f.vz.data();
     const float *pnx = f.nx.data(), *pny = f.ny.data(), *pnz = f.nz.data();
     const float *rho = f.density.data(), *pres = f.pressure.data();
+    const float* pls = layer_share.data();
     const CubicKernel kern = kernel;
     std::vector<uint32_t> js(kMaskBits + neighbour_mask::kPad);
 #pragma omp for schedule(static)
     for (std::int64_t ii = 0; ii < n; ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       const float xi = f.x[i], yi = f.y[i], zi = f.z[i];
+      const float lsi = layer_share[i];
       const float vxi = f.vx[i], vyi = f.vy[i], vzi = f.vz[i];
       const float rhoi = f.density[i];
       const float pi_r2 = f.pressure[i] / (rhoi * rhoi);
@@ -750,8 +801,9 @@ void World::Impl::phase_forces(float dt) {
             const float s_pair = other ? pterm + vterm + coh : 0.0f;
             float ex = s_pair * dx, ey = s_pair * dy, ez = s_pair * dz;
             if constexpr (decltype(curv_on)::value) {  // Akinci 2013 curvature, by K_ij,
-              // projected on x_ij (central: conserves angular momentum; docs/models.md)
-              const float kc = other ? kij * curv : 0.0f;
+              // projected on x_ij (central: conserves angular momentum; docs/models.md), and
+              // weighted 1 - c_i c_j in the wetted layer of a coloured solid (wetted_layer.hpp)
+              const float kc = other ? kij * curv * (1.0f - lsi * pls[j]) : 0.0f;
               const float dn =
                   ((nxi - pnx[j]) * dx + (nyi - pny[j]) * dy + (nzi - pnz[j]) * dz) * inv_r * inv_r;
               ex -= kc * dn * dx;
@@ -1088,7 +1140,8 @@ std::size_t World::memory_bytes() const {
   const Impl& w = *impl_;
   auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return w.f.bytes() + w.b.bytes() + w.fluid_grid.bytes() + w.boundary_grid.bytes() +
-         cap(w.nearest) + cap(w.order) + cap(w.scratch_f) + cap(w.scratch_u) + cap(w.fluid_mask);
+         cap(w.nearest) + cap(w.layer_share) + cap(w.order) + cap(w.scratch_f) + cap(w.scratch_u) +
+         cap(w.fluid_mask);
 }
 
 float World::kinetic_energy() const {

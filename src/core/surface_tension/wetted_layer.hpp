@@ -1,0 +1,36 @@
+// The wetted layer of the relaxing liquid: where a solid stands in for liquid in the colour
+// field, the Akinci 2013 curvature pair force does not act within the liquid's first layers on
+// it. Shizuku's own rule (docs/models.md, "Low angles"):
+//   F_curv_ij  ->  (1 - c_i c_j) F_curv_ij,   c_i = min(1, colour) S(d_i / s),
+// d_i the height of particle i above the tangent plane of its nearest boundary particle, colour
+// that particle's solid's wetting.colour, and S a smoothstep from 1 at d <= 1.5 s to 0 at
+// d >= 2.5 s (the liquid layers on a flat wall sit at 1.0-1.1, 1.9-2.0 and 2.8-2.9 s: the first
+// is cut, the second by about half, the third not). The weight is symmetric in i and j and the
+// force stays along x_ij, so momentum and angular momentum are conserved.
+//
+// Why. The curvature term pulls a particle towards its neighbours' mean normal; the colour
+// field shrinks the normals of the particles resting on a coloured solid, but between two of
+// them the term still acts along the wall as a tension of the liquid-solid interface. With it,
+// a drop spread past its angle is held there: drops settled from caps of 25 and 70 deg rested
+// 16.6 deg apart (1 mm, 4003 particles, colour 1.78). Without it between the first layer and
+// half the second they rest within 1.2 deg. Colour 1 weighs the solid's particles like fluid
+// ones; from there on the layer is cut fully, below it in proportion, and at colour 0 (the beta
+// table, the sliding and kinetic curves) not at all.
+#pragma once
+
+#include <algorithm>
+
+namespace shizuku::wetted_layer {
+
+/// Heights above the solid, in spacings, of the full cut and of no cut.
+inline constexpr float kFullBelow = 1.5f;
+inline constexpr float kNoneAbove = 2.5f;
+
+/// c_i for a particle `height_over_s` spacings above a solid of colour `colour`.
+inline float share(float height_over_s, float colour) {
+  const float a = std::min(1.0f, std::max(0.0f, colour));
+  const float t = std::clamp((kNoneAbove - height_over_s) / (kNoneAbove - kFullBelow), 0.0f, 1.0f);
+  return a * t * t * (3.0f - 2.0f * t);
+}
+
+}  // namespace shizuku::wetted_layer
