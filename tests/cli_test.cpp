@@ -259,28 +259,28 @@ TEST_F(Cli, SlidingOnsetAsAMeanOverPlacements) {
   EXPECT_NE(r.output.find("no curve fitted"), std::string::npos) << r.output;
 }
 
-TEST_F(Cli, ColourThatReversesTheWallNormalIsNoted) {
-  // The relaxing liquid at 45 deg takes its angle from the solid's colour, above the value
-  // that reverses the wall's normal: the run says its angle keeps the deposit's history, at
-  // the start and in summary.json.
+TEST_F(Cli, ColourSetPuddleIsNoted) {
+  // The relaxing liquid at 45 deg takes its angle from the solid's colour; on a puddle (a 6 mm
+  // drop, Bond number 4.9) such an angle settles steeper, and the run says so, at the start and
+  // in summary.json.
   const std::string scene = write_scene(
-      std::string("{ \"simulation\": { \"duration\": 0.0004, \"particle_spacing\": 2.0e-4 }, "
+      std::string("{ \"simulation\": { \"duration\": 0.0004, \"particle_spacing\": 1.2e-3 }, "
                   "\"fluid\": { \"liquid\": \"relaxing\" }, \"output\": { \"every\": 0.0002 }, "
                   "\"solids\": [ { \"name\": \"plate\", \"shape\": \"box\", "
-                  "\"min\": [-0.002, -0.0006, -0.002], \"max\": [0.002, 0, 0.002], "
+                  "\"min\": [-0.02, -0.0024, -0.02], \"max\": [0.02, 0, 0.02], "
                   "\"wetting\": { \"contact_angle_deg\": 45 } } ], ") +
-      "\"drops\": [ { \"radius\": 0.001, \"center\": [0, 0.0002, 0], \"cap_angle_deg\": 45 } ] }");
+      "\"drops\": [ { \"radius\": 0.006, \"center\": [0, 0.0012, 0], \"cap_angle_deg\": 45 } ] }");
   const fs::path out = dir_ / "out";
   const Result r = run_shizuku("run " + scene + " --out " + out.string() + " --quiet");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("shizuku: note: solids[0] (plate): colour "), std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("keeps part of the deposit's history"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("settles steeper than that"), std::string::npos) << r.output;
   std::ifstream in(out / "summary.json");
   const auto s = nlohmann::json::parse(in);
   ASSERT_EQ(s["notes"].size(), 1u);
   EXPECT_NE(s["notes"][0].get<std::string>().find("solids[0] (plate)"), std::string::npos);
-  EXPECT_GT(s["wetting"][0]["colour"].get<double>(), 0.7);
+  EXPECT_GE(s["wetting"][0]["colour"].get<double>(), 1.25);  // kColourNoteColour
   // The relaxing liquid's tables are measured by the Young-Laplace fit: that is the angle its
   // target means.
   EXPECT_EQ(s["wetting"][0]["calibrated_by"], "young-laplace");

@@ -478,26 +478,22 @@ TEST(ContactAngleTable, RelaxingLiquidTakesLowAnglesFromTheSolidsColour) {
       << e;
 }
 
-TEST(ContactAngleTable, ReversingColourIsNotedWithItsHistory) {
-  // A colour above the flat-wall cancellation reverses the normal along the wall; such angles
-  // keep the deposit's history (docs/models.md), and the run says so. Nothing else is noted.
-  SceneConfig sc = calibration::relaxing_experiment(9.85f, 0.9f, 45.0f, 1.78f);
+TEST(ContactAngleTable, LowColourAnglesAreNotedOnPuddlesOnly) {
+  // The relaxing liquid's colour-set angles keep no deposit history (the wetted layer), so a
+  // 1 mm drop at 45 deg gets no note; a puddle (Bo 5) set below about 60 deg settles steeper
+  // (docs/validation.md), and the run says so, naming the solid and its colour.
+  SceneConfig sc = calibration::relaxing_experiment(9.85f, 0.9f, 45.0f, 1.48f);
+  EXPECT_TRUE(calibration::wetting_notes(sc).empty()) << "Bo 0.13: no note";
+  sc.simulation.particle_spacing = 6.1e-3f / 9.85f;  // the same drop at 6.1 mm: Bo 5
   std::vector<std::string> notes = calibration::wetting_notes(sc);
   ASSERT_EQ(notes.size(), 1u);
-  EXPECT_NE(notes[0].find("solids[0] (plate): colour 1.78 reverses"), std::string::npos)
+  EXPECT_NE(notes[0].find("solids[0] (plate): colour 1.48 sets an angle below about 60 deg"),
+            std::string::npos)
       << notes[0];
-  EXPECT_NE(notes[0].find("this scene: R/s 9.85"), std::string::npos) << notes[0];
-  EXPECT_NE(notes[0].find("Why they keep a history"), std::string::npos) << notes[0];
-  EXPECT_NE(notes[0].find("simulation.settle_time puts it down gently"), std::string::npos)
-      << notes[0];
-  sc.simulation.settle_time = 0.1f;  // already put down gently: no advice
-  notes = calibration::wetting_notes(sc);
-  ASSERT_EQ(notes.size(), 1u);
-  EXPECT_EQ(notes[0].find("settle_time"), std::string::npos) << notes[0];
-  sc.simulation.settle_time = 0;
-  sc.solids[0].wetting.colour = calibration::kColourReversesWallNormal;  // not above it
+  EXPECT_NE(notes[0].find("Bond number 5"), std::string::npos) << notes[0];
+  sc.solids[0].wetting.colour = 1.0f;  // about 75 deg: its puddle is within 3 deg
   EXPECT_TRUE(calibration::wetting_notes(sc).empty());
-  sc.solids[0].wetting.colour = 1.78f;
+  sc.solids[0].wetting.colour = 1.48f;
   sc.solids[0].wetting.model = WettingModel::kNone;  // the wall only repels: colour ignored
   EXPECT_TRUE(calibration::wetting_notes(sc).empty());
   sc.solids[0].wetting.model = WettingModel::kAbe;

@@ -445,14 +445,16 @@ class App {
       const char* models[] = {"abe", "abe + kinetic", "akinci", "none"};
       changed |= ImGui::Combo("model", &wet_ui_.model, models, 4);
       changed |= ImGui::Checkbox("by contact angle", &wet_ui_.by_angle);
-      // As `shizuku run` notes it (calibration::wetting_notes): a colour that reverses the wall's
-      // normal sets a low angle that keeps part of the deposit's history.
-      auto history_note = [this](float colour) {  // model none (3) ignores the colour
-        if (wet_ui_.model != 3 && colour > calibration::kColourReversesWallNormal)
+      // As `shizuku run` notes it (calibration::wetting_notes): a colour-set angle below about
+      // 60 deg on a drop this large settles steeper.
+      auto puddle_note = [this](float colour) {  // model none (3) ignores the colour
+        const double bond = calibration::scene_bond_number(session_.world().scene());
+        if (wet_ui_.model != 3 && colour >= calibration::kColourNoteColour &&
+            bond >= calibration::kColourNoteBond)
           ImGui::TextWrapped(
-              "colour above %.1f: the angle keeps part of the drop's history "
-              "(hysteresis, more at finer resolution; docs/models.md)",
-              double(calibration::kColourReversesWallNormal));
+              "Bond number %.2g: a drop this large settles steeper than a colour-set angle below "
+              "about 60 deg (45 deg asked at Bo 5: 57 deg in the validation)",
+              bond);
       };
       if (wet_ui_.by_angle) {
         // The calibrated range and constant for this scene's liquid and drop resolution
@@ -469,7 +471,7 @@ class App {
               calibration::relaxing_wetting_for(wet_ui_.angle, res);
           ImGui::Text("-> beta %.3f, colour %.3f (relaxing liquid, tables at R/s %.1f)",
                       double(rw.beta), double(rw.colour), double(res));
-          history_note(rw.colour);
+          puddle_note(rw.colour);
         } else {
           ImGui::Text("-> k_ift %.3f (table at R/s %.1f, beta %.2f, c %.0f)",
                       double(calibration::value_for(table, wet_ui_.angle, res)), double(res),
@@ -489,7 +491,7 @@ class App {
         changed |= ImGui::SliderFloat("c", &w.c, 0.0f, 40.0f, "%.1f");
         if (session_.world().scene().fluid.curvature > 0) {
           changed |= ImGui::SliderFloat("colour", &w.colour, 0.0f, 2.5f, "%.2f");
-          history_note(w.colour);
+          puddle_note(w.colour);
         }
       }
       changed |= ImGui::SliderFloat("beta", &w.beta, 0.0f, 1.2f, "%.2f");

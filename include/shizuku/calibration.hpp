@@ -321,11 +321,11 @@ SceneConfig relaxing_experiment(float resolution, float beta, float cap_deg, flo
 /// the colour table's colour-0 row is that row's experiment.
 inline constexpr float kRelaxingColourBeta = 0.9f;
 inline constexpr float kRelaxingCaps[2] = {45.0f, 110.0f};
-/// The colour that cancels the normal of a particle resting on a flat wall (0.71 measured in
-/// RelaxingLiquid.SolidsColourEntersTheNormalsLinearly). Above it the normal along the wall is
-/// reversed: that is what reaches angles below about 80 deg, and what gives them a hysteresis
-/// that grows with resolution (docs/models.md, "Why they keep a history").
-inline constexpr float kColourReversesWallNormal = 0.7f;
+/// The relaxing liquid's colour-set angles below about 60 deg (colour 1.25 and more at R/s
+/// 4.9-9.85) are noted for drops of Bond number kColourNoteBond and more (wetting_notes): at
+/// Bo 5 the validation's 45 deg drop settles at 57 deg, while at Bo 1 it is within 1 deg.
+inline constexpr float kColourNoteColour = 1.25f;
+inline constexpr double kColourNoteBond = 2.0;
 /// Bond number rho g R^2 / gamma of a scene's largest drop (R from scene_resolution), with the
 /// magnitude of its gravity.
 double scene_bond_number(const SceneConfig& scene);
@@ -336,8 +336,8 @@ inline constexpr double kCohesiveNoteBond = 0.5;
 /// One line per solid whose wetting does not give what was asked for a known reason, measured:
 /// on the cohesive liquid, an angle in degrees (contact_angle_deg or a material) for a drop of
 /// Bond number kCohesiveNoteBond or more (its yield stress: such drops settle tens of degrees
-/// off); on a liquid with a curvature term, a colour above kColourReversesWallNormal (the
-/// angle keeps its deposit's history), naming the solid, its colour and the measured band.
+/// off); on a liquid with a curvature term, a colour of kColourNoteColour or more on a drop of
+/// Bond number kColourNoteBond or more (it settles steeper), naming the solid and its colour.
 /// Empty for every other scene.
 std::vector<std::string> wetting_notes(const SceneConfig& scene);
 

@@ -682,23 +682,21 @@ std::vector<std::string> wetting_notes(const SceneConfig& sc) {
     }
     return notes;
   }
+  // The relaxing liquid's low angles (the solid's colour) hold for drops up to about Bo 1; a
+  // puddle set below about 60 deg settles steeper (docs/validation.md: 45 deg asked at Bo 5
+  // settled at 57 deg, 75 deg at 78 deg).
   if (!(sc.fluid.curvature > 0)) return notes;  // the colour only enters the curvature's normals
-  for (std::size_t i = 0; i < sc.solids.size(); ++i) {
+  const double bond = scene_bond_number(sc);
+  for (std::size_t i = 0; i < sc.solids.size() && bond >= kColourNoteBond; ++i) {
     const WettingConfig& w = sc.solids[i].wetting;
-    if (w.model == WettingModel::kNone || !(w.colour > kColourReversesWallNormal)) continue;
-    char line[768];
+    if (w.model == WettingModel::kNone || !(w.colour >= kColourNoteColour)) continue;
+    char line[512];
     std::snprintf(line, sizeof line,
-                  "solids[%zu] (%s): colour %.3g reverses the normal along the wall (above %.1f), "
-                  "so its angle keeps part of the deposit's history, more at finer resolution "
-                  "(45 deg asked, from over- and under-spread caps: 46-48 deg at R/s 4.9, 40-47 "
-                  "at 6.6, 31-48 at 9.85; this scene: R/s %.3g); docs/models.md, \"Why they "
-                  "keep a history\"%s",
-                  i, sc.solids[i].name.c_str(), double(w.colour), double(kColourReversesWallNormal),
-                  double(scene_resolution(sc)),
-                  sc.simulation.settle_time > 0
-                      ? ""
-                      : ". A drop that falls onto it over-spreads and stays so; "
-                        "simulation.settle_time puts it down gently (docs/scene_format.md)");
+                  "solids[%zu] (%s): colour %.3g sets an angle below about 60 deg, and a drop "
+                  "this large (Bond number %.2g) settles steeper than that: in the validation "
+                  "45 deg asked at Bond number 5 settled at 57 deg (docs/validation.md, the "
+                  "relaxing puddle rows)",
+                  i, sc.solids[i].name.c_str(), double(w.colour), bond);
     notes.emplace_back(line);
   }
   return notes;
