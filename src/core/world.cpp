@@ -197,10 +197,10 @@ struct World::Impl {
 
   // Per-step scratch (not state): nearest boundary particle of each fluid particle.
   std::vector<int32_t> nearest;
-  // ... and its share c_i of the wetted layer (wetted_layer.hpp); zeros where no solid is
-  // coloured or the curvature term is off.
+  // ... and its share c_i of the wetted layer (wetted_layer.hpp), held only while a solid is
+  // coloured and the curvature term is on (layer_cut; empty otherwise).
   std::vector<float> layer_share;
-  bool layer_share_zero = false;
+  bool layer_cut = false;
   std::vector<uint32_t> order;
   std::vector<float> scratch_f;      // permutation scratch
   std::vector<uint32_t> scratch_u;   // permutation scratch
@@ -507,18 +507,17 @@ void World::Impl::phase_density() {
   const bool has_boundary = b.size() > 0;
   // The wetted layer's share: needs the height above the solid up to kNoneAbove spacings, which
   // is past h, so a particle with no boundary neighbour within h searches further.
-  bool layer_cut = has_boundary && scene.fluid.curvature != 0;
+  layer_cut = has_boundary && scene.fluid.curvature != 0;
   if (layer_cut) {
     bool coloured = false;
     for (const SolidWetting& w : wetting) coloured |= w.colour > 0;
     layer_cut = coloured;
   }
-  if (!layer_cut) {
-    if (!layer_share_zero || layer_share.size() != f.size()) layer_share.assign(f.size(), 0.0f);
-    layer_share_zero = true;
-  } else {
+  if (layer_cut) {
     layer_share.resize(f.size());
-    layer_share_zero = false;
+  } else if (!layer_share.empty()) {
+    layer_share.clear();
+    layer_share.shrink_to_fit();
   }
   const float inv_s = 1.0f / k.spacing;
   const float layer_r = wetted_layer::kNoneAbove * k.spacing, layer_r2 = layer_r * layer_r;
@@ -733,6 +732,7 @@ void World::Impl::phase_forces(float dt) {
   const Vec3 body = body_acceleration(t);
   const bool has_boundary = b.size() > 0;
   const bool with_curvature = curv != 0, with_xsph = xsph > 0;
+  const bool with_cut = with_curvature && layer_cut;  // the wetted layer (phase_density)
   const bool wall_balances_all = scene.fluid.liquid == LiquidModel::kRelaxing;
   const float vol = m / rho0;  // V = m / rho0 [m^3]
   const float h = k.h;
@@ -750,7 +750,7 @@ void World::Impl::phase_forces(float dt) {
     for (std::int64_t ii = 0; ii < n; ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       const float xi = f.x[i], yi = f.y[i], zi = f.z[i];
-      const float lsi = layer_share[i];
+      const float lsi = layer_cut ? layer_share[i] : 0.0f;
       const float vxi = f.vx[i], vyi = f.vy[i], vzi = f.vz[i];
       const float rhoi = f.density[i];
       const float pi_r2 = f.pressure[i] / (rhoi * rhoi);
@@ -775,7 +775,7 @@ void World::Impl::phase_forces(float dt) {
       struct Sums {
         float ax, ay, az, ux, uy, uz;
       };
-      auto fluid_pairs = [=](auto curv_on, auto xsph_on) {
+      auto fluid_pairs = [=](auto curv_on, auto xsph_on, auto cut_on) {
         float lax[16] = {}, lay[16] = {}, laz[16] = {};  // accelerations from pair forces
         float lux[16] = {}, luy[16] = {}, luz[16] = {};  // Abe: sum of unit(x_j - x_i)
         for (int q0 = 0; q0 < padded; q0 += 16) {
@@ -803,7 +803,8 @@ void World::Impl::phase_forces(float dt) {
             if constexpr (decltype(curv_on)::value) {  // Akinci 2013 curvature, by K_ij,
               // projected on x_ij (central: conserves angular momentum; docs/models.md), and
               // weighted 1 - c_i c_j in the wetted layer of a coloured solid (wetted_layer.hpp)
-              const float kc = other ? kij * curv * (1.0f - lsi * pls[j]) : 0.0f;
+              float kc = other ? kij * curv : 0.0f;
+              if constexpr (decltype(cut_on)::value) kc *= 1.0f - lsi * pls[j];
               const float dn =
                   ((nxi - pnx[j]) * dx + (nyi - pny[j]) * dy + (nzi - pnz[j]) * dz) * inv_r * inv_r;
               ex -= kc * dn * dx;
@@ -828,10 +829,14 @@ void World::Impl::phase_forces(float dt) {
         return Sums{lane_sum(lax), lane_sum(lay), lane_sum(laz),
                     lane_sum(lux), lane_sum(luy), lane_sum(luz)};
       };
-      const Sums sum = with_curvature && with_xsph ? fluid_pairs(std::true_type{}, std::true_type{})
-                       : with_curvature ? fluid_pairs(std::true_type{}, std::false_type{})
-                       : with_xsph      ? fluid_pairs(std::false_type{}, std::true_type{})
-                                        : fluid_pairs(std::false_type{}, std::false_type{});
+      constexpr std::true_type on{};
+      constexpr std::false_type off{};
+      const Sums sum = with_cut && with_xsph         ? fluid_pairs(on, on, on)
+                       : with_cut                    ? fluid_pairs(on, off, on)
+                       : with_curvature && with_xsph ? fluid_pairs(on, on, off)
+                       : with_curvature              ? fluid_pairs(on, off, off)
+                       : with_xsph                   ? fluid_pairs(off, on, off)
+                                                     : fluid_pairs(off, off, off);
       float ax = sum.ax, ay = sum.ay, az = sum.az;
       const float ux = sum.ux, uy = sum.uy, uz = sum.uz;
       if (has_boundary) {
