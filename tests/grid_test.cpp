@@ -84,6 +84,45 @@ TEST(Grid, MatchesBruteForceOnCellBordersAndGridEdges) {
   expect_matches_brute_force(x, y, z, {0, 0, 0}, {1, 1, 1}, h, 0.5f * h);
 }
 
+TEST(Grid, WiderReachFindsEveryPointWithinIt) {
+  // for_each_range_within(k) visits every point within k cells, also from query points outside
+  // the grid (the wetted layer's height search: a particle up to 2.5 s above a plate whose grid
+  // ends h = 2 s above it).
+  std::vector<float> x0, y0, z0;
+  random_points(13, x0, y0, z0);
+  const float cell = 0.035f, reach = 3 * cell;
+  Grid g;
+  g.setup({0, 0, 0}, {1, 0.5f, 1}, cell, 2 * cell);
+  std::vector<uint32_t> order;
+  g.sort(x0.data(), y0.data(), z0.data(), x0.size(), order);
+  std::vector<float> x, y, z;
+  for (uint32_t o : order) {
+    x.push_back(x0[o]);
+    y.push_back(y0[o]);
+    z.push_back(z0[o]);
+  }
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  for (int q = 0; q < 300; ++q) {
+    // inside, and up to 0.1 above the top and below the bottom of the grid
+    const float px = u(rng), py = -0.1f + 0.7f * u(rng), pz = u(rng);
+    std::set<uint32_t> found, expected;
+    g.for_each_range_within(px, py, pz, 3, [&](uint32_t b, uint32_t e) {
+      for (uint32_t j = b; j < e; ++j) {
+        const float dx = px - x[j], dy = py - y[j], dz = pz - z[j];
+        if (dx * dx + dy * dy + dz * dz < reach * reach) {
+          EXPECT_TRUE(found.insert(j).second) << "twice";
+        }
+      }
+    });
+    for (uint32_t j = 0; j < x.size(); ++j) {
+      const float dx = px - x[j], dy = py - y[j], dz = pz - z[j];
+      if (dx * dx + dy * dy + dz * dz < reach * reach) expected.insert(j);
+    }
+    ASSERT_EQ(found, expected) << "query " << q << " at y " << py;
+  }
+}
+
 TEST(Grid, SortIsStableAndDropsOutsidePoints) {
   Grid g;
   g.setup({0, 0, 0}, {1, 1, 1}, 0.5f, 0.5f);
