@@ -32,9 +32,10 @@ using validation::record;
 ///  - kGentle: for the first half of the run its velocities are damped with a time of half
 ///    its capillary time, sqrt(rho R^3 / gamma) / 2 (1.9 ms for 1 mm, 28 ms for 6.1 mm), then it
 ///    moves freely (simulation.settle_time, with settle_damping "auto"). A dropped drop spreads
-///    past its footprint by inertia; where the contact line has a hysteresis (the relaxing liquid
-///    at colour-set angles, at fine resolution: calibration.md) it stops at the receding end of it
-///    instead of at the static angle.
+///    past its footprint by inertia; where the contact line has a hysteresis it stops at the
+///    receding end of it instead of at the static angle. (The relaxing liquid's colour-set
+///    angles had one at fine resolution until the wetted layer, docs/models.md; dropped, its
+///    45 deg drop at 4003 particles now ends at 40.7 deg with a flat top, gently at 44.0.)
 enum class Deposit { kDropped, kGentle };
 
 /// A water drop of radius R at resolution R/s with a target static angle, settled on a plate.
@@ -248,11 +249,10 @@ TEST(RelaxingValidation, SameAngleAt150Particles) {
   }
 }
 
-// A low angle, set by the solid's colour, at the same two resolutions, deposited gently: at
-// fine resolution a colour-set angle has a hysteresis (at 4000 particles, 45 deg asked, the
-// drop stays anywhere from 30.6 to 47.7 deg: calibration.md), and a dropped drop, carried past
-// its footprint by inertia, stops at its receding end (60 deg asked: 51.7 deg at 4003
-// particles, 54.5 at 500).
+// A low angle, set by the solid's colour, at the same two resolutions, deposited gently (as the
+// shape rows). Before the wetted layer a colour-set angle had a hysteresis at fine resolution
+// (at 4000 particles, 45 deg asked, the drop stayed anywhere from 30.6 to 47.7 deg), and this
+// row read 67.2 deg at 4003 particles; with it, 59.7 (docs/models.md, "The wetted layer").
 TEST(RelaxingValidation, LowAngleAtTwoResolutions) {
   for (float res : {4.924f, 9.85f}) {
     const DropMetrics m =
@@ -371,8 +371,8 @@ TEST(WettingValidation, ShapesMatchYoungLaplaceAt125Deg) {
 }
 
 // The relaxing liquid. Its drops are deposited gently (Deposit): its tables were measured from
-// caps, not from a dropped sphere, and below the beta table a dropped drop ends at the receding
-// end of the colour-set angles' hysteresis (LowAngleAtTwoResolutions).
+// caps, not from a dropped sphere, and below the beta table a dropped drop lands with a flat top
+// (45 deg, 4003 p: height -18.5 %; docs/scene_format.md, "When to settle").
 void relaxing_shapes(float target) {
   shapes_at(target, relaxing_liquid(), Deposit::kGentle, "relaxing (gentle), ", "relaxing_");
 }
