@@ -1,6 +1,6 @@
 // The wetted layer of the relaxing liquid: where a solid stands in for liquid in the colour
 // field, the Akinci 2013 curvature pair force does not act within the liquid's first layers on
-// it. Shizuku's own rule (docs/models.md, "Low angles"):
+// it. Shizuku's own rule (docs/models.md, "The wetted layer"):
 //   F_curv_ij  ->  (1 - c_i c_j) F_curv_ij,   c_i = min(1, colour) S(d_i / s),
 // d_i the height of particle i above the tangent plane of its nearest boundary particle, colour
 // that particle's solid's wetting.colour, and S a smoothstep from 1 at d <= 1.5 s to 0 at
@@ -12,8 +12,10 @@
 // field shrinks the normals of the particles resting on a coloured solid, but between two of
 // them the term still acts along the wall as a tension of the liquid-solid interface. With it,
 // a drop spread past its angle is held there: drops settled from caps of 25 and 70 deg rested
-// 16.6 deg apart (1 mm, 4003 particles, colour 1.78). Without it between the first layer and
-// half the second they rest within 1.2 deg. Colour 1 weighs the solid's particles like fluid
+// 16.6 deg apart (1 mm, 4003 particles, colour 1.78). With this weight they rest within 1.0 deg
+// at that colour and 1.8 deg at 45 deg asked (colour 1.48). The price: the first layers' own
+// liquid-air surface at the contact line loses the term too, and the drop's foot stands
+// steeper than Young-Laplace's (docs/models.md). Colour 1 weighs the solid's particles like fluid
 // ones; from there on the layer is cut fully, below it in proportion, and at colour 0 (the beta
 // table, the sliding and kinetic curves) not at all.
 #pragma once
