@@ -731,26 +731,35 @@ TEST(RelaxingLiquid, ColouredSolidSettlesToALowAngleFromEitherCap) {
 }
 
 TEST(WettedLayer, ShareIsFullInTheFirstLayerNoneInTheThirdAndScalesWithColour) {
-  // c_i = min(1, colour) S(d / s): the first layer (1.0-1.1 s above the plate) fully, the
-  // second (1.9-2.0 s) by about half, the third (2.8-2.9 s) not; smooth and monotonic between.
+  // c_i = a(colour) S(d / s): the first layer (1.0-1.1 s above the plate) fully, the second
+  // (1.9-2.0 s) by about half, the third (2.8-2.9 s) not; smooth and monotonic between. a rises
+  // from 0 at colour 0.7 (where the colour cancels a flat wall's normal) to 1 at colour 1.2.
   using wetted_layer::share;
-  EXPECT_FLOAT_EQ(share(0.0f, 1.0f), 1.0f);
-  EXPECT_FLOAT_EQ(share(1.05f, 1.0f), 1.0f);
-  EXPECT_FLOAT_EQ(share(1.5f, 1.0f), 1.0f);
-  EXPECT_NEAR(share(2.0f, 1.0f), 0.5f, 1e-6f);
-  EXPECT_GT(share(1.95f, 1.0f), 0.5f);
-  EXPECT_FLOAT_EQ(share(2.5f, 1.0f), 0.0f);
-  EXPECT_FLOAT_EQ(share(2.85f, 1.0f), 0.0f);
+  EXPECT_FLOAT_EQ(share(0.0f, 1.2f), 1.0f);
+  EXPECT_FLOAT_EQ(share(1.05f, 1.2f), 1.0f);
+  EXPECT_FLOAT_EQ(share(1.5f, 1.2f), 1.0f);
+  EXPECT_NEAR(share(2.0f, 1.2f), 0.5f, 1e-6f);
+  EXPECT_GT(share(1.95f, 1.2f), 0.5f);
+  EXPECT_FLOAT_EQ(share(2.5f, 1.2f), 0.0f);
+  EXPECT_FLOAT_EQ(share(2.85f, 1.2f), 0.0f);
   float last = 1;
   for (float d = 1.4f; d <= 2.6f; d += 0.01f) {
-    EXPECT_LE(share(d, 1.0f), last) << d;
-    EXPECT_LT(last - share(d, 1.0f), 0.02f) << "no jump at " << d;  // slope at most 1.5 per s
-    last = share(d, 1.0f);
+    EXPECT_LE(share(d, 1.2f), last) << d;
+    EXPECT_LT(last - share(d, 1.2f), 0.02f) << "no jump at " << d;  // slope at most 1.5 per s
+    last = share(d, 1.2f);
   }
   EXPECT_FLOAT_EQ(share(1.0f, 0.0f), 0.0f) << "colour 0 (the beta table) is not cut";
-  EXPECT_FLOAT_EQ(share(1.0f, 0.4f), 0.4f);
-  EXPECT_FLOAT_EQ(share(2.0f, 0.4f), 0.2f);
-  EXPECT_FLOAT_EQ(share(1.0f, 1.78f), 1.0f) << "from colour 1 on the layer is cut fully";
+  EXPECT_FLOAT_EQ(share(1.0f, 0.5f), 0.0f) << "nor a colour that leaves the wall's normal as it is";
+  EXPECT_FLOAT_EQ(share(1.0f, 0.7f), 0.0f);
+  EXPECT_NEAR(share(1.0f, 0.95f), 0.5f, 1e-6f);
+  EXPECT_NEAR(share(2.0f, 0.95f), 0.25f, 1e-6f);
+  EXPECT_FLOAT_EQ(share(1.0f, 1.78f), 1.0f) << "from colour 1.2 on the layer is cut fully";
+  last = 0;
+  for (float colour = 0.0f; colour <= 2.0f; colour += 0.01f) {
+    EXPECT_GE(share(1.0f, colour), last) << colour;
+    EXPECT_LT(share(1.0f, colour) - last, 0.021f) << "no jump at colour " << colour;
+    last = share(1.0f, colour);
+  }
 }
 
 TEST(RelaxingLiquid, LowAngleHasNoHistoryAt1200Particles) {

@@ -40,10 +40,11 @@ struct WettingConfig {
   /// join the colour field with this weight (by their volume Psi_b / rho0). 0 (the default, as
   /// in Akinci 2013) counts the solid as air, so the liquid-solid interface carries the
   /// curvature term's share of the tension as if it were a free surface; more lowers the
-  /// angle (the normal on a flat wall vanishes near 0.7), and min(1, colour) is the share of
-  /// the curvature force taken out of the liquid's first layers on the solid (the wetted layer,
-  /// surface_tension/wetted_layer.hpp). It acts only with fluid.curvature > 0; the relaxing
-  /// liquid's angles below its beta table are set by it (docs/models.md).
+  /// angle (the normal on a flat wall vanishes near 0.7). Past 0.7 it also takes the curvature
+  /// force out of the liquid's first layers on the solid, a share growing to all of it at 1.2
+  /// (the wetted layer, surface_tension/wetted_layer.hpp). It acts only with
+  /// fluid.curvature > 0; the relaxing liquid's angles below its beta table are set by it
+  /// (docs/models.md).
   float colour = 0.0f;
   /// Target static contact angle [deg] when given in degrees (< 0 when raw constants are used).
   float contact_angle_deg = -1.0f;

@@ -197,8 +197,8 @@ struct World::Impl {
 
   // Per-step scratch (not state): nearest boundary particle of each fluid particle.
   std::vector<int32_t> nearest;
-  // ... and its share c_i of the wetted layer (wetted_layer.hpp), held only while a solid is
-  // coloured and the curvature term is on (layer_cut; empty otherwise).
+  // ... and its share c_i of the wetted layer (wetted_layer.hpp), held only while a solid's
+  // colour takes a part of the cut and the curvature term is on (layer_cut; empty otherwise).
   std::vector<float> layer_share;
   bool layer_cut = false;
   std::vector<uint32_t> order;
@@ -510,7 +510,7 @@ void World::Impl::phase_density() {
   layer_cut = has_boundary && scene.fluid.curvature != 0;
   if (layer_cut) {
     bool coloured = false;
-    for (const SolidWetting& w : wetting) coloured |= w.colour > 0;
+    for (const SolidWetting& w : wetting) coloured |= wetted_layer::colour_weight(w.colour) > 0;
     layer_cut = coloured;
   }
   if (layer_cut) {
