@@ -17,7 +17,7 @@ endfunction()
 # (scripts/sanitize.sh leaves them out under ASan, where they cost 4-5x as much) and that COST,
 # so `ctest -j` starts them first instead of ending on one of them while the other core idles.
 # CTest ignores a name that is not in the suite: after editing, check with `ctest -N -L long`
-# (16 tests).
+# (17 tests).
 set(shizuku_long_tests
   KineticContactAngle.PinsADropUnderAGentlePushThatSlidesWithoutIt 115
   Abe2009.ContactAngleGrowsWithKift 80
@@ -33,6 +33,7 @@ set(shizuku_long_tests
   FreeDrop.RelaxingLiquidRoundsAHemisphereIntoASphere 24
   ViewerHeadless.SkippingBuriedParticlesChangesAlmostNoPixel 24
   KineticContactAngle.SplitsTheAnglesOfAPushedTwoMillimetreDrop 17
+  RelaxingLiquid.FootAt75DegHasTheYoungLaplaceShapeAt1200Particles 20
   FreeDrop.RelaxingLiquidRoundsTheMergedDropUp 15)
 shizuku_apply_costs(shizuku_long_tests LABELS long)
 

@@ -21,6 +21,7 @@
 #include "pushed_drop.hpp"
 #include "shizuku/calibration.hpp"
 #include "shizuku/io/scene_reader.hpp"
+#include "shizuku/young_laplace.hpp"
 #include "surface_tension/wetted_layer.hpp"
 #include "wetting/kinetic_contact_angle.hpp"
 
@@ -786,6 +787,40 @@ TEST(RelaxingLiquid, LowAngleHasNoHistoryAt1200Particles) {
   EXPECT_NEAR(settled[0], settled[1], 5.0f);
   EXPECT_NEAR(settled[0], 45.0f, 5.0f);
   EXPECT_NEAR(settled[1], 45.0f, 5.0f);
+}
+
+TEST(RelaxingLiquid, FootAt75DegHasTheYoungLaplaceShapeAt1200Particles) {
+  // 75 deg asked (colour 0.918 at R/s 6.6, which takes 0.44 of the wetted layer's cut), a 1 mm
+  // drop of 1204 particles put down gently as the validation does (a sphere, damped for the
+  // first half of 0.3 s). With the cut full from colour 1 (min(1, colour), until 2026-12-23)
+  // its foot stood steep: footprint -8.1 % against the Young-Laplace drop of 75 deg, height
+  // -12.7 % against the one of its own footprint. With the share growing from colour 0.7 to
+  // 1.2: +0.2 % and +2.5 % (docs/models.md, "The cut grows with the reversal"). Its fitted
+  // angle, 79.1 deg in this single run, is left to the validation's 4003-particle rows.
+  const float radius = 1.0e-3f, res = 6.6f, s = radius / res;
+  SceneConfig sc = calibration::experiment(res, 0.0f, 0.9f, 15.0f);
+  sc.fluid = relaxing_liquid();
+  sc.simulation.particle_spacing = s;
+  sc.simulation.duration = 0.3f;
+  sc.simulation.settle_time = 0.15f;
+  sc.solids[0].min = {-4 * radius, -6e-4f, -4 * radius};
+  sc.solids[0].max = {4 * radius, 0, 4 * radius};
+  sc.solids[0].wetting.contact_angle_deg = 75;
+  sc.drops[0].center = {0, equivalent_radius(sc.drops[0], s) + s, 0};
+  World w(sc);
+  EXPECT_GT(w.scene().solids[0].wetting.colour, wetted_layer::kCutFromColour);
+  EXPECT_LT(w.scene().solids[0].wetting.colour, wetted_layer::kCutFullColour);
+  run_until(w, sc.simulation.duration);
+  const DropMetrics m = w.measure();
+  const double lc = std::sqrt(0.0728 / (1000 * 9.81));
+  const reference::SessileDrop yl = reference::young_laplace(m.volume, 75.0, lc);
+  const double own = reference::angle_for_footprint(m.volume, m.footprint_radius, lc);
+  const reference::SessileDrop same = reference::young_laplace(m.volume, own, lc);
+  std::printf("fit %.1f deg; footprint %+.1f %%, height against its footprint's drop %+.1f %%\n",
+              double(m.young_laplace_angle), 100 * (m.footprint_radius / yl.footprint_radius - 1),
+              100 * (m.height / same.height - 1));
+  EXPECT_NEAR(m.footprint_radius / yl.footprint_radius, 1.0, 0.06) << "the foot stands steep";
+  EXPECT_NEAR(m.height / same.height, 1.0, 0.07) << "the foot stands steep";
 }
 
 TEST(RelaxingLiquid, WallHoldsTheContactLineAtRestHeight) {
