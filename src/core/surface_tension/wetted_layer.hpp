@@ -20,10 +20,11 @@
 // stands steeper than Young-Laplace's. So the cut grows with the reversal instead of being
 // full from colour 1 on (2026-12-23): at 75 deg (colour 0.91 at 4000 particles, a 0.42) the
 // drops from 1 mm to Bo 5 then have the Young-Laplace shape (the 1 mm drop against the drop of
-// its footprint: -13.6 % -> +1.8 %), and caps of 50 and 100 deg still settle within 3 deg;
-// below about 60 deg (colour 1.2 and more at 4000 particles) the cut is full and the foot
-// stays steep (docs/models.md). At colour 0 (the beta table, the sliding and kinetic curves)
-// the term is not cut at all.
+// its footprint: -13.6 % -> +1.8 %; at 70 deg, a 0.6, too), and caps of 50 and 100 deg still
+// settle within 3 deg. From a share of about 0.85 on (65 deg; full from colour 1.2, about 60
+// deg at 4000 particles) the foot stays steep: at 45 deg a smaller share mends the foot but
+// brings the history back (docs/models.md). At colour 0 (the beta table, the sliding and
+// kinetic curves) the term is not cut at all.
 #pragma once
 
 #include <algorithm>
