@@ -2,10 +2,13 @@
 // defaults as scenes/rest.json, so each test states only what it varies.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
+#include "shizuku/calibration.hpp"
 #include "shizuku/world.hpp"
 
 namespace shizuku::testing {
@@ -41,6 +44,33 @@ struct DropOnPlate {
     return sc;
   }
 };
+
+/// Capillary length of water, sqrt(gamma / (rho g)) [m]: the Young-Laplace references' l_c.
+inline const double kWaterCapillaryLength = std::sqrt(0.0728 / (1000 * 9.81));
+
+/// The validation's sessile drop: a water drop of radius R at resolution R/s, a sphere one
+/// spacing above the calibration experiment's plate (8 R wide), set to `angle_deg`, or with
+/// `material` to that preset (its published static angle and hysteresis). `placement` puts it
+/// at another spot of the plate's boundary lattice (calibration::placement_offset); `gentle`
+/// damps its velocities for the first half of the run (simulation.settle_time, damping "auto").
+inline SceneConfig sessile_drop(float radius, float resolution, float angle_deg, float duration,
+                                const FluidConfig& fluid, bool gentle, int placement = 0,
+                                const std::string& material = {}) {
+  SceneConfig sc = calibration::experiment(resolution, 0.0f, 0.9f, 15.0f);
+  sc.fluid = fluid;
+  const float s = radius / resolution;
+  sc.simulation.particle_spacing = s;
+  sc.simulation.duration = duration;
+  sc.solids[0].min = {-4 * radius, -std::max(3 * s, 6e-4f), -4 * radius};
+  sc.solids[0].max = {4 * radius, 0, 4 * radius};
+  sc.solids[0].wetting.contact_angle_deg = material.empty() ? angle_deg : -1.0f;
+  sc.solids[0].wetting.material = material;
+  const float r = equivalent_radius(sc.drops[0], s);
+  const auto [ox, oz] = calibration::placement_offset(placement);
+  sc.drops[0].center = {ox * s, r + s, oz * s};
+  if (gentle) sc.simulation.settle_time = 0.5f * duration;
+  return sc;
+}
 
 /// A free 1 mm hemisphere (1204 particles, R/s 6.6) of `fluid`, with no gravity and its only
 /// solid 19 mm below (no particle comes near it): a liquid must round it up into a sphere.

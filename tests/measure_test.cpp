@@ -12,6 +12,8 @@
 #include <random>
 #include <vector>
 
+#include "drop_fixture.hpp"
+
 namespace shizuku {
 namespace {
 
@@ -131,7 +133,7 @@ TEST_P(MeasureCap, RecoversAngleHeightFootprintVolume) {
 // lattice (~4000 particles). The cap fit reads them low, increasingly so with the Bond number;
 // the Young–Laplace fit recovers the angle. The printed rows are docs/measurements.md's table.
 TEST(MeasureYoungLaplace, FitRecoversTheAngleOfAFlattenedDrop) {
-  const double lc = std::sqrt(0.0728 / (1000 * 9.81));  // water [m]
+  const double lc = testing::kWaterCapillaryLength;
   std::printf("| R [mm] | Bo | R/s | theta | particles | cap fit | Young-Laplace fit |\n");
   for (double resolution : {10.0, 5.0})  // as the validation's 9.85 and the incline's 4.92
     for (double radius : {1.0e-3, 2.0e-3, 4.0e-3}) {

@@ -797,22 +797,13 @@ TEST(RelaxingLiquid, FootAt75DegHasTheYoungLaplaceShapeAt1200Particles) {
   // -12.7 % against the one of its own footprint. With the share growing from colour 0.7 to
   // 1.2: +0.2 % and +2.5 % (docs/models.md, "The cut grows with the reversal"). Its fitted
   // angle, 79.1 deg in this single run, is left to the validation's 4003-particle rows.
-  const float radius = 1.0e-3f, res = 6.6f, s = radius / res;
-  SceneConfig sc = calibration::experiment(res, 0.0f, 0.9f, 15.0f);
-  sc.fluid = relaxing_liquid();
-  sc.simulation.particle_spacing = s;
-  sc.simulation.duration = 0.3f;
-  sc.simulation.settle_time = 0.15f;
-  sc.solids[0].min = {-4 * radius, -6e-4f, -4 * radius};
-  sc.solids[0].max = {4 * radius, 0, 4 * radius};
-  sc.solids[0].wetting.contact_angle_deg = 75;
-  sc.drops[0].center = {0, equivalent_radius(sc.drops[0], s) + s, 0};
+  const SceneConfig sc = testing::sessile_drop(1.0e-3f, 6.6f, 75.0f, 0.3f, relaxing_liquid(), true);
   World w(sc);
   EXPECT_GT(w.scene().solids[0].wetting.colour, wetted_layer::kCutFromColour);
   EXPECT_LT(w.scene().solids[0].wetting.colour, wetted_layer::kCutFullColour);
   run_until(w, sc.simulation.duration);
   const DropMetrics m = w.measure();
-  const double lc = std::sqrt(0.0728 / (1000 * 9.81));
+  const double lc = testing::kWaterCapillaryLength;
   const reference::SessileDrop yl = reference::young_laplace(m.volume, 75.0, lc);
   const double own = reference::angle_for_footprint(m.volume, m.footprint_radius, lc);
   const reference::SessileDrop same = reference::young_laplace(m.volume, own, lc);

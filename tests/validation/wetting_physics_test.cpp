@@ -47,19 +47,9 @@ DropMetrics settle(float radius, float resolution, float angle_deg, float durati
                    std::vector<std::pair<double, double>>* profile = nullptr,
                    const FluidConfig& fluid = FluidConfig{}, int placement = 0,
                    Deposit deposit = Deposit::kDropped, const std::string& material = {}) {
-  SceneConfig sc = calibration::experiment(resolution, 0.0f, 0.9f, 15.0f);
-  sc.fluid = fluid;
+  const SceneConfig sc = testing::sessile_drop(radius, resolution, angle_deg, duration, fluid,
+                                               deposit == Deposit::kGentle, placement, material);
   const float s = radius / resolution;
-  sc.simulation.particle_spacing = s;
-  sc.simulation.duration = duration;
-  sc.solids[0].min = {-4 * radius, -std::max(3 * s, 6e-4f), -4 * radius};
-  sc.solids[0].max = {4 * radius, 0, 4 * radius};
-  sc.solids[0].wetting.contact_angle_deg = material.empty() ? angle_deg : -1.0f;
-  sc.solids[0].wetting.material = material;
-  const float r = equivalent_radius(sc.drops[0], s);
-  const auto [ox, oz] = calibration::placement_offset(placement);
-  sc.drops[0].center = {ox * s, r + s, oz * s};
-  if (deposit == Deposit::kGentle) sc.simulation.settle_time = 0.5f * duration;  // damping "auto"
   World w(sc);
   testing::run_until(w, duration);
   const DropMetrics m = w.measure();
@@ -78,7 +68,7 @@ DropMetrics settle(float radius, float resolution, float angle_deg, float durati
   return m;
 }
 
-const double kLc = std::sqrt(0.0728 / (1000 * 9.81));  // capillary length of water [m]
+const double kLc = testing::kWaterCapillaryLength;
 
 /// A settled drop's angle as the liquid's tables measure it (calibration::AngleFit): the angle
 /// its target means. And the row's name for it.
