@@ -17,7 +17,7 @@ endfunction()
 # (scripts/sanitize.sh leaves them out under ASan, where they cost 4-5x as much) and that COST,
 # so `ctest -j` starts them first instead of ending on one of them while the other core idles.
 # CTest ignores a name that is not in the suite: after editing, check with `ctest -N -L long`
-# (17 tests).
+# (18 tests).
 set(shizuku_long_tests
   KineticContactAngle.PinsADropUnderAGentlePushThatSlidesWithoutIt 115
   Abe2009.ContactAngleGrowsWithKift 80
@@ -34,6 +34,7 @@ set(shizuku_long_tests
   ViewerHeadless.SkippingBuriedParticlesChangesAlmostNoPixel 24
   KineticContactAngle.SplitsTheAnglesOfAPushedTwoMillimetreDrop 17
   RelaxingLiquid.FootAt75DegHasTheYoungLaplaceShapeAt1200Particles 20
+  RelaxingLiquid.LowAngleHasNoHistoryAt1200Particles 37
   FreeDrop.RelaxingLiquidRoundsTheMergedDropUp 15)
 shizuku_apply_costs(shizuku_long_tests LABELS long)
 
