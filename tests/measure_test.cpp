@@ -130,46 +130,63 @@ TEST_P(MeasureCap, RecoversAngleHeightFootprintVolume) {
 }
 
 // Drops flattened by gravity: the Young–Laplace drop of the angle and volume sampled on the
-// lattice (~4000 particles). The cap fit reads them low, increasingly so with the Bond number;
-// the Young–Laplace fit recovers the angle. The printed rows are docs/measurements.md's table.
-TEST(MeasureYoungLaplace, FitRecoversTheAngleOfAFlattenedDrop) {
+// lattice. Measures it with and without the fit, prints the row of docs/measurements.md's table
+// and checks the fit's angle against theta within `tolerance` and the height within a spacing.
+DropMetrics measure_young_laplace_drop(double radius, double resolution, float theta,
+                                       double tolerance) {
   const double lc = testing::kWaterCapillaryLength;
+  const double volume = 4.0 / 3.0 * kPi * radius * radius * radius;
+  const auto s = static_cast<float>(radius / resolution);
+  const CapSample c =
+      sample_young_laplace_drop(theta, static_cast<float>(volume), s, static_cast<float>(lc));
+  const Cloud cl = cloud_of(c);
+  MeasureInput in = input_of(cl);
+  in.spacing = s;
+  in.particle_volume = s * s * s;
+  in.capillary_length = static_cast<float>(lc);
+  const DropMetrics m = measure_drop(in);
+  std::printf("| %.1f | %.2f | %.0f | %.0f | %zu | %.2f | %.2f |\n", 1e3 * radius,
+              radius * radius / (lc * lc), resolution, theta, c.x.size(), m.contact_angle,
+              m.young_laplace_angle);
+  EXPECT_NEAR(m.young_laplace_angle, theta, tolerance) << "R " << radius << ", " << theta;
+  EXPECT_NEAR(m.height, c.height, s);
+  // The fit leaves the cap fit alone; without gravity towards the plane the gravity-free
+  // drop is the cap; turned off, it reads NaN.
+  in.capillary_length = 0;
+  const DropMetrics flat = measure_drop(in);
+  EXPECT_EQ(flat.contact_angle, m.contact_angle);
+  EXPECT_EQ(flat.young_laplace_angle, flat.contact_angle);
+  in.capillary_length = static_cast<float>(lc);
+  in.fit_young_laplace = false;
+  EXPECT_TRUE(std::isnan(measure_drop(in).young_laplace_angle));
+  return m;
+}
+
+// ~4000 particles at R/s 10, ~520 at 5. The cap fit reads them low, increasingly so with the
+// Bond number; the Young–Laplace fit recovers the angle.
+TEST(MeasureYoungLaplace, FitRecoversTheAngleOfAFlattenedDrop) {
   std::printf("| R [mm] | Bo | R/s | theta | particles | cap fit | Young-Laplace fit |\n");
   for (double resolution : {10.0, 5.0})  // as the validation's 9.85 and the incline's 4.92
-    for (double radius : {1.0e-3, 2.0e-3, 4.0e-3}) {
-      const double volume = 4.0 / 3.0 * kPi * radius * radius * radius;
-      const auto s = static_cast<float>(radius / resolution);
+    for (double radius : {1.0e-3, 2.0e-3, 4.0e-3})
       for (float theta : {45.f, 75.f, 110.f, 150.f}) {
-        const CapSample c =
-            sample_young_laplace_drop(theta, static_cast<float>(volume), s, static_cast<float>(lc));
-        ASSERT_NEAR(double(c.x.size()), 4.0 / 3.0 * kPi * std::pow(resolution, 3),
+        const DropMetrics m =
+            measure_young_laplace_drop(radius, resolution, theta, resolution > 6 ? 2.0 : 7.0);
+        EXPECT_NEAR(double(m.particles), 4.0 / 3.0 * kPi * std::pow(resolution, 3),
                     0.05 * std::pow(resolution, 3) * 4);
-        const Cloud cl = cloud_of(c);
-        MeasureInput in = input_of(cl);
-        in.spacing = s;
-        in.particle_volume = s * s * s;
-        in.capillary_length = static_cast<float>(lc);
-        const DropMetrics m = measure_drop(in);
-        std::printf("| %.0f | %.2f | %.0f | %.0f | %zu | %.2f | %.2f |\n", 1e3 * radius,
-                    radius * radius / (lc * lc), resolution, theta, c.x.size(), m.contact_angle,
-                    m.young_laplace_angle);
-        EXPECT_NEAR(m.young_laplace_angle, theta, resolution > 6 ? 2.0 : 7.0)
-            << "R " << radius << ", " << theta;
-        EXPECT_NEAR(m.height, c.height, s);
         if (radius > 3e-3 && theta > 60) {  // Bo 2.2: the cap fit is off by more than 5 deg
           EXPECT_GT(std::fabs(m.contact_angle - theta), 5.0) << theta;
         }
-        // The fit leaves the cap fit alone; without gravity towards the plane the gravity-free
-        // drop is the cap; turned off, it reads NaN.
-        in.capillary_length = 0;
-        const DropMetrics flat = measure_drop(in);
-        EXPECT_EQ(flat.contact_angle, m.contact_angle);
-        EXPECT_EQ(flat.young_laplace_angle, flat.contact_angle);
-        in.capillary_length = static_cast<float>(lc);
-        in.fit_young_laplace = false;
-        EXPECT_TRUE(std::isnan(measure_drop(in).young_laplace_angle));
       }
-    }
+}
+
+// The validation's puddles: R 6.1 mm (Bond number 5), at R/s 10 (at R/s 5 such a puddle is
+// two layers thick). The cap fit reads a third of the angle or less; the fit is within 2 deg
+// (1.97 at 150 deg).
+TEST(MeasureYoungLaplace, FitRecoversTheAngleOfAPuddle) {
+  for (float theta : {45.f, 75.f, 110.f, 150.f}) {
+    const DropMetrics m = measure_young_laplace_drop(6.1e-3, 10.0, theta, 2.5);
+    EXPECT_LT(m.contact_angle, 0.5 * theta);
+  }
 }
 
 TEST(MeasureCapSweep, AnglesHoldAcrossResolutions) {
