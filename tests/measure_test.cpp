@@ -333,12 +333,14 @@ TEST(MeasureDynamic, VelocityOverridesHintAboveRestSpeed) {
   in.motion_hint = {-1, 0, 0};  // ignored: the drop moves along +x at 1 cm/s
   const DropMetrics m = measure_drop(in);
   EXPECT_NEAR(m.motion_direction.x, 1, 1e-6);
+  EXPECT_TRUE(m.moving);
   EXPECT_NEAR(m.advancing_angle, 120, 6.0);
   EXPECT_NEAR(m.receding_angle, 70, 6.0);
   // Below the rest speed the hint wins.
   d.vx.assign(n, 1e-5f);
   const DropMetrics slow = measure_drop(input_of(d));  // no hint: default t1 = +x
   EXPECT_NEAR(slow.motion_direction.x, 1, 1e-6);
+  EXPECT_FALSE(slow.moving);
   MeasureInput in_slow = input_of(d);
   in_slow.motion_hint = {-1, 0, 0};
   EXPECT_NEAR(measure_drop(in_slow).motion_direction.x, -1, 1e-6);

@@ -541,13 +541,24 @@ int run_command(const RunOptions& opt) {
     char yl[32] = "none";  // no profile fits the drop
     if (std::isfinite(last.young_laplace_angle))
       std::snprintf(yl, sizeof yl, "%.1f", double(last.young_laplace_angle));
+    // A drop at rest has no advancing or receding side: its front and back angles are read
+    // along the push or the plane's first axis, and a shape frozen asymmetric shows there.
+    char dynamic[96];
+    const Vec3 d = last.motion_direction;
+    if (last.moving)
+      std::snprintf(dynamic, sizeof dynamic, "advancing %.1f, receding %.1f",
+                    double(last.advancing_angle), double(last.receding_angle));
+    else
+      std::snprintf(dynamic, sizeof dynamic,
+                    "at rest: front %.1f, back %.1f along (%.2g, %.2g, %.2g)",
+                    double(last.advancing_angle), double(last.receding_angle), double(d.x),
+                    double(d.y), double(d.z));
     std::fprintf(stderr,
-                 "shizuku: drop: contact %.1f deg (Young-Laplace fit %s), advancing %.1f, "
-                 "receding %.1f, height %.3g m, footprint %.3g m; density error %.2f %%; "
-                 "results in %s\n",
-                 double(last.contact_angle), yl, double(last.advancing_angle),
-                 double(last.receding_angle), double(last.height), double(last.footprint_radius),
-                 100.0 * loop.worst_mean_error, out.string().c_str());
+                 "shizuku: drop: contact %.1f deg (Young-Laplace fit %s), %s, height %.3g m, "
+                 "footprint %.3g m; density error %.2f %%; results in %s\n",
+                 double(last.contact_angle), yl, dynamic, double(last.height),
+                 double(last.footprint_radius), 100.0 * loop.worst_mean_error,
+                 out.string().c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nshizuku: run failed: %s\n", e.what());
     return kExitFailure;

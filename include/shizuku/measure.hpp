@@ -32,6 +32,10 @@ struct DropMetrics {
   Vec3 centroid;                   ///< [m]
   Vec3 centroid_velocity;          ///< [m/s]
   Vec3 motion_direction{1, 0, 0};  ///< in-plane unit direction used for advancing/receding
+  /// Whether motion_direction is the drop's own (its in-plane speed above 1e-4 m/s); if not it
+  /// is MeasureInput::motion_hint or the plane's first axis, and advancing / receding are the
+  /// front and back angles of a drop at rest along it.
+  bool moving = false;
 };
 
 struct MeasureInput {

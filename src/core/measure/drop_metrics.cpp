@@ -584,7 +584,8 @@ DropMetrics measure_drop(const MeasureInput& in) {
   const Vec3 v_in = m.centroid_velocity - frame.n * dot(m.centroid_velocity, frame.n);
   const Vec3 hint_in = in.motion_hint - frame.n * dot(in.motion_hint, frame.n);
   Vec3 d = frame.t1;
-  if (length(v_in) > kRestSpeed)
+  m.moving = length(v_in) > kRestSpeed;
+  if (m.moving)
     d = normalized(v_in);
   else if (length(normalized(hint_in)) > 0)
     d = normalized(hint_in);
