@@ -524,10 +524,16 @@ class App {
 
     if (ImGui::CollapsingHeader("Drop", ImGuiTreeNodeFlags_DefaultOpen)) {
       const DropMetrics& m = session_.last_metrics;
-      ImGui::Text("angle %.0f  adv %.0f  rec %.0f deg", m.contact_angle, m.advancing_angle,
-                  m.receding_angle);
+      if (m.moving)
+        ImGui::Text("angle %.0f  adv %.0f  rec %.0f deg", m.contact_angle, m.advancing_angle,
+                    m.receding_angle);
+      else  // no advancing side: the front and back along the push or the plate's first axis
+        ImGui::Text("angle %.0f  front %.0f  back %.0f deg (at rest)", m.contact_angle,
+                    m.advancing_angle, m.receding_angle);
       if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("spherical-cap fit; advancing and receding along the motion");
+        ImGui::SetTooltip(
+            "spherical-cap fit; advancing and receding along the motion, or at rest "
+            "the front and back along the push or the plate's first axis");
       if (std::isfinite(m.young_laplace_angle))
         ImGui::Text("Young-Laplace fit %.0f deg", m.young_laplace_angle);
       else
