@@ -21,10 +21,12 @@
 // full from colour 1 on (2026-12-23): at 75 deg (colour 0.91 at 4000 particles, a 0.42) the
 // drops from 1 mm to Bo 5 then have the Young-Laplace shape (the 1 mm drop against the drop of
 // its footprint: -13.6 % -> +1.8 %; at 70 deg, a 0.6, too), and caps of 50 and 100 deg still
-// settle within 3 deg. From a share of about 0.85 on (65 deg; full from colour 1.2, about 60
-// deg at 4000 particles) the foot stays steep: at 45 deg a smaller share mends the foot but
-// brings the history back (docs/models.md). At colour 0 (the beta table, the sliding and
-// kinetic curves) the term is not cut at all.
+// settle within 3 deg. From a share of about 0.87 on the foot stays steep (65 deg at 0.87;
+// at 45 deg 0.85 is Young-Laplace's, 0.89 steep), and the cut is full from colour 1.2, about
+// 60 deg at 4000 particles: capped at 0.8 it would mend the 45 deg foot, but the colour table's
+// two deposits then land 4.5-9.3 deg apart below about 50 deg (docs/models.md, "A cut that
+// stops short of full"). At colour 0 (the beta table, the sliding and kinetic curves) the term
+// is not cut at all.
 #pragma once
 
 #include <algorithm>
