@@ -24,6 +24,25 @@ TEST(Resources, EstimateMatchesTheWorldItDescribes) {
   EXPECT_EQ(io::check_memory(sc, 8ull << 30), "");
 }
 
+// The estimate is an upper side: a world after its first steps (every buffer of the step
+// allocated, the wetted layer's share too on the relaxing liquid over a coloured solid) uses
+// no more, and not five times less (its grid is sized for any tilt of the plate).
+TEST(Resources, EstimateBoundsTheMemoryOfASteppedWorld) {
+  for (const bool relaxing : {false, true}) {
+    testing::DropOnPlate cfg;
+    cfg.particles = 500;
+    if (relaxing) cfg.wetting.colour = 1.5f;
+    SceneConfig sc = cfg.scene();
+    if (relaxing) sc.fluid = relaxing_liquid();
+    World w(sc);
+    for (int k = 0; k < 3; ++k) w.step();
+    const double used = double(w.memory_bytes());
+    const double estimate = io::estimate_memory(sc).bytes;
+    EXPECT_GE(estimate, used) << (relaxing ? "relaxing" : "cohesive");
+    EXPECT_LT(estimate, 5.0 * used) << (relaxing ? "relaxing" : "cohesive");
+  }
+}
+
 TEST(Resources, AbsurdSceneIsRefusedWithTheNumbers) {
   testing::DropOnPlate cfg;
   SceneConfig sc = cfg.scene();

@@ -18,7 +18,9 @@ struct MemoryEstimate {
 };
 
 /// Bytes per fluid particle: the particle arrays (~100 B), the step's scratch and sort
-/// buffers and the grid keys (World's measured figure is ~200 B, docs/performance.md).
+/// buffers, the grid keys and the wetted layer's share (4 B, on the relaxing liquid over a
+/// coloured solid). World::memory_bytes() reads about 165 B at 20,000 particles, the boundary
+/// included; Resources.EstimateBoundsTheMemoryOfASteppedWorld keeps the estimate above it.
 inline constexpr double kBytesPerFluidParticle = 200;
 /// Bytes per boundary particle: 11 arrays and the sort buffers.
 inline constexpr double kBytesPerBoundaryParticle = 64;
