@@ -11,6 +11,7 @@
 #include <functional>
 #include <string>
 
+#include "shizuku/health.hpp"
 #include "shizuku/world.hpp"
 
 namespace shizuku::io {
@@ -600,7 +601,8 @@ TEST(SceneReaderObj, EmptyAndBrokenMeshes) {
 
 TEST(SceneReader, EveryBundledSceneLoadsAndBuildsItsWorld) {
   // The scenes users start from (README, "Scenes"): each parses, resolves its wetting (degrees
-  // included) and builds a world, so none is left broken by a change of keys or tables.
+  // included) and builds a world that `shizuku run` accepts, so none is left broken by a change
+  // of keys or tables.
   int scenes = 0;
   for (const auto& e :
        std::filesystem::directory_iterator(std::string(SHIZUKU_SOURCE_DIR) + "/scenes")) {
@@ -608,8 +610,11 @@ TEST(SceneReader, EveryBundledSceneLoadsAndBuildsItsWorld) {
     ++scenes;
     SCOPED_TRACE(e.path().string());
     const SceneConfig sc = load_scene(e.path().string());
-    const World w(sc);
+    World w(sc);
     EXPECT_GT(w.boundary().size(), 0u);
+    w.refresh();  // what `shizuku run` checks before its first step: no drop inside a solid
+    const HealthReport health = check_health(w);
+    EXPECT_TRUE(health.ok()) << health.message();
     for (const SolidConfig& solid : w.scene().solids)
       EXPECT_GE(solid.wetting.k_ca, 0.0f) << "k_ca negative or NaN";
     if (sc.name == "flat-push") {  // 20 deg of hysteresis at 90 deg: the incline sweep's k_ca
