@@ -493,8 +493,10 @@ class App {
           changed |= ImGui::SliderFloat("colour", &w.colour, 0.0f, 2.5f, "%.2f");
           puddle_note(w.colour);
         }
+        // By angle the calibration sets beta (the line above shows it), so its slider is one of
+        // the raw constants.
+        changed |= ImGui::SliderFloat("beta", &w.beta, 0.0f, 1.2f, "%.2f");
       }
-      changed |= ImGui::SliderFloat("beta", &w.beta, 0.0f, 1.2f, "%.2f");
       wet_ui_.hysteresis_shown = false;
       if (wet_ui_.model == 1 && wet_ui_.by_angle) {
         // Hysteresis in degrees: k_ca from the sliding-onset calibration (calibration.md), up
