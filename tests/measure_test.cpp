@@ -193,11 +193,13 @@ TEST(MeasureCapSweep, AnglesHoldAcrossResolutions) {
   // The lattice cuts each cap differently; 12 sizes from 3,000 to 9,000 particles sample that.
   for (float theta : {30.f, 90.f, 150.f}) {
     double worst_static = 0, worst_dynamic = 0, worst_footprint = 0, worst_height = 0;
+    double worst_wetted = 0;
     for (int k = 0; k < 12; ++k) {
       const CapSample c = cap(theta, 3000 * std::pow(3.0, k / 11.0));
       const DropMetrics m = measure_drop(input_of(cloud_of(c)));
       worst_footprint =
           std::max(worst_footprint, std::fabs(double{m.footprint_radius} - c.footprint) / kS);
+      worst_wetted = std::max(worst_wetted, std::fabs(double{m.wetted_radius} - c.footprint) / kS);
       worst_height = std::max(worst_height, std::fabs(double{m.height} - c.height) / kS);
       worst_static = std::max(worst_static, std::fabs(m.contact_angle - double{theta}));
       worst_dynamic = std::max({worst_dynamic, std::fabs(m.advancing_angle - double{theta}),
@@ -212,7 +214,11 @@ TEST(MeasureCapSweep, AnglesHoldAcrossResolutions) {
     // line, so they carry more lattice noise than the static sphere fit.
     EXPECT_LT(worst_dynamic, 4.5) << theta;
     EXPECT_LT(worst_height, 0.55) << theta;  // the top particle sits anywhere in its layer
-    EXPECT_LT(worst_footprint, 0.5) << theta;
+    // The footprint is read off the slabs' outline (drop_metrics.cpp), and a lattice cap's
+    // outline is a staircase: 0.48 s at 30 deg, 0.59 s at 150 deg (the slab count, which a
+    // full lattice suits, was within 0.33 s).
+    EXPECT_LT(worst_footprint, 0.65) << theta;
+    EXPECT_LT(worst_wetted, 0.5) << theta;  // the count, on the full slabs it assumes
   }
 }
 
@@ -398,9 +404,10 @@ TEST(MeasureResolution, DisorderedPackingStillMeasures) {
   // (10 random packings per angle). Beside the holes this opens, interior particles score a
   // low filled fraction; the lopsidedness test and the trimmed fits keep them out.
   for (float theta : {30.f, 60.f, 90.f, 120.f, 150.f}) {
-    double worst_static = 0, worst_dynamic = 0;
+    double worst_static = 0, worst_dynamic = 0, worst_footprint = 0;
     for (unsigned seed = 1; seed <= 10; ++seed) {
-      Cloud cl = cloud_of(cap(theta, 6000));
+      const CapSample c = cap(theta, 6000);
+      Cloud cl = cloud_of(c);
       std::mt19937 rng(seed);
       std::uniform_real_distribution<float> jitter(-0.3f * kS, 0.3f * kS);
       for (std::size_t i = 0; i < cl.x.size(); ++i)
@@ -412,11 +419,43 @@ TEST(MeasureResolution, DisorderedPackingStillMeasures) {
       worst_static = std::max(worst_static, std::fabs(m.contact_angle - double{theta}));
       worst_dynamic = std::max({worst_dynamic, std::fabs(m.advancing_angle - double{theta}),
                                 std::fabs(m.receding_angle - double{theta})});
+      worst_footprint =
+          std::max(worst_footprint, std::fabs(double{m.footprint_radius} - c.footprint) / kS);
     }
     std::printf(
         "%3.0f deg cap, jitter 0.3 s, 10 packings: worst |error| static %.2f, "
-        "adv/rec %.2f\n",
-        theta, worst_static, worst_dynamic);
+        "adv/rec %.2f, footprint %.2f s\n",
+        theta, worst_static, worst_dynamic, worst_footprint);
+    EXPECT_LT(worst_footprint, 0.75) << theta;
+  }
+}
+
+TEST(MeasureFootprint, AThinnedBottomLayerLeavesTheContactLine) {
+  // On a weak wall the liquid's bottom layer is thinned evenly, to 0.7-0.8 of a layer at
+  // 150 deg (docs/measurements.md §4). A count of the bottom slabs read that as a disc 19-23 %
+  // too small; the outline of the slabs does not depend on how full they are. Here a quarter of
+  // the bottom layer's particles, drawn at random, is taken out of lattice caps.
+  for (float theta : {60.f, 110.f, 150.f}) {
+    double worst = 0, least_short = 1e9;
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+      const CapSample c = cap(theta, 6000);
+      Cloud cl;
+      std::mt19937 rng(seed);
+      std::bernoulli_distribution drop_out(0.25);
+      for (std::size_t i = 0; i < c.x.size(); ++i) {
+        if (c.y[i] < kS && drop_out(rng)) continue;  // the bottom layer's centres are at s/2
+        cl.x.push_back(c.x[i]), cl.y.push_back(c.y[i]), cl.z.push_back(c.z[i]);
+      }
+      const DropMetrics m = measure_drop(input_of(cl));
+      worst = std::max(worst, std::fabs(double{m.footprint_radius} - c.footprint) / kS);
+      least_short = std::min(least_short, (c.footprint - double{m.wetted_radius}) / kS);
+    }
+    std::printf(
+        "%3.0f deg cap, a quarter of its bottom layer out: footprint within %.2f s, the count "
+        "at least %.2f s short\n",
+        theta, worst, least_short);
+    EXPECT_LT(worst, 1.0) << theta;
+    EXPECT_GT(least_short, 0.5) << theta;  // what the outline is for
   }
 }
 

@@ -17,11 +17,17 @@ struct SurfacePlane {
 };
 
 struct DropMetrics {
-  int particles = 0;           ///< particles in the measured (largest connected) drop
-  float height = 0;            ///< apex height above the liquid's base plane [m]
-  float footprint_radius = 0;  ///< radius of the wetted area (contact-line radius) [m]
-  float volume = 0;            ///< particles x particle volume [m^3]
-  float contact_angle = 0;     ///< static angle from a spherical-cap fit [deg]
+  int particles = 0;  ///< particles in the measured (largest connected) drop
+  float height = 0;   ///< apex height above the liquid's base plane [m]
+  /// Contact-line radius, read off the outline of the two bottom particle slabs [m]
+  float footprint_radius = 0;
+  /// Radius of the disc the two bottom slabs' particles cover at the rest density (the slab
+  /// count, footprint_radius before 2026-12-23): short where the bottom layer is thinned. The
+  /// sliding-onset curves were measured with it as Furmidge's width, so the incline keeps it
+  /// (docs/measurements.md §4) [m]
+  float wetted_radius = 0;
+  float volume = 0;         ///< particles x particle volume [m^3]
+  float contact_angle = 0;  ///< static angle from a spherical-cap fit [deg]
   /// Static angle of the Young–Laplace drop of this volume that fits the surface, under the
   /// gravity along the plane's normal (MeasureInput::capillary_length); the cap fit's angle
   /// where there is none; NaN where no profile fits or MeasureInput::fit_young_laplace is off

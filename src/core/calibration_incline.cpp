@@ -70,7 +70,7 @@ TiltRun tilt_run(const SceneConfig& sc, float tilt_deg, int threads) {
     m = w.measure(downhill, false);
     out.adv += m.advancing_angle;
     out.rec += m.receding_angle;
-    out.width += 2 * m.footprint_radius;
+    out.width += 2 * m.wetted_radius;  // what the shipped retention curves were measured with
     ++frames;
     if (m.centroid.x > x_stop) break;
   }

@@ -25,7 +25,8 @@ constexpr double kSurfaceMoment = 0.05;       // ... and normalised first moment
 constexpr double kSlabHalfWidth = 1.25;       // symmetry-plane slab for the apex [spacings]
 constexpr double kWedgeHalfAngleDeg = 30;     // azimuthal half-width of a half profile [deg]
 constexpr double kLocalHeightFraction = 0.6;  // dynamic angles: profile below this share of H
-constexpr double kRestSpeed = 1e-4;           // below this in-plane speed use the hint [m/s]
+constexpr double kOutlineSlopeMax = 1.7320508075688772;  // |d rho/dz| of a 30 / 150 deg surface
+constexpr double kRestSpeed = 1e-4;  // below this in-plane speed use the hint [m/s]
 
 /// A point in the plane frame: a along t1, z along the normal (height), b along t2.
 struct Local {
@@ -502,11 +503,19 @@ DropMetrics measure_drop(const MeasureInput& in) {
   const double height = z_top - z_b + 0.5 * s;
   m.height = static_cast<float>(height);
 
-  // ---- 4. Footprint: wetted area from the two bottom slabs, extrapolated to the plane ----
-  // A slab of thickness s holding k particles has area k pv / s. The bottom slab alone sees
-  // the section at z_b + s/2, smaller than the contact line for theta < 90 deg and larger
-  // above (by ~(s/2) cot theta); r^2(z) is nearly linear near the plane, so
-  // r0^2 = 1.5 r1^2 - 0.5 r2^2 removes that bias.
+  // ---- 4. Footprint: the contact line, from the outline of the two bottom slabs ----
+  // Where the particles fill the slabs at the rest density, a slab of thickness s holding k
+  // particles has area k pv / s, and r^2(z) is nearly linear near the plane, so
+  // r0^2 = 1.5 r1^2 - 0.5 r2^2 extrapolates the bottom two slabs' areas to the contact line
+  // (the bottom slab alone sees the section at z_b + s/2, off by ~(s/2) cot theta). But the
+  // liquid is layered at a wall, and on a weak one its bottom layer is thinned (to 0.7-0.8 of
+  // a layer at 150 deg), which a count reads as a smaller disc (docs/measurements.md §4). So
+  // the contact line is taken from where the slabs end instead, as a goniometer reads it: in
+  // each of N azimuthal sectors about the drop's axis (one per spacing of the count's
+  // circumference) the outermost particle of each slab; their mean distances and heights give
+  // a line rho(z) through the two slabs, extrapolated to the plane, and the outermost particles
+  // sit s/2 inside the surface along its normal, (s/2) sqrt(1 + (drho/dz)^2) across. The count
+  // stays where the outline cannot be read: a drop less than two slabs high.
   int slab1 = 0, slab2 = 0;
   for (const Local& p : q) {
     if (p.z < z_b + s)
@@ -516,7 +525,38 @@ DropMetrics measure_drop(const MeasureInput& in) {
   }
   const double r1sq = slab1 * pv / s / kPi, r2sq = slab2 * pv / s / kPi;
   const double r0sq = slab2 > 0 ? 1.5 * r1sq - 0.5 * r2sq : r1sq;
-  m.footprint_radius = static_cast<float>(std::sqrt(std::max(r0sq, 0.0)));
+  const double r_count = std::sqrt(std::max(r0sq, 0.0));
+  m.wetted_radius = m.footprint_radius = static_cast<float>(r_count);
+  {
+    const int sectors = std::max(8, static_cast<int>(std::lround(2 * kPi * r_count / s)));
+    std::vector<double> rho(2 * std::size_t(sectors), -1), at(2 * std::size_t(sectors), 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double zz = q[i].z - z_b;
+      if (!core(i) || zz < 0 || zz >= 2 * s) continue;
+      const double da = q[i].a - c.a, db = q[i].b - c.b, r = std::hypot(da, db);
+      const int sector =
+          std::min(sectors - 1, static_cast<int>((std::atan2(db, da) + kPi) / (2 * kPi) * sectors));
+      const std::size_t k = std::size_t(zz >= s) * std::size_t(sectors) + std::size_t(sector);
+      if (r > rho[k]) rho[k] = r, at[k] = zz;
+    }
+    double mean_r[2] = {0, 0}, mean_z[2] = {0, 0};
+    int filled[2] = {0, 0};
+    for (int l = 0; l < 2; ++l)
+      for (int k = 0; k < sectors; ++k)
+        if (const std::size_t j = std::size_t(l * sectors + k); rho[j] >= 0)
+          mean_r[l] += rho[j], mean_z[l] += at[j], ++filled[l];
+    if (filled[0] > 0 && 2 * filled[1] >= filled[0]) {
+      for (int l = 0; l < 2; ++l) mean_r[l] /= filled[l], mean_z[l] /= filled[l];
+      if (mean_z[1] - mean_z[0] > 0.5 * s) {
+        // Read as a surface between 30 and 150 deg only: a steeper step between the slabs is
+        // a film or a foot one layer thick (the cohesive liquid's), whose edge is its outline.
+        const double slope = std::clamp((mean_r[1] - mean_r[0]) / (mean_z[1] - mean_z[0]),
+                                        -kOutlineSlopeMax, kOutlineSlopeMax);
+        const double r0 = mean_r[0] - slope * mean_z[0] + 0.5 * s * std::sqrt(1 + slope * slope);
+        if (r0 > 0) m.footprint_radius = static_cast<float>(r0);
+      }
+    }
+  }
 
   // ---- 5. Liquid-air surface particles ----
   // With w(d) = (1 - d^2/r^2)^2 (zero at r, so lattice ties at d = r do not matter), each
