@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <exception>
 #include <limits>
+#include <numbers>
 #include <utility>
 #include <vector>
 
@@ -25,8 +26,8 @@ constexpr double kSurfaceMoment = 0.05;       // ... and normalised first moment
 constexpr double kSlabHalfWidth = 1.25;       // symmetry-plane slab for the apex [spacings]
 constexpr double kWedgeHalfAngleDeg = 30;     // azimuthal half-width of a half profile [deg]
 constexpr double kLocalHeightFraction = 0.6;  // dynamic angles: profile below this share of H
-constexpr double kOutlineSlopeMax = 1.7320508075688772;  // |d rho/dz| of a 30 / 150 deg surface
-constexpr double kRestSpeed = 1e-4;  // below this in-plane speed use the hint [m/s]
+constexpr double kRestSpeed = 1e-4;           // below this in-plane speed use the hint [m/s]
+constexpr double kOutlineSlopeMax = std::numbers::sqrt3;  // |d rho/dz| of a 30 / 150 deg surface
 
 /// A point in the plane frame: a along t1, z along the normal (height), b along t2.
 struct Local {
