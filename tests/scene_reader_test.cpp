@@ -264,6 +264,14 @@ TEST(SceneReader, HysteresisAndMaterialsResolveToConstants) {
   e = parse_error(one_solid(R"("wetting": {"material": "lotus_leaf"})"));
   EXPECT_NE(e.find("160 deg is outside the calibrated range"), std::string::npos) << e;
   EXPECT_NE(e.find("lotus_leaf"), std::string::npos) << e;
+  // ... and, where the relaxing liquid's table reaches the angle, the error says so
+  EXPECT_NE(e.find(R"(the relaxing liquid ("fluid": {"liquid": "relaxing"}) reaches)"),
+            std::string::npos)
+      << e;
+  // but not past the end of that table too
+  e = parse_error(one_solid(R"("wetting": {"contact_angle_deg": 179})"));
+  EXPECT_NE(e.find("179 deg is outside the calibrated range"), std::string::npos) << e;
+  EXPECT_EQ(e.find("relaxing"), std::string::npos) << e;
   e = parse_error(one_solid(R"("wetting": {"material": "unobtainium"})"));
   EXPECT_NE(e.find("solids[0].wetting.material: unknown material 'unobtainium'"), std::string::npos)
       << e;

@@ -600,13 +600,23 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
   }
   const Table& t = shipped_for(fluid.liquid);
   const auto [lo, hi] = relaxing ? relaxing_angle_range(resolution) : angle_range(t, resolution);
-  if (w.contact_angle_deg < lo || w.contact_angle_deg > hi)
+  if (w.contact_angle_deg < lo || w.contact_angle_deg > hi) {
+    // The cohesive table stops near 110-130 deg; where the relaxing liquid's reaches the angle,
+    // say so, since that is the one-key way to get it (PTFE, superhydrophobic coatings).
+    std::string other;
+    if (!relaxing) {
+      const auto [rlo, rhi] = relaxing_angle_range(resolution);
+      if (w.contact_angle_deg >= rlo && w.contact_angle_deg <= rhi)
+        other = "; the relaxing liquid (\"fluid\": {\"liquid\": \"relaxing\"}) reaches " +
+                fixed1(rlo) + "-" + fixed1(rhi) + " deg there";
+    }
     return key + ".contact_angle_deg: " + num(w.contact_angle_deg) +
            " deg is outside the calibrated range " + fixed1(lo) + "-" + fixed1(hi) +
            " deg for drops of R/s = " + fixed1(resolution, "%.3g") +
            (relaxing ? " of the relaxing liquid" : "") +
            (w.material.empty() ? "" : " (material '" + w.material + "')") +
-           (relaxing ? " (or give beta and colour)" : " (or give k_ift and beta)");
+           (relaxing ? " (or give beta and colour)" : " (or give k_ift and beta)") + other;
+  }
   if (relaxing) {
     const RelaxingWetting rw = relaxing_wetting_for(w.contact_angle_deg, resolution);
     w.beta = rw.beta;
@@ -684,7 +694,7 @@ std::vector<std::string> wetting_notes(const SceneConfig& sc) {
   }
   // The relaxing liquid's low angles (the solid's colour) hold for drops up to about Bo 1; a
   // puddle set below about 60 deg settles steeper (docs/validation.md: 45 deg asked at Bo 5
-  // settled at 57 deg, 75 deg at 78 deg).
+  // settled at 57 deg, 75 deg at 83 deg).
   if (!(sc.fluid.curvature > 0)) return notes;  // the colour only enters the curvature's normals
   const double bond = scene_bond_number(sc);
   for (std::size_t i = 0; i < sc.solids.size() && bond >= kColourNoteBond; ++i) {
