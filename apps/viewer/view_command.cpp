@@ -476,6 +476,13 @@ class App {
           ImGui::Text("-> k_ift %.3f (table at R/s %.1f, beta %.2f, c %.0f)",
                       double(calibration::value_for(table, wet_ui_.angle, res)), double(res),
                       double(table.beta), double(table.c));
+          // The liquid is fixed for a session; say which one reaches beyond this slider (as
+          // the scene reader's error does).
+          const auto [rlo, rhi] = calibration::relaxing_angle_range(res);
+          ImGui::TextWrapped(
+              "the relaxing liquid reaches %.0f-%.0f deg here (restart with --set "
+              "fluid.liquid=relaxing)",
+              double(rlo), double(rhi));
           // As `shizuku run` notes it (calibration::wetting_notes): large drops of this liquid
           // settle far from the angle asked.
           const double bond = calibration::scene_bond_number(scene);
