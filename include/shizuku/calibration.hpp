@@ -251,8 +251,8 @@ SceneConfig incline_experiment_with_k_ca(float k_ca, LiquidModel liquid = Liquid
                                          float angle_deg = -1.0f, int placement = 0);
 
 /// One tilt of the sliding experiment: settled 0.2 s on the level plate, tilted (gravity
-/// turned about z, downhill +x), 0.15 s for the transient, then measured over a 0.3 s window
-/// in 30 frames (shortened if the drop nears the plate's end). It counts as sliding if its
+/// turned about z, downhill +x), `transient` (0.15 s) for the transient, then measured over a 0.3 s
+/// window in 30 frames (shortened if the drop nears the plate's end). It counts as sliding if its
 /// centroid moved downhill more than half a spacing over the window (0.67 mm/s for the 2 mm
 /// drop): drops held by the kinetic term creep at 1-3 mm/s before they run, so the definition
 /// of sliding matters to a few degrees, and the table and the validation share this one.
@@ -264,7 +264,15 @@ struct TiltRun {
   double weight = 0;                   ///< m g of the drop [N]
   double k_ca = 0;                     ///< the kinetic constant the run used [gamma s]
 };
-TiltRun tilt_run(const SceneConfig& scene, float tilt_deg, int threads = 0);
+/// The transient before the window that sliding_onset and the sliding-onset curves use [s].
+inline constexpr double kTiltTransient = 0.15;
+/// A transient long enough for the angles of a creeping drop [s]: its advancing - receding
+/// keeps growing for 0.3-0.5 s after the tilt (the relaxing PTFE drop just above its onset:
+/// 6-7 deg over the first 0.25 s, 18 deg from 0.3 s on; docs/calibration.md, "Sliding onsets
+/// as means"), so Furmidge's k is formed from a run with this one.
+inline constexpr double kSteadyTiltTransient = 0.6;
+TiltRun tilt_run(const SceneConfig& scene, float tilt_deg, int threads = 0,
+                 double transient = kTiltTransient);
 
 /// The critical tilt by bisection between 5 and 50 deg until the bracket is under
 /// `precision_deg`: `held` is the steepest run that held, `slid` the gentlest that slid.

@@ -42,8 +42,8 @@ SceneConfig incline_experiment_with_k_ca(float k_ca, LiquidModel liquid, float r
   return sc;
 }
 
-TiltRun tilt_run(const SceneConfig& sc, float tilt_deg, int threads) {
-  constexpr double kSettle = 0.2, kTransient = 0.15, kWindow = 0.3;  // [s]
+TiltRun tilt_run(const SceneConfig& sc, float tilt_deg, int threads, double transient) {
+  constexpr double kSettle = 0.2, kWindow = 0.3;  // [s]
   constexpr int kFrames = 30;
   constexpr float kDeg = std::numbers::pi_v<float> / 180.0f;
   World w(sc);
@@ -54,7 +54,7 @@ TiltRun tilt_run(const SceneConfig& sc, float tilt_deg, int threads) {
   run_until(kSettle);
   const float g = length(sc.simulation.gravity);
   w.set_gravity({g * std::sin(tilt_deg * kDeg), -g * std::cos(tilt_deg * kDeg), 0});
-  run_until(kSettle + kTransient);
+  run_until(kSettle + transient);
   const Vec3 downhill{1, 0, 0};
   // Only the angles along the slope and the width are read: no Young–Laplace fit.
   DropMetrics m = w.measure(downhill, false);

@@ -128,7 +128,10 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
   // own angles and width as it starts to slide (the gentlest tilt that moved it, where it
   // creeps at a few mm/s; the pinned drop's angles are no guide: it holds with its contact
   // line frozen in whatever shape it settled to). k is the ratio of their sums, so that one
-  // placement whose two angles happen to nearly agree does not dominate it.
+  // placement whose two angles happen to nearly agree does not dominate it. The angles and
+  // width are read from that tilt run again with the longer transient
+  // (calibration::kSteadyTiltTransient): a creeping drop's advancing - receding grows for
+  // 0.3-0.5 s after the tilt, and the bisection's window opens 0.15 s after it.
   std::vector<calibration::Onset> onsets;
   double driving = 0, pinning = 0, weight = 0;
   for (int p = 0; p < placements; ++p) {
@@ -137,14 +140,19 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
     std::printf("placement %d (offset %.3f s, %.3f s):\n", p, double(ox), double(oz));
     const calibration::Onset o = onset(sp);
     ASSERT_TRUE(o.bracketed) << "placement " << p;
-    const TiltRun& hi = o.slid;
+    const TiltRun hi = calibration::tilt_run(sp, o.slid.tilt, 0, calibration::kSteadyTiltTransient);
+    std::printf("  again, %.2f s after the tilt:\n", calibration::kSteadyTiltTransient);
+    print(hi);
     const double alpha_c = o.critical();
-    driving += o.held.weight * std::sin(alpha_c * kDeg);
+    const double load = o.held.weight * std::sin(alpha_c * kDeg);
+    driving += load;
     pinning += gamma * hi.width * (cosd(hi.rec) - cosd(hi.adv));
     weight += o.held.weight / placements;
-    std::printf("placement %d: critical tilt %.2f deg, Furmidge k %.2f\n", p, alpha_c,
-                o.held.weight * std::sin(alpha_c * kDeg) /
-                    (gamma * hi.width * (cosd(hi.rec) - cosd(hi.adv))));
+    std::printf(
+        "placement %d: critical tilt %.2f deg, Furmidge k %.2f (%.2f from the bisection's "
+        "window)\n",
+        p, alpha_c, load / (gamma * hi.width * (cosd(hi.rec) - cosd(hi.adv))),
+        load / (gamma * o.slid.width * (cosd(o.slid.rec) - cosd(o.slid.adv))));
     onsets.push_back(o);
   }
   // The mean critical tilt, its sd and the mean width of the drops that held: the same mean
