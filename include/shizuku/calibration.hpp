@@ -268,7 +268,7 @@ struct TiltRun {
 inline constexpr double kTiltTransient = 0.15;
 /// A transient long enough for the angles of a creeping drop [s]: its advancing - receding
 /// keeps growing for 0.3-0.5 s after the tilt (the relaxing PTFE drop just above its onset:
-/// 6-7 deg over the first 0.2 s, 18 deg from 0.3 s on; docs/calibration.md, "Sliding onsets
+/// 3-7 deg over the first 0.2 s, 18 deg from 0.3 s on; docs/calibration.md, "Sliding onsets
 /// as means"), so Furmidge's k is formed from a run with this one.
 inline constexpr double kSteadyTiltTransient = 0.6;
 TiltRun tilt_run(const SceneConfig& scene, float tilt_deg, int threads = 0,
