@@ -251,11 +251,12 @@ SceneConfig incline_experiment_with_k_ca(float k_ca, LiquidModel liquid = Liquid
                                          float angle_deg = -1.0f, int placement = 0);
 
 /// One tilt of the sliding experiment: settled 0.2 s on the level plate, tilted (gravity
-/// turned about z, downhill +x), `transient` (0.15 s) for the transient, then measured over a 0.3 s
-/// window in 30 frames (shortened if the drop nears the plate's end). It counts as sliding if its
-/// centroid moved downhill more than half a spacing over the window (0.67 mm/s for the 2 mm
-/// drop): drops held by the kinetic term creep at 1-3 mm/s before they run, so the definition
-/// of sliding matters to a few degrees, and the table and the validation share this one.
+/// turned about z, downhill +x), `transient` for the transient (kTiltTransient, 0.15 s, unless
+/// given), then measured over a 0.3 s window in 30 frames (shortened if the drop nears the plate's
+/// end). It counts as sliding if its centroid moved downhill more than half a spacing over the
+/// window (0.67 mm/s for the 2 mm drop): drops held by the kinetic term creep at 1-3 mm/s before
+/// they run, so the definition of sliding matters to a few degrees, and the table and the
+/// validation share this one.
 struct TiltRun {
   float tilt = 0;  ///< [deg]
   bool slid = false;

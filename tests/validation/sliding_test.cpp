@@ -134,6 +134,10 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
   // 0.3-0.5 s after the tilt, and the bisection's window opens 0.15 s after it.
   std::vector<calibration::Onset> onsets;
   double driving = 0, pinning = 0, weight = 0;
+  // gamma w (cos th_R - cos th_A): what a run's own angles and width hold by Furmidge, k = 1
+  auto held_by_angles = [gamma](const TiltRun& r) {
+    return gamma * r.width * (cosd(r.rec) - cosd(r.adv));
+  };
   for (int p = 0; p < placements; ++p) {
     const SceneConfig sp = scene(p);
     const auto [ox, oz] = calibration::placement_offset(p);
@@ -146,13 +150,12 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
     const double alpha_c = o.critical();
     const double load = o.held.weight * std::sin(alpha_c * kDeg);
     driving += load;
-    pinning += gamma * hi.width * (cosd(hi.rec) - cosd(hi.adv));
+    pinning += held_by_angles(hi);
     weight += o.held.weight / placements;
     std::printf(
         "placement %d: critical tilt %.2f deg, Furmidge k %.2f (%.2f from the bisection's "
         "window)\n",
-        p, alpha_c, load / (gamma * hi.width * (cosd(hi.rec) - cosd(hi.adv))),
-        load / (gamma * o.slid.width * (cosd(o.slid.rec) - cosd(o.slid.adv))));
+        p, alpha_c, load / held_by_angles(hi), load / held_by_angles(o.slid));
     onsets.push_back(o);
   }
   // The mean critical tilt, its sd and the mean width of the drops that held: the same mean
