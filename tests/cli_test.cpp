@@ -280,7 +280,7 @@ TEST_F(Cli, ColourSetPuddleIsNoted) {
   const auto s = nlohmann::json::parse(in);
   ASSERT_EQ(s["notes"].size(), 1u);
   EXPECT_NE(s["notes"][0].get<std::string>().find("solids[0] (plate)"), std::string::npos);
-  EXPECT_GE(s["wetting"][0]["colour"].get<double>(), 1.25);  // kColourNoteColour
+  EXPECT_GE(s["wetting"][0]["colour"].get<double>(), 0.7);  // kColourNoteColour
   // The relaxing liquid's tables are measured by the Young-Laplace fit: that is the angle its
   // target means.
   EXPECT_EQ(s["wetting"][0]["calibrated_by"], "young-laplace");

@@ -481,18 +481,22 @@ TEST(ContactAngleTable, RelaxingLiquidTakesLowAnglesFromTheSolidsColour) {
 
 TEST(ContactAngleTable, LowColourAnglesAreNotedOnPuddlesOnly) {
   // The relaxing liquid's colour-set angles keep no deposit history (the wetted layer), so a
-  // 1 mm drop at 45 deg gets no note; a puddle (Bo 5) set below about 60 deg settles steeper
-  // (docs/validation.md), and the run says so, naming the solid and its colour.
+  // 1 mm drop at 45 deg gets no note; a puddle (Bo 5) whose colour the wetted layer cuts
+  // (above 0.7, below about 90 deg) settles steeper (docs/calibration.md), and the run says so,
+  // naming the solid and its colour.
   SceneConfig sc = calibration::relaxing_experiment(9.85f, 0.9f, 45.0f, 1.48f);
   EXPECT_TRUE(calibration::wetting_notes(sc).empty()) << "Bo 0.13: no note";
   sc.simulation.particle_spacing = 6.1e-3f / 9.85f;  // the same drop at 6.1 mm: Bo 5
   std::vector<std::string> notes = calibration::wetting_notes(sc);
   ASSERT_EQ(notes.size(), 1u);
-  EXPECT_NE(notes[0].find("solids[0] (plate): colour 1.48 sets an angle below about 60 deg"),
+  EXPECT_NE(notes[0].find("solids[0] (plate): colour 1.48 sets an angle below about 90 deg"),
             std::string::npos)
       << notes[0];
   EXPECT_NE(notes[0].find("Bond number 5"), std::string::npos) << notes[0];
-  sc.solids[0].wetting.colour = 1.0f;  // about 75 deg: its puddle is within 3 deg
+  EXPECT_NE(notes[0].find("\"cap_angle_deg\": 20"), std::string::npos) << notes[0];
+  sc.solids[0].wetting.colour = 0.91f;  // 75 deg at R/s 9.85: its puddle settled at 83 deg
+  EXPECT_EQ(calibration::wetting_notes(sc).size(), 1u);
+  sc.solids[0].wetting.colour = 0.65f;  // 90 deg, uncut: its puddle settled at 93.5 deg
   EXPECT_TRUE(calibration::wetting_notes(sc).empty());
   sc.solids[0].wetting.colour = 1.48f;
   sc.solids[0].wetting.model = WettingModel::kNone;  // the wall only repels: colour ignored

@@ -446,14 +446,14 @@ class App {
       changed |= ImGui::Combo("model", &wet_ui_.model, models, 4);
       changed |= ImGui::Checkbox("by contact angle", &wet_ui_.by_angle);
       // As `shizuku run` notes it (calibration::wetting_notes): a colour-set angle below about
-      // 60 deg on a drop this large settles steeper.
+      // 90 deg on a drop this large settles steeper.
       auto puddle_note = [this](float colour) {  // model none (3) ignores the colour
         const double bond = calibration::scene_bond_number(session_.world().scene());
-        if (wet_ui_.model != 3 && colour >= calibration::kColourNoteColour &&
+        if (wet_ui_.model != 3 && colour > calibration::kColourNoteColour &&
             bond >= calibration::kColourNoteBond)
           ImGui::TextWrapped(
               "Bond number %.2g: a drop this large settles steeper than a colour-set angle below "
-              "about 60 deg (45 deg asked at Bo 5: 57 deg in the validation)",
+              "about 90 deg (at Bo 5: 75 deg asked settles at 83, 45 at 57 from a sphere)",
               bond);
       };
       if (wet_ui_.by_angle) {

@@ -330,10 +330,15 @@ SceneConfig relaxing_experiment(float resolution, float beta, float cap_deg, flo
 /// the colour table's colour-0 row is that row's experiment.
 inline constexpr float kRelaxingColourBeta = 0.9f;
 inline constexpr float kRelaxingCaps[2] = {45.0f, 110.0f};
-/// The relaxing liquid's colour-set angles below about 60 deg (colour 1.25 and more at R/s
-/// 4.9-9.85) are noted for drops of Bond number kColourNoteBond and more (wetting_notes): at
-/// Bo 5 the validation's 45 deg drop settles at 57 deg, while at Bo 1 it is within 1 deg.
-inline constexpr float kColourNoteColour = 1.25f;
+/// The relaxing liquid's colour-set angles that the wetted layer cuts (colour above 0.7,
+/// wetted_layer::kCutFromColour: below about 90 deg at R/s 9.85) are noted for drops of Bond
+/// number kColourNoteBond and more (wetting_notes). At Bo 5, put down as a sphere, 45, 60 and
+/// 75 deg settle at 57, 63 and 83 deg, while 90 and 100 deg (colours 0.65 and 0.51, uncut)
+/// settle within 4 deg, and at Bo 1 every one is within 1 deg (docs/calibration.md, "Puddles
+/// of the colour-set angles"). Until 2026-12-24 the note began at colour 1.25 (about 60 deg),
+/// measured before the cut grew with the colour; since then 75 deg had settled at 83 deg
+/// unnoted.
+inline constexpr float kColourNoteColour = 0.7f;
 inline constexpr double kColourNoteBond = 2.0;
 /// Bond number rho g R^2 / gamma of a scene's largest drop (R from scene_resolution), with the
 /// magnitude of its gravity.
@@ -345,7 +350,7 @@ inline constexpr double kCohesiveNoteBond = 0.5;
 /// One line per solid whose wetting does not give what was asked for a known reason, measured:
 /// on the cohesive liquid, an angle in degrees (contact_angle_deg or a material) for a drop of
 /// Bond number kCohesiveNoteBond or more (its yield stress: such drops settle tens of degrees
-/// off); on a liquid with a curvature term, a colour of kColourNoteColour or more on a drop of
+/// off); on a liquid with a curvature term, a colour above kColourNoteColour on a drop of
 /// Bond number kColourNoteBond or more (it settles steeper), naming the solid and its colour.
 /// Empty for every other scene.
 std::vector<std::string> wetting_notes(const SceneConfig& scene);

@@ -11,6 +11,7 @@
 
 #include "contact_angle_calibration_data.hpp"  // k*CalibrationCsv, generated from data/
 #include "shizuku/measure.hpp"
+#include "surface_tension/wetted_layer.hpp"
 #include "wetting/materials.hpp"
 
 namespace shizuku::calibration {
@@ -693,19 +694,23 @@ std::vector<std::string> wetting_notes(const SceneConfig& sc) {
     return notes;
   }
   // The relaxing liquid's low angles (the solid's colour) hold for drops up to about Bo 1; a
-  // puddle set below about 60 deg settles steeper (docs/validation.md: 45 deg asked at Bo 5
-  // settled at 57 deg, 75 deg at 83 deg).
+  // puddle whose colour the wetted layer cuts (below about 90 deg) settles steeper
+  // (docs/calibration.md, "Puddles of the colour-set angles": at Bo 5, 45 deg asked settled at
+  // 57 deg from a sphere and 44-47 deg from a cap spread past its footprint, 75 deg at 83 deg
+  // from either).
+  static_assert(kColourNoteColour == wetted_layer::kCutFromColour, "the note starts with the cut");
   if (!(sc.fluid.curvature > 0)) return notes;  // the colour only enters the curvature's normals
   const double bond = scene_bond_number(sc);
   for (std::size_t i = 0; i < sc.solids.size() && bond >= kColourNoteBond; ++i) {
     const WettingConfig& w = sc.solids[i].wetting;
-    if (w.model == WettingModel::kNone || !(w.colour >= kColourNoteColour)) continue;
+    if (w.model == WettingModel::kNone || !(w.colour > kColourNoteColour)) continue;
     char line[512];
     std::snprintf(line, sizeof line,
-                  "solids[%zu] (%s): colour %.3g sets an angle below about 60 deg, and a drop "
-                  "this large (Bond number %.2g) settles steeper than that: in the validation "
-                  "45 deg asked at Bond number 5 settled at 57 deg (docs/validation.md, the "
-                  "relaxing puddle rows)",
+                  "solids[%zu] (%s): colour %.3g sets an angle below about 90 deg, and a drop "
+                  "this large (Bond number %.2g) settles steeper than that: at Bond number 5, "
+                  "75 deg asked settled at 83 deg, and 45 deg at 57 deg put down as a sphere "
+                  "but at 44-47 deg put down spread past its footprint (\"cap_angle_deg\": 20) "
+                  "(docs/calibration.md, \"Puddles of the colour-set angles\")",
                   i, sc.solids[i].name.c_str(), double(w.colour), bond);
     notes.emplace_back(line);
   }
