@@ -270,8 +270,8 @@ struct Where {
   std::string material;
   std::string group = "young-laplace", shape_group = "shape";
 };
-void shape_rows(float target, float radius, const FluidConfig& fluid, Deposit deposit,
-                const std::string& tag, const std::string& prefix, const Where& where = {}) {
+DropMetrics shape_rows(float target, float radius, const FluidConfig& fluid, Deposit deposit,
+                       const std::string& tag, const std::string& prefix, const Where& where = {}) {
   const float duration = radius < 2e-3f ? 0.3f : 0.5f;
   std::vector<std::pair<double, double>> outline;
   const DropMetrics m = settle(radius, where.resolution, target, duration, &outline, fluid, 0,
@@ -331,13 +331,17 @@ void shape_rows(float target, float radius, const FluidConfig& fluid, Deposit de
         out << 1e3 * d->r[i] << " " << 1e3 * (d->height - d->z[i]) << "\n";
     }
   }
+  return m;
 }
 
-// The shape rows of one target angle at Bond numbers 0.14, 1 and 5 (R = 1, 2.7, 6.1 mm).
-void shapes_at(float target, const FluidConfig& fluid, Deposit deposit, const std::string& tag,
-               const std::string& prefix) {
+// The shape rows of one target angle at Bond numbers 0.14, 1 and 5 (R = 1, 2.7, 6.1 mm); the
+// settled puddle (6.1 mm) is returned.
+DropMetrics shapes_at(float target, const FluidConfig& fluid, Deposit deposit,
+                      const std::string& tag, const std::string& prefix) {
+  DropMetrics puddle;
   for (float radius : {1.0e-3f, 2.7e-3f, 6.1e-3f})
-    shape_rows(target, radius, fluid, deposit, tag, prefix);
+    puddle = shape_rows(target, radius, fluid, deposit, tag, prefix);
+  return puddle;
 }
 
 // The cohesive liquid at four angles (45-125 deg, within the range its table reaches at 4000
@@ -363,8 +367,44 @@ TEST(WettingValidation, ShapesMatchYoungLaplaceAt125Deg) {
 // The relaxing liquid. Its drops are deposited gently (Deposit): its tables were measured from
 // caps, not from a dropped sphere, and below the beta table a dropped drop lands with a flat top
 // (45 deg, 4003 p: height -18.5 %; docs/scene_format.md, "When to settle").
-void relaxing_shapes(float target) {
-  shapes_at(target, relaxing_liquid(), Deposit::kGentle, "relaxing (gentle), ", "relaxing_");
+DropMetrics relaxing_shapes(float target) {
+  return shapes_at(target, relaxing_liquid(), Deposit::kGentle, "relaxing (gentle), ", "relaxing_");
+}
+
+// Whether the relaxing puddle (6.1 mm, Bo 5) of a colour-set angle keeps its deposit: the
+// puddle of the shape rows, put down gently as a sphere, against the same drop put down gently
+// as a spherical cap whose footprint is 8 % wider than the Young-Laplace drop's at the target,
+// so that it has to recede. A liquid with no history settles both at one angle, as the 1 mm
+// drops of the colour table nearly do (its caps of 45 and 110 deg within 3.1 deg at 37 of its
+// 39 points; at 45 deg asked, caps of 25 and 70 deg within 1.8 deg). The probes of
+// 2026-12-24 (docs/calibration.md, "Puddles of the colour-set angles"): at 45 deg 56.7 and
+// 46.5 deg at 0.5 s (54.6 and 44.0 at 1.5 s, both at rest), at 75 deg 83.6 and 83.3.
+void puddle_deposit_row(float target, const DropMetrics& from_sphere) {
+  const double v = from_sphere.volume;
+  const double wide = 1.08 * reference::young_laplace(v, target, kLc).footprint_radius;
+  double lo = 5, hi = target;  // the cap's footprint shrinks as its angle grows
+  for (int it = 0; it < 40; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (reference::spherical_cap(v, mid).footprint_radius > wide ? lo : hi) = mid;
+  }
+  const float cap = float(0.5 * (lo + hi));
+  constexpr float kRadius = 6.1e-3f, kDuration = 0.5f;
+  SceneConfig sc =
+      testing::sessile_drop(kRadius, 9.85f, target, kDuration, relaxing_liquid(), true);
+  sc.drops[0].cap_angle_deg = cap;
+  sc.drops[0].center = {0, sc.simulation.particle_spacing, 0};  // base one spacing up
+  World w(sc);
+  testing::run_until(w, kDuration);
+  const DropMetrics m = w.measure();
+  char name[200];
+  std::snprintf(name, sizeof name,
+                "relaxing (gentle), Bo %.2f, target %.0f deg (%d p): from a sphere %.1f deg, from "
+                "a %.1f deg cap 8 %% wider %.1f deg",
+                reference::bond_number(v, kLc), double(target), m.particles,
+                double(from_sphere.young_laplace_angle), double(cap),
+                double(m.young_laplace_angle));
+  record({"puddle", name, "angle difference (Young-Laplace fit)",
+          from_sphere.young_laplace_angle - m.young_laplace_angle, 0.0, 5.0, false});
 }
 
 // At two angles of its beta table.
@@ -376,10 +416,10 @@ TEST(RelaxingValidation, ShapesMatchYoungLaplace) {
 // And at two angles below it, set by the solid's colour (data/relaxing_colour_calibration.csv);
 // one test each, so that ctest -j runs them side by side.
 TEST(RelaxingValidation, ShapesMatchYoungLaplaceAt45Deg) {
-  relaxing_shapes(45.0f);
+  puddle_deposit_row(45.0f, relaxing_shapes(45.0f));
 }
 TEST(RelaxingValidation, ShapesMatchYoungLaplaceAt75Deg) {
-  relaxing_shapes(75.0f);
+  puddle_deposit_row(75.0f, relaxing_shapes(75.0f));
 }
 
 // And at 150 deg (beta about 0.5 by the Young-Laplace fit), the end of the 45-150 deg grid.
