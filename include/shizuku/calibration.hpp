@@ -334,10 +334,10 @@ inline constexpr float kRelaxingCaps[2] = {45.0f, 110.0f};
 /// wetted_layer::kCutFromColour: below about 90 deg at R/s 9.85) are noted for drops of Bond
 /// number kColourNoteBond and more (wetting_notes). At Bo 5, put down as a sphere, 45, 60 and
 /// 75 deg settle at 57, 63 and 83 deg, while 90 and 100 deg (colours 0.65 and 0.51, uncut)
-/// settle within 4 deg, and at Bo 1 every one is within 1 deg (docs/calibration.md, "Puddles
-/// of the colour-set angles"). Until 2026-12-24 the note began at colour 1.25 (about 60 deg),
-/// measured before the cut grew with the colour; since then 75 deg had settled at 83 deg
-/// unnoted.
+/// settle within 4 deg; at Bo 1 the validation's 45 and 75 deg drops are within 1 deg
+/// (docs/calibration.md, "Puddles of the colour-set angles"). Until 2026-12-24 the note began at
+/// colour 1.25 (about 60 deg), measured before the cut grew with the colour; since then 75 deg had
+/// settled at 83 deg unnoted.
 inline constexpr float kColourNoteColour = 0.7f;
 inline constexpr double kColourNoteBond = 2.0;
 /// Bond number rho g R^2 / gamma of a scene's largest drop (R from scene_resolution), with the

@@ -696,7 +696,7 @@ std::vector<std::string> wetting_notes(const SceneConfig& sc) {
   // The relaxing liquid's low angles (the solid's colour) hold for drops up to about Bo 1; a
   // puddle whose colour the wetted layer cuts (below about 90 deg) settles steeper
   // (docs/calibration.md, "Puddles of the colour-set angles": at Bo 5, 45 deg asked settled at
-  // 57 deg from a sphere and 44-47 deg from a cap spread past its footprint, 75 deg at 83 deg
+  // 57 deg from a sphere and 44-47 deg from a cap spread past its footprint, 75 deg at 80-84 deg
   // from either).
   static_assert(kColourNoteColour == wetted_layer::kCutFromColour, "the note starts with the cut");
   if (!(sc.fluid.curvature > 0)) return notes;  // the colour only enters the curvature's normals
