@@ -163,14 +163,20 @@ TEST(WettingValidation, FreeHemisphereRoundsUpIntoASphere) {
           free_hemisphere_aspect(relaxing_liquid()), 1.0, 0.1, false, ""});
 }
 
-/// Settled angle of a 1 mm drop (1204 particles) deposited as a cap of `cap_deg`, by the fit
-/// of the liquid's tables.
-float settled_from_cap(SceneConfig sc, float cap_deg) {
+/// The drop of `sc` deposited as a cap of `cap_deg` (its base one spacing above the plate at
+/// the origin), settled for `duration`.
+DropMetrics settle_from_cap(SceneConfig sc, float cap_deg, double duration) {
   sc.drops[0].cap_angle_deg = cap_deg;
   sc.drops[0].center = {0, sc.simulation.particle_spacing, 0};  // base one spacing up
   World w(sc);
-  testing::run_until(w, 0.3);
-  const float a = table_angle(w.measure(), sc.fluid);
+  testing::run_until(w, duration);
+  return w.measure();
+}
+
+/// Settled angle of a 1 mm drop (1204 particles) deposited as a cap of `cap_deg`, by the fit
+/// of the liquid's tables.
+float settled_from_cap(const SceneConfig& sc, float cap_deg) {
+  const float a = table_angle(settle_from_cap(sc, cap_deg, 0.3), sc.fluid);
   std::printf("deposited as a %.0f deg cap: settled at %.1f deg\n", double(cap_deg), double(a));
   return a;
 }
@@ -389,13 +395,9 @@ void puddle_deposit_row(float target, const DropMetrics& from_sphere) {
   }
   const float cap = float(0.5 * (lo + hi));
   constexpr float kRadius = 6.1e-3f, kDuration = 0.5f;
-  SceneConfig sc =
-      testing::sessile_drop(kRadius, 9.85f, target, kDuration, relaxing_liquid(), true);
-  sc.drops[0].cap_angle_deg = cap;
-  sc.drops[0].center = {0, sc.simulation.particle_spacing, 0};  // base one spacing up
-  World w(sc);
-  testing::run_until(w, kDuration);
-  const DropMetrics m = w.measure();
+  const DropMetrics m = settle_from_cap(
+      testing::sessile_drop(kRadius, 9.85f, target, kDuration, relaxing_liquid(), true), cap,
+      kDuration);
   char name[200];
   std::snprintf(name, sizeof name,
                 "relaxing (gentle), Bo %.2f, target %.0f deg (%d p): from a sphere %.1f deg, from "
