@@ -59,6 +59,16 @@ struct Image {
   }
 };
 
+/// The x of the centroid of the fluid's (red or blue) pixels; -1 if there are none.
+double fluid_centroid_x(const Image& im) {
+  double sx = 0;
+  long n = 0;
+  for (int y = 0; y < im.h; ++y)
+    for (int x = 0; x < im.w; ++x)
+      if (im.red(x, y) || im.blue(x, y)) sx += x, ++n;
+  return n > 0 ? sx / double(n) : -1.0;
+}
+
 class ViewerHeadless : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -80,7 +90,7 @@ TEST_F(ViewerHeadless, PushLeftFramesShowRedParticlesAndTheDropMovingLeft) {
   const fs::path rec = dir_ / "rec";
   const fs::path shot = dir_ / "last.png";
   const Result r = run(std::string(SHIZUKU_BINARY) + " view " + kScene +
-                       " --frames 24 --no-ui --size 640x360 --record " + rec.string() +
+                       " --frames 24 --no-ui --no-follow --size 640x360 --record " + rec.string() +
                        " --screenshot " + shot.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("frames 24"), std::string::npos) << r.output;
@@ -161,15 +171,7 @@ TEST_F(ViewerHeadless, PushLeftFramesShowRedParticlesAndTheDropMovingLeft) {
   EXPECT_GE(shown, int(flagged.size()) / 3) << shown << " of " << flagged.size();
 
   // The drop moved left on the screen (the camera looks along -z, slightly turned: screen
-  // left is -x): centroid of the fluid's pixels.
-  auto fluid_centroid_x = [](const Image& im) {
-    double sx = 0;
-    long n = 0;
-    for (int y = 0; y < im.h; ++y)
-      for (int x = 0; x < im.w; ++x)
-        if (im.red(x, y) || im.blue(x, y)) sx += x, ++n;
-    return n > 0 ? sx / double(n) : -1.0;
-  };
+  // left is -x).
   const double x0 = fluid_centroid_x(before), x1 = fluid_centroid_x(after);
   ASSERT_GT(x0, 0);
   ASSERT_GT(x1, 0);
@@ -180,6 +182,24 @@ TEST_F(ViewerHeadless, PushLeftFramesShowRedParticlesAndTheDropMovingLeft) {
       red_total, red_near, shown, flagged.size(), x0, x1);
   // And the world agrees that it moved to -x.
   EXPECT_LT(s.last_metrics.centroid.x, -1e-4f);
+}
+
+TEST_F(ViewerHeadless, TheCameraFollowsThePushedDrop) {
+  // The frames of the test above without --no-follow: the drop that moved left by more than
+  // 10 px stays where it was on the screen, the plate moving under it.
+  const fs::path rec = dir_ / "rec";
+  const Result r = run(std::string(SHIZUKU_BINARY) + " view " + kScene +
+                       " --frames 24 --no-ui --size 640x360 --record " + rec.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  Image before, after;
+  ASSERT_TRUE(before.load((rec / "frame_00011.png").string()));
+  ASSERT_TRUE(after.load((rec / "frame_00023.png").string()));
+  const double x0 = fluid_centroid_x(before), x1 = fluid_centroid_x(after);
+  ASSERT_GT(x0, 0);
+  ASSERT_GT(x1, 0);
+  std::printf("fluid centroid x %.1f px -> %.1f px\n", x0, x1);
+  EXPECT_NEAR(x1, x0, 4.0) << "drop centroid x: " << x0 << " px at 0.2 s, " << x1 << " at 0.4 s";
+  EXPECT_NEAR(x1, 0.5 * kW, 0.1 * kW) << "the drop is in the middle of the picture";
 }
 
 TEST_F(ViewerHeadless, WaterModeRendersADropNotParticles) {

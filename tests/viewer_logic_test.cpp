@@ -69,6 +69,47 @@ TEST(ViewerCamera, RayThroughAProjectedPointHitsIt) {
   EXPECT_FALSE(c.project(c.eye() - c.forward() * 0.001f, 800, 600).visible);
 }
 
+TEST(ViewerCamera, LensShiftMovesTheTargetOnScreenAndPickingFollows) {
+  OrbitCamera c;
+  c.yaw = 0.4f;
+  c.pitch = 0.5f;
+  c.distance = 0.01f;
+  c.shift_x = 0.3f;
+  const Vec3 forward = c.forward();
+  // The target is drawn at ndc x 0.3, i.e. 65 % across, at the vertical middle.
+  const Pixel centre = c.project(c.target, 1000, 500);
+  ASSERT_TRUE(centre.visible);
+  EXPECT_NEAR(centre.x, 650.0f, 1e-3f);
+  EXPECT_NEAR(centre.y, 250.0f, 1e-3f);
+  // The view direction is unchanged: the ray through that pixel is the forward axis.
+  const Ray axis = c.ray(650, 250, 1000, 500);
+  expect_near(axis.dir, forward, 1e-6f);
+  // Picking and the GL matrices agree with the shifted projection.
+  const Vec3 p{0.0012f, 0.0004f, -0.0015f};
+  const Pixel px = c.project(p, 1000, 500);
+  ASSERT_TRUE(px.visible);
+  const Ray r = c.ray(px.x, px.y, 1000, 500);
+  const Vec3 d = p - r.origin;
+  EXPECT_LT(length(d - r.dir * dot(d, r.dir)), 1e-7f);
+  const Vec4 clip = transform(c.projection(2.0f) * c.view(), p);
+  EXPECT_NEAR((clip.x / clip.w * 0.5f + 0.5f) * 1000.0f, px.x, 0.05f);
+  EXPECT_NEAR((0.5f - clip.y / clip.w * 0.5f) * 500.0f, px.y, 0.05f);
+}
+
+TEST(ViewerCamera, TheTargetIsCentredInWhatThePanelLeaves) {
+  // A panel at the left, 10-430 px of 1280: the middle of 430-1280 is 855 px.
+  EXPECT_NEAR(centred_beside(10, 430, 1280), 2.0f * 855.0f / 1280.0f - 1.0f, 1e-6f);
+  // Dragged to the right, 900-1270 px: the middle of 0-900.
+  EXPECT_NEAR(centred_beside(900, 1270, 1280), 2.0f * 450.0f / 1280.0f - 1.0f, 1e-6f);
+  // No panel, or one that leaves less than a quarter of a small window: the middle.
+  EXPECT_EQ(centred_beside(0, 0, 1280), 0.0f);
+  EXPECT_EQ(centred_beside(10, 440, 320), 0.0f);
+  // And the shift does put the target there.
+  OrbitCamera c;
+  c.shift_x = centred_beside(10, 430, 1280);
+  EXPECT_NEAR(c.project(c.target, 1280, 720).x, 855.0f, 1e-2f);
+}
+
 TEST(ViewerCamera, RotateZoomPanAndFrame) {
   OrbitCamera c;
   const float yaw = c.yaw, d = c.distance;

@@ -106,6 +106,8 @@ int main(int argc, char** argv) {
                      "Draw every particle, also those buried under two layers of others");
   view_cmd->add_flag("--window", view.window, "With --frames: a window (X, e.g. xvfb-run)");
   view_cmd->add_flag("--paused", view.paused, "Start paused");
+  view_cmd->add_flag("--no-follow", view.no_follow,
+                     "Keep the camera still instead of following the drop");
   view_cmd->add_option("--sim-per-frame", view.sim_per_frame,
                        "Simulated seconds per frame (0 = substep controller; default 1/60 "
                        "with --frames, the controller otherwise)");

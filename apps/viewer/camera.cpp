@@ -31,7 +31,9 @@ Mat4 OrbitCamera::view() const {
 }
 
 Mat4 OrbitCamera::projection(float aspect) const {
-  return perspective(fovy, aspect, near_plane(), far_plane());
+  Mat4 p = perspective(fovy, aspect, near_plane(), far_plane());
+  p.at(0, 2) = -shift_x;  // x_clip += shift_x * w_clip, w_clip = -z_eye
+  return p;
 }
 
 void OrbitCamera::rotate(float dx, float dy, float height) {
@@ -57,7 +59,7 @@ void OrbitCamera::frame(Vec3 lo, Vec3 hi, float fill) {
 }
 
 Ray OrbitCamera::ray(float px, float py, float width, float height) const {
-  const float ndc_x = 2.0f * px / width - 1.0f;
+  const float ndc_x = 2.0f * px / width - 1.0f - shift_x;
   const float ndc_y = 1.0f - 2.0f * py / height;
   const float t = std::tan(0.5f * fovy);
   const Vec3 d = forward() + right() * (ndc_x * t * width / height) + up() * (ndc_y * t);
@@ -71,12 +73,24 @@ Pixel OrbitCamera::project(Vec3 p, float width, float height) const {
   out.depth = dot(rel, forward());
   if (out.depth <= near_plane()) return out;
   const float t = std::tan(0.5f * fovy);
-  const float ndc_x = dot(rel, right()) / (out.depth * t * width / height);
+  const float ndc_x = dot(rel, right()) / (out.depth * t * width / height) + shift_x;
   const float ndc_y = dot(rel, up()) / (out.depth * t);
   out.x = (ndc_x + 1.0f) * 0.5f * width;
   out.y = (1.0f - ndc_y) * 0.5f * height;
   out.visible = out.x >= 0 && out.x < width && out.y >= 0 && out.y < height;
   return out;
+}
+
+float centred_beside(float panel_left, float panel_right, float width) {
+  if (width <= 0) return 0.0f;
+  const float left = std::clamp(panel_left, 0.0f, width);
+  const float right = std::clamp(panel_right, left, width);
+  const float free_right = width - right;
+  // A panel that leaves less than a quarter of the window covers it whatever the shift:
+  // then the target stays in the middle.
+  if (std::max(free_right, left) < 0.25f * width) return 0.0f;
+  const float middle = free_right >= left ? 0.5f * (right + width) : 0.5f * left;
+  return 2.0f * middle / width - 1.0f;
 }
 
 std::optional<Vec3> intersect_plane(const Ray& ray, const SurfacePlane& plane) {

@@ -30,6 +30,11 @@ struct OrbitCamera {
   float pitch = 0.35f;     ///< [rad], kept within (-89 deg, 89 deg)
   float distance = 0.01f;  ///< [m]
   float fovy = 0.6f;       ///< vertical field of view [rad]
+  /// Lens shift in normalised device x: the target is drawn at ndc x = shift_x rather than at
+  /// the viewport's centre (0), the view direction unchanged. The viewer sets it to the
+  /// panel's share of the width so that what it looks at sits in the middle of what the panel
+  /// leaves (centred_beside).
+  float shift_x = 0.0f;
 
   Vec3 eye() const;
   Vec3 forward() const;  ///< unit, from the eye to the target
@@ -55,6 +60,11 @@ struct OrbitCamera {
   /// Where a point lands on a width x height viewport.
   Pixel project(Vec3 p, float width, float height) const;
 };
+
+/// The lens shift that centres the target in the wider of the two strips a panel spanning
+/// [panel_left, panel_right] px leaves of a `width` px wide viewport; 0 (the middle) where
+/// neither strip is a quarter of the width.
+float centred_beside(float panel_left, float panel_right, float width);
 
 /// Intersection of a ray with a plane, only in front of the ray's origin.
 std::optional<Vec3> intersect_plane(const Ray& ray, const SurfacePlane& plane);

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -33,6 +34,21 @@ namespace {
 constexpr int kExitBadInput = 2;
 constexpr std::size_t kSingleThreadBelow = 5000;  // particles
 constexpr float kDeg = 3.14159265f / 180.0f;
+
+/// Where the panel's text wraps [px from the panel's left edge]: a long note makes the panel
+/// taller, not wider (ImGui::TextWrapped wraps at the panel's edge, and the panel's width
+/// follows its content), so it leaves the drop most of the window.
+constexpr float kPanelWrap = 400.0f;
+
+void panel_text(const char* fmt, ...) IM_FMTARGS(1);
+void panel_text(const char* fmt, ...) {
+  ImGui::PushTextWrapPos(kPanelWrap);
+  va_list args;
+  va_start(args, fmt);
+  ImGui::TextV(fmt, args);
+  va_end(args);
+  ImGui::PopTextWrapPos();
+}
 
 /// CPU seconds of the whole process (all threads: OpenMP workers, llvmpipe's rasterisers).
 /// On a shared machine this, unlike wall time, does not count the time others hold the cores.
@@ -127,12 +143,7 @@ class App {
       camera_.pitch = opt.camera[1] * kDeg;
       camera_.distance = opt.camera[2];
     }
-    if (show_ui_ && opt.camera.empty()) {
-      // The panel covers the left quarter: put the drop in the middle of what is left.
-      const float half_w =
-          camera_.distance * std::tan(0.5f * camera_.fovy) * float(opt.width) / float(opt.height);
-      camera_.target -= camera_.right() * (0.3f * half_w);
-    }
+    follow_ = !opt.no_follow;
   }
 
   int run() {
@@ -273,6 +284,13 @@ class App {
     if (!headless) handle_input(float(fbw), float(fbh), frame_dt);
     if (show_ui_) panel();
     ImGui::Render();
+    // What the camera looks at is drawn in the middle of what the panel leaves.
+    const float ui_to_fb = float(fbw) / std::max(ImGui::GetIO().DisplaySize.x, 1.0f);
+    camera_.shift_x =
+        show_ui_ ? centred_beside(panel_x_[0] * ui_to_fb, panel_x_[1] * ui_to_fb, float(fbw))
+                 : 0.0f;
+    if (follow_ && session_.last_metrics.volume > 0)
+      camera_.target = plate_rotation(session_.tilt) * session_.last_metrics.centroid;
     renderer_->draw(session_.world(), camera_, session_.tilt, settings_);
     renderer_->bind_final();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -290,6 +308,7 @@ class App {
     Vec3 lo, hi;
     fluid_bounds(session_.world(), session_.tilt, &lo, &hi);
     camera_.frame(lo, hi, 0.6f);
+    if (!opt_.no_follow) follow_ = true;  // framing the drop takes it up again
   }
 
   void handle_input(float w, float h, double frame_dt) {
@@ -314,6 +333,7 @@ class App {
         }
       } else if (ImGui::IsMouseDown(2) || (ImGui::IsMouseDown(0) && io.KeyShift)) {
         camera_.pan(io.MouseDelta.x * sx, io.MouseDelta.y * sx, h);
+        if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) follow_ = false;  // looking elsewhere
       } else if (ImGui::IsMouseDown(0)) {
         camera_.rotate(io.MouseDelta.x * sx, io.MouseDelta.y * sx, h);
       }
@@ -398,7 +418,8 @@ class App {
                 1e3 * stats_.draw_seconds);
     ImGui::Text("%.3g particle-steps/s   real time x %.3g", stats_.particle_steps_per_second,
                 stats_.real_time_factor);
-    ImGui::Text("dt %.2e s   red (receive IFT): %d", world.last_dt(), world.ift_particle_count());
+    ImGui::Text("dt %.2e s   red (receive IFT) %d   drawn %zu", world.last_dt(),
+                world.ift_particle_count(), renderer_->drawn_particles());
 
     if (ImGui::Button(session_.paused ? "Run (space)" : "Pause (space)"))
       session_.paused = !session_.paused;
@@ -408,6 +429,8 @@ class App {
     if (ImGui::Button("Reset (R)")) session_.reset();
     ImGui::SameLine();
     if (ImGui::Button("Frame (F)")) frame_drop();
+    ImGui::SameLine();
+    ImGui::Checkbox("follow", &follow_);
 
     int mode = settings_.mode == DrawMode::kWater ? 1 : 0;
     ImGui::RadioButton("particles", &mode, 0);
@@ -417,8 +440,6 @@ class App {
     ImGui::Checkbox("boundary (B)", &settings_.show_boundary);
     ImGui::SameLine();
     ImGui::Checkbox("skip buried", &settings_.cull_buried);
-    ImGui::SameLine();
-    ImGui::TextDisabled("%zu drawn", renderer_->drawn_particles());
     settings_.mode = mode == 1 ? DrawMode::kWater : DrawMode::kParticles;
     if (ImGui::CollapsingHeader("Speed")) {
       float target_fps = float(1.0 / session_.controller.target_frame_seconds);
@@ -451,7 +472,7 @@ class App {
         const double bond = calibration::scene_bond_number(session_.world().scene());
         if (wet_ui_.model != 3 && colour > calibration::kColourNoteColour &&
             bond >= calibration::kColourNoteBond)
-          ImGui::TextWrapped(
+          panel_text(
               "Bond number %.2g: a drop this large settles steeper than a colour-set angle below "
               "about 90 deg (at Bo 5: 75 deg asked settles at 83, 45 at 57 from a sphere)",
               bond);
@@ -469,17 +490,17 @@ class App {
         if (relaxing) {
           const calibration::RelaxingWetting rw =
               calibration::relaxing_wetting_for(wet_ui_.angle, res);
-          ImGui::Text("-> beta %.3f, colour %.3f (relaxing liquid, tables at R/s %.1f)",
-                      double(rw.beta), double(rw.colour), double(res));
+          panel_text("-> beta %.3f, colour %.3f (relaxing liquid, tables at R/s %.1f)",
+                     double(rw.beta), double(rw.colour), double(res));
           puddle_note(rw.colour);
         } else {
-          ImGui::Text("-> k_ift %.3f (table at R/s %.1f, beta %.2f, c %.0f)",
-                      double(calibration::value_for(table, wet_ui_.angle, res)), double(res),
-                      double(table.beta), double(table.c));
+          panel_text("-> k_ift %.3f (table at R/s %.1f, beta %.2f, c %.0f)",
+                     double(calibration::value_for(table, wet_ui_.angle, res)), double(res),
+                     double(table.beta), double(table.c));
           // The liquid is fixed for a session; say which one reaches beyond this slider (as
           // the scene reader's error does).
           const auto [rlo, rhi] = calibration::relaxing_angle_range(res);
-          ImGui::TextWrapped(
+          panel_text(
               "the relaxing liquid reaches %.0f-%.0f deg here (restart with --set "
               "fluid.liquid=relaxing)",
               double(rlo), double(rhi));
@@ -487,10 +508,9 @@ class App {
           // settle far from the angle asked.
           const double bond = calibration::scene_bond_number(scene);
           if (bond >= calibration::kCohesiveNoteBond)
-            ImGui::TextWrapped(
-                "Bond number %.2g: a drop this large of the cohesive liquid settles far from the "
-                "angle asked (19-82 deg for 45-125 deg in the validation); the relaxing liquid "
-                "holds 110-125 deg at this size",
+            panel_text(
+                "Bond number %.2g: at this size the cohesive liquid settles far from the angle "
+                "asked (19-82 deg for 45-125 deg); the relaxing liquid holds 110-125 deg",
                 bond);
         }
       } else {
@@ -517,13 +537,12 @@ class App {
           wet_ui_.hysteresis = std::min(wet_ui_.hysteresis, slider.most_deg);
           changed |= ImGui::SliderFloat("hysteresis [deg]", &wet_ui_.hysteresis, 0.0f,
                                         slider.most_deg, "%.1f");
-          ImGui::Text("-> k_ca %.3f (sliding-onset curves, R/s %.1f)",
-                      double(hysteresis_k_ca(scene, wet_ui_.angle, wet_ui_.hysteresis)),
-                      double(res));
+          panel_text("-> k_ca %.3f (sliding-onset curves, R/s %.1f)",
+                     double(hysteresis_k_ca(scene, wet_ui_.angle, wet_ui_.hysteresis)),
+                     double(res));
         } else {
-          ImGui::TextWrapped(
-              "no hysteresis calibration for this drop (R/s %.1f, %.0f deg): k_ca directly",
-              double(res), double(wet_ui_.angle));
+          panel_text("no hysteresis calibration for this drop (R/s %.1f, %.0f deg): k_ca directly",
+                     double(res), double(wet_ui_.angle));
         }
       }
       if (wet_ui_.model == 1 && !wet_ui_.hysteresis_shown)
@@ -570,8 +589,8 @@ class App {
     }
     if (!message_.empty()) ImGui::TextColored(ImVec4(1, 0.5f, 0.3f, 1), "%s", message_.c_str());
     if (ImGui::CollapsingHeader("Controls")) {
-      ImGui::TextDisabled("drag: orbit   shift/middle: pan");
-      ImGui::TextDisabled("wheel: zoom   double-click, F: frame");
+      ImGui::TextDisabled("drag: orbit   shift/middle: pan (stops following)");
+      ImGui::TextDisabled("wheel: zoom   double-click, F: frame and follow");
       ImGui::TextDisabled("arrows: push  right-drag: drag drop");
       ImGui::TextDisabled("ctrl+click: new drop  J/L, I/K: tilt");
       ImGui::TextDisabled("0: level  W: water  B: boundary");
@@ -579,6 +598,8 @@ class App {
       ImGui::TextDisabled("H: hide panel  Esc: quit");
     }
     ImGui::PopItemWidth();
+    panel_x_[0] = ImGui::GetWindowPos().x;
+    panel_x_[1] = panel_x_[0] + ImGui::GetWindowWidth();
     ImGui::End();
   }
 
@@ -592,6 +613,8 @@ class App {
   Stats stats_;
   std::string message_;
   bool show_ui_ = true;
+  bool follow_ = true;         ///< the camera's target is the drop's centroid
+  float panel_x_[2] = {0, 0};  ///< the panel's left and right edge [ImGui px]
   bool quit_ = false;
   float push_strength_ = 6.0f;  // the paper's push-left acceleration [m/s^2]
   float drag_gain_ = 4000.0f;   // [1/s^2]: 1 mm off pulls with 4 m/s^2

@@ -21,6 +21,7 @@ struct ViewOptions {
   bool no_cull = false;            ///< draw buried particles too (visibility.hpp)
   bool window = false;             ///< with --frames: use a window (X) instead of EGL
   bool paused = false;             ///< start paused
+  bool no_follow = false;          ///< the camera stays where it is instead of following the drop
   /// Simulated seconds per frame; < 0 = automatic (1/60 with --frames, the substep
   /// controller interactively); 0 = the substep controller.
   double sim_per_frame = -1;

@@ -229,6 +229,7 @@ void Renderer::draw_sky(const OrbitCamera&) {
   glUseProgram(sky_prog_);
   set_mat3(sky_prog_, "u_inv_view_rot", inv_view_rot_);
   glUniform2f(loc(sky_prog_, "u_tan"), tan_x_, tan_y_);
+  glUniform1f(loc(sky_prog_, "u_shift"), shift_x_);
   glBindVertexArray(empty_vao_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glDepthMask(GL_TRUE);
@@ -276,6 +277,7 @@ void Renderer::draw(const World& world, const OrbitCamera& camera, const Tilt& t
   point_scale_ = proj.at(1, 1) * 0.5f * float(height_);
   tan_y_ = std::tan(0.5f * camera.fovy);
   tan_x_ = tan_y_ * aspect;
+  shift_x_ = camera.shift_x;
   Mat3 view_rot;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) view_rot.m[i][j] = view.at(i, j);
@@ -400,6 +402,7 @@ void Renderer::draw(const World& world, const OrbitCamera& camera, const Tilt& t
   glUniform2f(loc(composite_prog_, "u_ssf_scale"), float(ssf_w_) / float(width_),
               float(ssf_h_) / float(height_));
   glUniform2f(loc(composite_prog_, "u_tan"), tan_x_, tan_y_);
+  glUniform1f(loc(composite_prog_, "u_shift"), shift_x_);
   set_mat3(composite_prog_, "u_inv_view_rot", inv_view_rot_);
   set_vec3(composite_prog_, "u_light_eye", light_eye_);
   glUniform1f(loc(composite_prog_, "u_spacing"), s);

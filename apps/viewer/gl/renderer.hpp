@@ -67,6 +67,7 @@ class Renderer {
   Vec3 light_eye_;
   Mat3 inv_view_rot_;
   float tan_x_ = 1, tan_y_ = 1;
+  float shift_x_ = 0;  ///< the camera's lens shift (OrbitCamera::shift_x)
 
   GLuint sky_prog_ = 0, solid_prog_ = 0, sphere_lit_prog_ = 0, sphere_depth_prog_ = 0,
          sphere_thick_prog_ = 0, smooth_prog_ = 0, composite_prog_ = 0;

@@ -25,10 +25,11 @@ vec3 sky(vec3 d) {
 inline constexpr const char* kSkyFs = R"(
 in vec2 v_uv;
 uniform mat3 u_inv_view_rot;
-uniform vec2 u_tan;  // tan(fov/2) * aspect, tan(fov/2)
+uniform vec2 u_tan;    // tan(fov/2) * aspect, tan(fov/2)
+uniform float u_shift;  // the camera's lens shift in ndc x (OrbitCamera::shift_x)
 out vec4 o_color;
 void main() {
-  vec3 d = normalize(u_inv_view_rot * vec3((v_uv * 2.0 - 1.0) * u_tan, -1.0));
+  vec3 d = normalize(u_inv_view_rot * vec3((v_uv * 2.0 - 1.0 - vec2(u_shift, 0.0)) * u_tan, -1.0));
   vec3 c = sky(d);
   // vignette
   vec2 q = v_uv - 0.5;
@@ -201,11 +202,14 @@ uniform sampler2D u_depth, u_thickness, u_background;
 uniform vec2 u_texel;
 uniform vec2 u_ssf_scale;  // fluid-pass resolution / full resolution
 uniform vec2 u_tan;
+uniform float u_shift;
 uniform mat3 u_inv_view_rot;
 uniform vec3 u_light_eye;
 uniform float u_spacing;
 out vec4 o_color;
-vec3 eye_pos(vec2 uv, float d) { return vec3((uv * 2.0 - 1.0) * u_tan * d, -d); }
+vec3 eye_pos(vec2 uv, float d) {
+  return vec3((uv * 2.0 - 1.0 - vec2(u_shift, 0.0)) * u_tan * d, -d);
+}
 // Fluid depth at a full-resolution pixel centre, bilinear from exact half-resolution texels
 // where all four hold fluid, else the nearest texel (0 = no fluid).
 float fluid_depth(vec2 frag) {
