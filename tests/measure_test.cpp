@@ -472,8 +472,12 @@ TEST(MeasureEdgeCases, EmptyDegenerateAndNonFiniteInput) {
   const DropMetrics m = measure_drop(in);
   EXPECT_EQ(m.particles, 8);
   EXPECT_NEAR(m.height, 2 * kS, 1e-3 * kS);
-  EXPECT_GT(m.contact_angle, 0);
-  EXPECT_LT(m.contact_angle, 180);
+  // The cap of the same volume (8 s^3) and height (2 s): R = V / (pi h^2) + h / 3 = 1.303 s,
+  // cos theta = 1 - h / R, so 122.3 deg, more than a hemisphere (it read 57.7, the mirror
+  // image about 90 deg, until 2026-12-24).
+  const double R = 8 / (4 * 3.14159265358979) * kS + 2.0 / 3 * kS;
+  EXPECT_NEAR(m.contact_angle, std::acos(1 - 2 * kS / R) * 180 / 3.14159265358979, 0.05);
+  EXPECT_GT(m.contact_angle, 122);
   EXPECT_EQ(m.advancing_angle, m.contact_angle);
   EXPECT_EQ(m.receding_angle, m.contact_angle);
   in.spacing = 0;

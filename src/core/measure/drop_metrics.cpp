@@ -303,7 +303,8 @@ double angle_deg(double zc, double R) {
 /// cos(theta) = 1 - h/R. The fallback when no sphere can be fitted.
 double cap_angle_from_height(double V, double h) {
   if (!(h > 0) || !(V > 0)) return 0;
-  return angle_deg(V / (kPi * h * h) + h / 3 - h, V / (kPi * h * h) + h / 3);
+  const double R = V / (kPi * h * h) + h / 3;
+  return angle_deg(h - R, R);  // the centre lies h - R above the base
 }
 
 /// Signed distance [m] of the point (rho, y) (distance from the axis, height above the base
