@@ -336,6 +336,28 @@ TEST(ViewerSession, FitsTheYoungLaplaceAngleNowAndThen) {
   EXPECT_NE(s.last_metrics.young_laplace_angle, carried);
 }
 
+TEST(ViewerSession, TheFollowedCentreMovesOnBetweenMeasurements) {
+  // The camera follows drop_centre_now(): between two measurements it carries the measured
+  // centroid on by the measured velocity, so a pushed drop's centre moves every frame.
+  Session s(push_left_scene());
+  s.world().set_threads(1);
+  s.measure_every = 0.01;
+  s.reset();  // the schedule starts again with the new interval
+  s.key_accel = {-6.0f, 0, 0};
+  s.advance_to(0.1);
+  const double measured = s.last_measure_time;  // the next measurement is 10 ms later
+  s.advance_to(measured + 0.008);
+  ASSERT_EQ(s.last_measure_time, measured);
+  const Vec3 truth = s.world().measure({}, false).centroid;
+  const float spacing = s.world().constants().spacing;
+  const float lag = length(s.last_metrics.centroid - truth);
+  const float now = length(s.drop_centre_now() - truth);
+  std::printf("8 ms after the measurement: measured centroid %.3f s off, carried on %.3f s\n",
+              lag / spacing, now / spacing);
+  EXPECT_GT(lag, 0.1f * spacing) << "the drop moves between measurements";
+  EXPECT_LT(now, 0.5f * lag);  // 0.54 and 0.16 spacings when written (the push accelerates it)
+}
+
 TEST(ViewerSession, TiltPushWettingDropAndReset) {
   Session s(push_left_scene());
   s.world().set_threads(1);

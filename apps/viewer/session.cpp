@@ -101,12 +101,18 @@ void Session::maybe_measure() {
   const bool fit = world_->time() + 1e-12 >= next_fit_;  // the costly fit, now and then
   const float carried = last_metrics.young_laplace_angle;
   last_metrics = world_->measure(hint, fit);
+  last_measure_time = world_->time();
   if (fit)
     next_fit_ = world_->time() + young_laplace_every;
   else
     last_metrics.young_laplace_angle = carried;
   history.add(float(world_->time()), last_metrics);
   next_measure_ = world_->time() + measure_every;
+}
+
+Vec3 Session::drop_centre_now() const {
+  return last_metrics.centroid +
+         last_metrics.centroid_velocity * float(world_->time() - last_measure_time);
 }
 
 int Session::advance_frame(double frame_wall_dt) {

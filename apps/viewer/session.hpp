@@ -60,7 +60,12 @@ class Session {
   /// Measures the drop every `measure_every` simulated seconds into `history`.
   MetricHistory history;
   DropMetrics last_metrics;
+  double last_measure_time = 0;  ///< the world's time of last_metrics [s]
   double measure_every = 2e-3;
+  /// The measured drop's centroid carried to the world's time by its measured velocity, in
+  /// the plate frame: what the camera follows, moving every frame although the drop is
+  /// measured only every `measure_every`.
+  Vec3 drop_centre_now() const;
   /// last_metrics.young_laplace_angle, the angle the relaxing liquid's tables promise, is
   /// refitted at most every `young_laplace_every` simulated seconds, as the fit costs ~40x the
   /// rest of a measurement (7 ms at 150 particles, 34 ms at 4,200), and carried in between.

@@ -290,7 +290,7 @@ class App {
         show_ui_ ? centred_beside(panel_x_[0] * ui_to_fb, panel_x_[1] * ui_to_fb, float(fbw))
                  : 0.0f;
     if (follow_ && session_.last_metrics.volume > 0)
-      camera_.target = plate_rotation(session_.tilt) * session_.last_metrics.centroid;
+      camera_.target = plate_rotation(session_.tilt) * session_.drop_centre_now();
     renderer_->draw(session_.world(), camera_, session_.tilt, settings_);
     renderer_->bind_final();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
