@@ -202,6 +202,50 @@ TEST_F(ViewerHeadless, TheCameraFollowsThePushedDrop) {
   EXPECT_NEAR(x1, 0.5 * kW, 0.1 * kW) << "the drop is in the middle of the picture";
 }
 
+TEST_F(ViewerHeadless, WithThePanelTheDropIsDrawnBesideIt) {
+  // The panel covers the left third of a 1280x720 window: the camera's lens shift draws the
+  // drop in the middle of what it leaves (about 860 px across), not at 640 px behind it. Only
+  // pixels right of 500 px are counted, as the panel's widgets are blue too.
+  auto centroid_right_of = [](const Image& im, int x0) {
+    double sx = 0;
+    long n = 0;
+    for (int y = 0; y < im.h; ++y)
+      for (int x = x0; x < im.w; ++x)
+        if (im.red(x, y) || im.blue(x, y)) sx += x, ++n;
+    return n > 50 ? sx / double(n) : -1.0;
+  };
+  Image im[2];
+  for (int k = 0; k < 2; ++k) {
+    const fs::path shot = dir_ / (k == 0 ? "panel.png" : "bare.png");
+    const Result r = run(std::string(SHIZUKU_BINARY) + " view " + kScene +
+                         " --frames 2 --sim-per-frame 0.001 --screenshot " + shot.string() +
+                         (k == 0 ? "" : " --no-ui"));
+    ASSERT_EQ(r.status, 0) << r.output;
+    ASSERT_TRUE(im[k].load(shot.string()));
+  }
+  const double with_panel = centroid_right_of(im[0], 500), bare = fluid_centroid_x(im[1]);
+  std::printf("drop centroid x: %.1f px beside the panel, %.1f px without it\n", with_panel, bare);
+  EXPECT_NEAR(bare, 640.0, 30.0);
+  EXPECT_GT(with_panel, 780.0);
+  EXPECT_LT(with_panel, 940.0);
+  // The water look's passes (sky, composite) take the same shift: water-tinted pixels beside
+  // the panel, where the drop is.
+  const fs::path shot = dir_ / "water_panel.png";
+  const Result r =
+      run(std::string(SHIZUKU_BINARY) + " view " + kScene +
+          " --frames 2 --sim-per-frame 0.001 --mode water --screenshot " + shot.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  Image water;
+  ASSERT_TRUE(water.load(shot.string()));
+  double sx = 0;
+  long n = 0;
+  for (int y = 0; y < water.h; ++y)
+    for (int x = 500; x < water.w; ++x)
+      if (const unsigned char* p = water.at(x, y); p[2] > p[0] + 25) sx += x, ++n;
+  ASSERT_GT(n, 500);
+  EXPECT_NEAR(sx / double(n), with_panel, 40.0);
+}
+
 TEST_F(ViewerHeadless, WaterModeRendersADropNotParticles) {
   const fs::path shot = dir_ / "water.png";
   const Result r =
