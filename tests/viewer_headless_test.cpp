@@ -59,12 +59,13 @@ struct Image {
   }
 };
 
-/// The x of the centroid of the fluid's (red or blue) pixels; -1 if there are none.
-double fluid_centroid_x(const Image& im) {
+/// The x of the centroid of the fluid's (red or blue) pixels at x0 and right of it; -1 if
+/// there are none.
+double fluid_centroid_x(const Image& im, int x0 = 0) {
   double sx = 0;
   long n = 0;
   for (int y = 0; y < im.h; ++y)
-    for (int x = 0; x < im.w; ++x)
+    for (int x = x0; x < im.w; ++x)
       if (im.red(x, y) || im.blue(x, y)) sx += x, ++n;
   return n > 0 ? sx / double(n) : -1.0;
 }
@@ -206,14 +207,6 @@ TEST_F(ViewerHeadless, WithThePanelTheDropIsDrawnBesideIt) {
   // The panel covers the left third of a 1280x720 window: the camera's lens shift draws the
   // drop in the middle of what it leaves (about 860 px across), not at 640 px behind it. Only
   // pixels right of 500 px are counted, as the panel's widgets are blue too.
-  auto centroid_right_of = [](const Image& im, int x0) {
-    double sx = 0;
-    long n = 0;
-    for (int y = 0; y < im.h; ++y)
-      for (int x = x0; x < im.w; ++x)
-        if (im.red(x, y) || im.blue(x, y)) sx += x, ++n;
-    return n > 50 ? sx / double(n) : -1.0;
-  };
   Image im[2];
   for (int k = 0; k < 2; ++k) {
     const fs::path shot = dir_ / (k == 0 ? "panel.png" : "bare.png");
@@ -223,7 +216,7 @@ TEST_F(ViewerHeadless, WithThePanelTheDropIsDrawnBesideIt) {
     ASSERT_EQ(r.status, 0) << r.output;
     ASSERT_TRUE(im[k].load(shot.string()));
   }
-  const double with_panel = centroid_right_of(im[0], 500), bare = fluid_centroid_x(im[1]);
+  const double with_panel = fluid_centroid_x(im[0], 500), bare = fluid_centroid_x(im[1]);
   std::printf("drop centroid x: %.1f px beside the panel, %.1f px without it\n", with_panel, bare);
   EXPECT_NEAR(bare, 640.0, 30.0);
   EXPECT_GT(with_panel, 780.0);

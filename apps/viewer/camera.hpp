@@ -31,9 +31,8 @@ struct OrbitCamera {
   float distance = 0.01f;  ///< [m]
   float fovy = 0.6f;       ///< vertical field of view [rad]
   /// Lens shift in normalised device x: the target is drawn at ndc x = shift_x rather than at
-  /// the viewport's centre (0), the view direction unchanged. The viewer sets it to the
-  /// panel's share of the width so that what it looks at sits in the middle of what the panel
-  /// leaves (centred_beside).
+  /// the viewport's centre (0), the view direction unchanged. The viewer sets it with
+  /// centred_beside, so that what it looks at sits in the middle of what the panel leaves.
   float shift_x = 0.0f;
 
   Vec3 eye() const;

@@ -289,7 +289,6 @@ class App {
     camera_.shift_x =
         show_ui_ ? centred_beside(panel_x_[0] * ui_to_fb, panel_x_[1] * ui_to_fb, float(fbw))
                  : 0.0f;
-    aspect_ = float(fbw) / float(fbh);
     // Not while the drop is dragged: the pull is towards the point under the mouse, which a
     // following camera would carry along with the drop.
     if (follow_ && !dragging_ && session_.last_metrics.volume > 0)
@@ -312,7 +311,8 @@ class App {
     fluid_bounds(session_.world(), session_.tilt, &lo, &hi);
     // 0.6 of the height, and no more than the strip beside the panel is wide: its half-width
     // is 1 - |shift_x| in ndc, aspect times that of the height's.
-    const float strip = (1.0f - std::fabs(camera_.shift_x)) * aspect_;
+    const float aspect = float(renderer_->width()) / float(std::max(renderer_->height(), 1));
+    const float strip = (1.0f - std::fabs(camera_.shift_x)) * aspect;
     camera_.frame(lo, hi, 0.6f * std::min(1.0f, strip));
     if (!opt_.no_follow) follow_ = true;  // framing the drop takes it up again
   }
@@ -620,10 +620,9 @@ class App {
   Stats stats_;
   std::string message_;
   bool show_ui_ = true;
-  bool follow_ = true;           ///< the camera's target is the drop's centroid
-  bool dragging_ = false;        ///< the right button drags the drop (follow holds still)
-  float aspect_ = 16.0f / 9.0f;  ///< the framebuffer's, at the last frame
-  float panel_x_[2] = {0, 0};    ///< the panel's left and right edge [ImGui px]
+  bool follow_ = true;         ///< the camera's target is the drop's centroid
+  bool dragging_ = false;      ///< the right button drags the drop (follow holds still)
+  float panel_x_[2] = {0, 0};  ///< the panel's left and right edge [ImGui px]
   bool quit_ = false;
   float push_strength_ = 6.0f;  // the paper's push-left acceleration [m/s^2]
   float drag_gain_ = 4000.0f;   // [1/s^2]: 1 mm off pulls with 4 m/s^2
