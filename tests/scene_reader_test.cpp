@@ -11,6 +11,7 @@
 #include <functional>
 #include <string>
 
+#include "shizuku/calibration.hpp"
 #include "shizuku/health.hpp"
 #include "shizuku/world.hpp"
 
@@ -261,6 +262,18 @@ TEST(SceneReader, HysteresisAndMaterialsResolveToConstants) {
   EXPECT_EQ(
       parse(one_solid(R"("wetting": {"material": "car_paint_wax"})")).solids[0].wetting.material,
       "car_paint_wax");
+  // Names are read in any case, with spaces or '-' for '_', and "teflon" is PTFE.
+  const SceneConfig waxed = parse(one_solid(R"("wetting": {"material": "Car Paint-Wax"})"));
+  WettingConfig w = waxed.solids[0].wetting;
+  EXPECT_EQ(
+      calibration::resolve_degrees(w, waxed.fluid, calibration::scene_resolution(waxed), "wetting"),
+      "");
+  EXPECT_EQ(w.material, "car_paint_wax");
+  EXPECT_FLOAT_EQ(w.contact_angle_deg, 90.0f);
+  EXPECT_FLOAT_EQ(w.hysteresis_deg, 25.0f);
+  e = parse_error(one_solid(R"("wetting": {"material": "Teflon"})"));
+  EXPECT_NE(e.find("110 deg is outside the calibrated range"), std::string::npos) << e;
+  EXPECT_NE(e.find("(material 'ptfe')"), std::string::npos) << e;
   e = parse_error(one_solid(R"("wetting": {"material": "lotus_leaf"})"));
   EXPECT_NE(e.find("160 deg is outside the calibrated range"), std::string::npos) << e;
   EXPECT_NE(e.find("lotus_leaf"), std::string::npos) << e;
@@ -276,6 +289,7 @@ TEST(SceneReader, HysteresisAndMaterialsResolveToConstants) {
   EXPECT_NE(e.find("solids[0].wetting.material: unknown material 'unobtainium'"), std::string::npos)
       << e;
   EXPECT_NE(e.find("ptfe"), std::string::npos) << e;
+  EXPECT_NE(e.find("(also teflon, lotus"), std::string::npos) << e;
 }
 
 // --- errors: keys, types, values ---------------------------------------------------------------

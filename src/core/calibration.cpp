@@ -549,8 +549,13 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
       std::string names;
       for (const auto& mm : materials::kMaterials)
         names += (names.empty() ? "" : ", ") + std::string(mm.name);
-      return key + ".material: unknown material '" + w.material + "'; expected one of " + names;
+      std::string aliases;
+      for (const auto& a : materials::kAliases)
+        aliases += (aliases.empty() ? "" : ", ") + std::string(a[0]);
+      return key + ".material: unknown material '" + w.material + "'; expected one of " + names +
+             " (also " + aliases + ")";
     }
+    w.material = std::string(m->name);  // "Teflon" is reported as the preset it means
     if (w.contact_angle_deg < 0) w.contact_angle_deg = m->static_deg;
     if (w.hysteresis_deg < 0) w.hysteresis_deg = m->advancing_deg - m->receding_deg;
   }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 #include <string_view>
 
 namespace shizuku::materials {
@@ -35,10 +36,32 @@ inline constexpr std::array<Material, 6> kMaterials{{
      "Nelumbo nucifera leaf: Barthlott & Neinhuis, Planta 202 (1997) 1"},
 }};
 
-/// The preset of that name, or nullptr.
+/// Other names people give the same surfaces, and the preset each means.
+inline constexpr std::array<std::array<std::string_view, 2>, 4> kAliases{{
+    {"teflon", "ptfe"},
+    {"lotus", "lotus_leaf"},
+    {"waxed_car_paint", "car_paint_wax"},
+    {"superhydrophobic_coating", "superhydrophobic"},
+}};
+
+/// The name as presets are spelled: lower case, with '_' for spaces and '-'.
+inline std::string canonical_name(std::string_view name) {
+  std::string n(name);
+  for (char& ch : n) {
+    if (ch == ' ' || ch == '-') ch = '_';
+    if (ch >= 'A' && ch <= 'Z') ch = char(ch - 'A' + 'a');
+  }
+  for (const auto& a : kAliases)
+    if (n == a[0]) return std::string(a[1]);
+  return n;
+}
+
+/// The preset of that name (any case, '-' or ' ' for '_', or an alias such as "teflon"), or
+/// nullptr.
 inline const Material* find(std::string_view name) {
+  const std::string n = canonical_name(name);
   for (const Material& m : kMaterials)
-    if (m.name == name) return &m;
+    if (m.name == n) return &m;
   return nullptr;
 }
 
