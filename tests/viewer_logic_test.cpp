@@ -110,6 +110,41 @@ TEST(ViewerCamera, TheTargetIsCentredInWhatThePanelLeaves) {
   EXPECT_NEAR(c.project(c.target, 1280, 720).x, 855.0f, 1e-2f);
 }
 
+TEST(ViewerCamera, TheFollowerTracksMotionExactlyAndGlidesOverJumps) {
+  Follower f;
+  const float dt = 1.0f / 60.0f, jump = 3e-4f;
+  // Following begins where the camera looks: the way from there to the point is a glide.
+  Vec3 p{0.01f, 0, 0};
+  Vec3 t = f.update(p, {}, {0, 0, 0}, jump, dt);
+  EXPECT_GT(length(t - p), 0.9f * 0.01f);  // one frame takes up e^(-dt / 0.25 s), 6.5 %
+  for (int i = 0; i < 60; ++i) t = f.update(p, {}, t, jump, dt);  // one second
+  EXPECT_LT(length(t - p), 0.02f * 0.01f);                        // e^-4
+  // Settled, the point's own motion, however fast, is followed exactly...
+  for (int i = 0; i < 300; ++i) t = f.update(p, {}, t, jump, dt);
+  const Vec3 v{0.0f, -2e-3f, 0.0f};  // 2 mm per frame: a falling drop
+  for (int i = 0; i < 10; ++i) {
+    p = p + v;
+    t = f.update(p, v, t, jump, dt);
+  }
+  EXPECT_LT(length(t - p), 1e-6f);
+  // ... and so are small corrections of it (a new measurement), where a jump beyond `jump`
+  // (the largest drop changing) is eased.
+  p = p + Vec3{1e-4f, 0, 0};
+  t = f.update(p, {}, t, jump, dt);
+  EXPECT_LT(length(t - p), 1e-6f);
+  const Vec3 before = t;
+  p = p + Vec3{0, 0, 5e-3f};
+  t = f.update(p, {}, t, jump, dt);
+  EXPECT_LT(length(t - before), 0.1f * 5e-3f);
+  for (int i = 0; i < 60; ++i) t = f.update(p, {}, t, jump, dt);
+  EXPECT_LT(length(t - p), 0.02f * 5e-3f);
+  // Stopped (a pan, a drag) and taken up again, it glides from where the camera was left.
+  f.stop();
+  const Vec3 panned = p + Vec3{0.02f, 0, 0};
+  t = f.update(p, {}, panned, jump, dt);
+  EXPECT_GT(length(t - p), 0.9f * 0.02f);
+}
+
 TEST(ViewerCamera, RotateZoomPanAndFrame) {
   OrbitCamera c;
   const float yaw = c.yaw, d = c.distance;
@@ -356,6 +391,27 @@ TEST(ViewerSession, TheFollowedCentreMovesOnBetweenMeasurements) {
               lag / spacing, now / spacing);
   EXPECT_GT(lag, 0.1f * spacing) << "the drop moves between measurements";
   EXPECT_LT(now, 0.5f * lag);  // 0.54 and 0.16 spacings when written (the push accelerates it)
+}
+
+TEST(ViewerSession, ADropThatLeavesThePlateIsNotFollowed) {
+  // push_left's plate; its drop is over it, but not once it is carried past the plate's end
+  // by more than its radius, nor below the plate.
+  SceneConfig sc = push_left_scene();
+  Session s(sc);
+  s.single_step();
+  EXPECT_TRUE(s.drop_over_plate()) << "deposited above it";
+  Vec3 lo, hi;
+  solid_bounds(sc.solids, &lo, &hi);
+  const float r = std::cbrt(3.0f * s.last_metrics.volume / (4.0f * kPi));
+  s.last_metrics.centroid = {hi.x + 0.9f * r, hi.y, 0.5f * (lo.z + hi.z)};
+  s.last_metrics.centroid_velocity = {};
+  EXPECT_TRUE(s.drop_over_plate()) << "at the edge, partly over the plate";
+  s.last_metrics.centroid.x = hi.x + 1.1f * r;
+  EXPECT_FALSE(s.drop_over_plate());
+  s.last_metrics.centroid = {0.5f * (lo.x + hi.x), lo.y - 1.1f * r, 0.5f * (lo.z + hi.z)};
+  EXPECT_FALSE(s.drop_over_plate()) << "fallen below it";
+  s.last_metrics.volume = 0;  // no drop left (every particle left the domain)
+  EXPECT_FALSE(s.drop_over_plate());
 }
 
 TEST(ViewerSession, TiltPushWettingDropAndReset) {

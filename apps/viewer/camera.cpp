@@ -93,6 +93,19 @@ float centred_beside(float panel_left, float panel_right, float width) {
   return 2.0f * middle / width - 1.0f;
 }
 
+Vec3 Follower::update(Vec3 point, Vec3 expected_move, Vec3 shown, float jump, float wall_dt) {
+  if (!active_) {
+    offset_ = shown - point;
+    active_ = true;
+  } else {
+    const Vec3 off_course = point - (last_ + expected_move);
+    if (length(off_course) > jump) offset_ = offset_ - off_course;
+  }
+  last_ = point;
+  offset_ = offset_ * std::exp(-std::max(wall_dt, 0.0f) / kGlideSeconds);
+  return point + offset_;
+}
+
 std::optional<Vec3> intersect_plane(const Ray& ray, const SurfacePlane& plane) {
   const float denom = dot(ray.dir, plane.normal);
   if (std::fabs(denom) < 1e-8f) return std::nullopt;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 #include "solid_mesh.hpp"
@@ -113,6 +114,16 @@ void Session::maybe_measure() {
 Vec3 Session::drop_centre_now() const {
   return last_metrics.centroid +
          last_metrics.centroid_velocity * float(world_->time() - last_measure_time);
+}
+
+bool Session::drop_over_plate() const {
+  if (last_metrics.volume <= 0) return false;
+  Vec3 lo, hi;
+  solid_bounds(scene_.solids, &lo, &hi);
+  const float r = std::cbrt(3.0f * last_metrics.volume / (4.0f * std::numbers::pi_v<float>));
+  const Vec3 c = drop_centre_now();
+  return c.x >= lo.x - r && c.x <= hi.x + r && c.y >= lo.y - r && c.z >= lo.z - r &&
+         c.z <= hi.z + r;
 }
 
 int Session::advance_frame(double frame_wall_dt) {

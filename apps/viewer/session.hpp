@@ -66,6 +66,10 @@ class Session {
   /// the plate frame: what the camera follows, moving every frame although the drop is
   /// measured only every `measure_every`.
   Vec3 drop_centre_now() const;
+  /// Whether that centre is over the solids: within their extent in x and z grown by the
+  /// drop's radius, and not below them by more than that (above them, falling onto them, is
+  /// over). A drop that slid or fell off the plate is not followed.
+  bool drop_over_plate() const;
   /// last_metrics.young_laplace_angle, the angle the relaxing liquid's tables promise, is
   /// refitted at most every `young_laplace_every` simulated seconds, as the fit costs ~40x the
   /// rest of a measurement (7 ms at 150 particles, 34 ms at 4,200), and carried in between.

@@ -207,7 +207,9 @@ class App {
           message_.clear();  // reset since
         }
         const double d0 = now_seconds();
-        draw_frame(headless, frame_dt);
+        // Frames of fixed simulated time (recordings, tests) are shown as 60 per second, so
+        // that what eases over wall time (the camera's glide) comes out the same every run.
+        draw_frame(headless, sim_per_frame > 0 ? 1.0 / 60.0 : frame_dt);
         if (!opt_.record.empty()) {
           char name[32];
           std::snprintf(name, sizeof name, "frame_%05lld.png", f);
@@ -291,8 +293,17 @@ class App {
                  : 0.0f;
     // Not while the drop is dragged: the pull is towards the point under the mouse, which a
     // following camera would carry along with the drop.
-    if (follow_ && !dragging_ && session_.last_metrics.volume > 0)
-      camera_.target = plate_rotation(session_.tilt) * session_.drop_centre_now();
+    // Nor once the drop has left the plate: the camera holds where it fell off. A jump of the
+    // followed centre (the largest drop changing) is a glide, not a cut.
+    if (follow_ && !dragging_ && session_.drop_over_plate()) {
+      const Mat3 r = plate_rotation(session_.tilt);
+      const Vec3 move = session_.last_metrics.centroid_velocity * float(session_.last_sim_advance);
+      camera_.target =
+          follower_.update(r * session_.drop_centre_now(), r * move, camera_.target,
+                           3.0f * session_.world().constants().spacing, float(frame_dt));
+    } else {
+      follower_.stop();
+    }
     renderer_->draw(session_.world(), camera_, session_.tilt, settings_);
     renderer_->bind_final();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -315,6 +326,7 @@ class App {
     const float strip = (1.0f - std::fabs(camera_.shift_x)) * aspect;
     camera_.frame(lo, hi, 0.6f * std::min(1.0f, strip));
     if (!opt_.no_follow) follow_ = true;  // framing the drop takes it up again
+    follower_.stop();                     // from the framed target, which is the drop's
   }
 
   void handle_input(float w, float h, double frame_dt) {
@@ -622,6 +634,7 @@ class App {
   bool show_ui_ = true;
   bool follow_ = true;         ///< the camera's target is the drop's centroid
   bool dragging_ = false;      ///< the right button drags the drop (follow holds still)
+  Follower follower_;          ///< eases the target after the followed centre's jumps
   float panel_x_[2] = {0, 0};  ///< the panel's left and right edge [ImGui px]
   bool quit_ = false;
   float push_strength_ = 6.0f;  // the paper's push-left acceleration [m/s^2]
