@@ -262,6 +262,35 @@ TEST_F(ViewerHeadless, WaterModeRendersADropNotParticles) {
   EXPECT_GT(water, 500);
 }
 
+TEST_F(ViewerHeadless, TheWaterLookHasNoStreaksOfSkyAtTheDropsTop) {
+  // At the grazing top of a drop the mirror shows the depth smoothing's row-to-row
+  // differences as streaks: bright pixels (luma over 170) darker by 50 two columns away on
+  // both sides. The 150-particle drop at 0.33 s had 233 of them under the bilateral filter
+  // that left the fluid's edge out, 7 under the narrow-range one (docs/viewer.md).
+  const fs::path shot = dir_ / "water.png";
+  const Result r =
+      run(std::string(SHIZUKU_BINARY) + " view " + kScene +
+          " --threads 1 --frames 20 --mode water --no-ui --screenshot " + shot.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  Image im;
+  ASSERT_TRUE(im.load(shot.string()));
+  auto luma = [&](int x, int y) {
+    const unsigned char* p = im.at(x, y);
+    return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
+  };
+  int bright = 0, streak = 0;
+  for (int y = 0; y < im.h; ++y)
+    for (int x = 2; x + 2 < im.w; ++x) {
+      const double l = luma(x, y);
+      if (l <= 170) continue;
+      ++bright;
+      streak += luma(x - 2, y) < l - 50 && luma(x + 2, y) < l - 50;
+    }
+  std::printf("water look: %d bright pixels, %d of them one-column streaks\n", bright, streak);
+  EXPECT_GT(bright, 50) << "the highlight is drawn";
+  EXPECT_LT(streak, 50);
+}
+
 TEST_F(ViewerHeadless, SkippingBuriedParticlesChangesAlmostNoPixel) {
   // A 10,000-particle drop, settled enough for its interior to pack at rest density: the
   // particles with a full kernel sphere are not drawn, and the picture is the same but for

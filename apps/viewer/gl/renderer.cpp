@@ -366,12 +366,14 @@ void Renderer::draw(const World& world, const OrbitCamera& camera, const Tilt& t
   glClear(GL_COLOR_BUFFER_BIT);
   draw_spheres(sphere_depth_prog_, fluid_vao_, visible, radius, blue, false, model, view, proj,
                half_scale);
-  // Bilateral smoothing, separable, ping-pong 0 -> 1 -> 0.
+  // Narrow-range smoothing, separable, ping-pong 0 -> 1 -> 0.
   glDisable(GL_DEPTH_TEST);
   glUseProgram(smooth_prog_);
   glUniform1f(loc(smooth_prog_, "u_px_per_m"), half_scale);
   glUniform1f(loc(smooth_prog_, "u_sigma_m"), st.smoothing * s);
-  glUniform1f(loc(smooth_prog_, "u_falloff_m"), 20.0f * s);
+  // Within 6 spacings the depth is this surface; beyond, it is pushed one sprite radius back.
+  glUniform1f(loc(smooth_prog_, "u_range_m"), 6.0f * s);
+  glUniform1f(loc(smooth_prog_, "u_clamp_m"), radius);
   glUniform1i(loc(smooth_prog_, "u_src"), 0);
   glActiveTexture(GL_TEXTURE0);
   glBindVertexArray(empty_vao_);

@@ -160,16 +160,22 @@ void main() {
 }
 )";
 
-/// Pass 3 (§4.2, a bilateral Gaussian in place of curvature flow, the variant most
-/// implementations use): one separable direction; the kernel's width is a fixed size in metres
-/// so the smoothing does not depend on zoom.
+/// Pass 3 (§4.2, a Gaussian in place of curvature flow, with the depth range of Truong &
+/// Yuksel's narrow-range filter, i3D 2018): one separable direction; the kernel's width is a
+/// fixed size in metres so the smoothing does not depend on zoom. A sample nearer than the
+/// range is another surface in front and is left out; one behind it, or no fluid at all,
+/// counts as a surface just behind this one (u_clamp_m). Leaving out the fluid's edge instead,
+/// as a bilateral filter does, smooths each row or column near a silhouette towards its inside
+/// by a different amount, and at the grazing top of a drop those differences are streaks of
+/// sky in the mirror.
 inline constexpr const char* kSmoothFs = R"(#version 330 core
 in vec2 v_uv;
 uniform sampler2D u_src;
 uniform ivec2 u_axis;        // (1, 0) or (0, 1): the filter direction
 uniform float u_px_per_m;    // pixels per metre at unit depth
 uniform float u_sigma_m;     // spatial sigma [m]
-uniform float u_falloff_m;   // depth (range) sigma [m]
+uniform float u_range_m;     // half-width of the depth range taken as this surface [m]
+uniform float u_clamp_m;     // how far behind it what lies beyond the range counts [m]
 out float o_depth;
 // Every texel within 2 sigma is taken: a strided kernel aliases the creases between spheres
 // into a stippled pattern.
@@ -184,9 +190,9 @@ void main() {
     if (i == 0) continue;
     float x = float(i);
     float s = texelFetch(u_src, q + u_axis * i, 0).r;
-    if (s <= 0.0) continue;
-    float dz = (s - d) / u_falloff_m;
-    float w = exp(-0.5 * x * x / (sigma * sigma) - 0.5 * dz * dz);
+    if (s > 0.0 && s < d - u_range_m) continue;
+    if (s <= 0.0 || s > d + u_range_m) s = d + u_clamp_m;
+    float w = exp(-0.5 * x * x / (sigma * sigma));
     sum += s * w;
     wsum += w;
   }
