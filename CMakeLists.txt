@@ -107,7 +107,8 @@ if(SHIZUKU_BUILD_VIEWER)
     apps/viewer/visibility.cpp
     apps/viewer/png.cpp
   )
-  target_include_directories(shizuku_viewer_logic PUBLIC apps/viewer)
+  # The material presets (a header of the core) for the panel's material choices.
+  target_include_directories(shizuku_viewer_logic PUBLIC apps/viewer PRIVATE src/core)
   target_link_libraries(shizuku_viewer_logic PUBLIC shizuku_core PRIVATE PkgConfig::VIEWER_DEPS)
   add_library(shizuku_viewer STATIC
     apps/viewer/view_command.cpp

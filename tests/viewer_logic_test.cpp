@@ -13,6 +13,7 @@
 #include "shizuku/io/scene_reader.hpp"
 #include "solid_mesh.hpp"
 #include "visibility.hpp"
+#include "wetting/materials.hpp"
 
 namespace shizuku::viewer {
 namespace {
@@ -264,6 +265,73 @@ TEST(ViewerWetting, HysteresisSliderSpansWhatTheCalibrationHolds) {
   EXPECT_FALSE(hysteresis_slider(sc, 150).offered) << "no relaxing curve near 150 deg";
   sc.simulation.particle_spacing *= 0.75f;  // R/s 6.7: beyond the relaxing curves
   EXPECT_FALSE(hysteresis_slider(sc, 120).offered);
+}
+
+TEST(ViewerWetting, MaterialsAreOfferedWhereTheLiquidReachesThem) {
+  // rest.json's 1 mm drop (R/s 5): the cohesive liquid reaches about 54-109 deg there, so of
+  // the presets only car paint's 90 deg; its 25 deg of hysteresis down to what the kinetic
+  // term holds.
+  SceneConfig sc = io::load_scene(std::string(SHIZUKU_SOURCE_DIR) + "/scenes/rest.json");
+  auto by_name = [](const std::vector<MaterialChoice>& cs, std::string_view name) {
+    for (const MaterialChoice& c : cs)
+      if (c.material->name == name) return c;
+    ADD_FAILURE() << name;
+    return MaterialChoice{};
+  };
+  std::vector<MaterialChoice> cs = material_choices(sc);
+  ASSERT_EQ(cs.size(), materials::kMaterials.size());
+  int reachable = 0;
+  for (const MaterialChoice& c : cs) reachable += c.reachable;
+  EXPECT_EQ(reachable, 1);
+  MaterialChoice wax = by_name(cs, "car_paint_wax");
+  EXPECT_TRUE(wax.reachable);
+  const HysteresisSlider h = hysteresis_slider(sc, 90);
+  ASSERT_TRUE(h.offered);
+  EXPECT_FLOAT_EQ(wax.hysteresis_deg, std::min(25.0f, h.most_deg));
+  EXPECT_EQ(wax.hysteresis_clipped, h.most_deg < 25.0f);
+  const MaterialChoice ptfe = by_name(cs, "ptfe");
+  EXPECT_FALSE(ptfe.reachable) << ptfe.lo_deg << "-" << ptfe.hi_deg;
+  EXPECT_LT(ptfe.hi_deg, 110.0f);
+  EXPECT_EQ(ptfe.hysteresis_deg, 0.0f);
+  // The relaxing liquid reaches all but clean glass's 5 deg; a hysteresis only near its
+  // sliding-onset curves (100-130 deg): PTFE's, not the superhydrophobic coating's.
+  sc.fluid = relaxing_liquid();
+  cs = material_choices(sc);
+  reachable = 0;
+  for (const MaterialChoice& c : cs) reachable += c.reachable;
+  EXPECT_EQ(reachable, 5);
+  EXPECT_FALSE(by_name(cs, "clean_glass").reachable);
+  const MaterialChoice rp = by_name(cs, "ptfe");
+  EXPECT_TRUE(rp.reachable);
+  EXPECT_GT(rp.hysteresis_deg, 0.0f);
+  const MaterialChoice sh = by_name(cs, "superhydrophobic");
+  EXPECT_TRUE(sh.reachable);
+  EXPECT_EQ(sh.hysteresis_deg, 0.0f);
+  EXPECT_TRUE(sh.hysteresis_clipped);
+}
+
+TEST(ViewerWetting, ThePanelShowsTheAnglesOfTheScenesMaterial) {
+  // A scene that names a material is built with its angles: the panel shows them (it had
+  // shown the raw constants, which the world did not use).
+  WettingConfig w;
+  w.material = "Car Paint Wax";
+  WettingUi u = wetting_ui_from(w);
+  EXPECT_TRUE(u.by_angle);
+  EXPECT_FLOAT_EQ(u.angle, 90.0f);
+  EXPECT_FLOAT_EQ(u.hysteresis, 25.0f);
+  EXPECT_EQ(u.model, 1) << "abe + kinetic: the hysteresis needs the kinetic term";
+  ASSERT_GE(u.material, 0);
+  EXPECT_EQ(materials::kMaterials[std::size_t(u.material)].name, "car_paint_wax");
+  // Angles given beside the material win, as in the scene reader.
+  w.contact_angle_deg = 80;
+  w.hysteresis_deg = 0;
+  u = wetting_ui_from(w);
+  EXPECT_FLOAT_EQ(u.angle, 80.0f);
+  EXPECT_EQ(u.model, 0);
+  // No material: the raw constants.
+  u = wetting_ui_from(WettingConfig{});
+  EXPECT_FALSE(u.by_angle);
+  EXPECT_EQ(u.material, -1);
 }
 
 TEST(ViewerSubsteps, FillsTheFrameBudgetAndAdapts) {

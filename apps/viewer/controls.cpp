@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "shizuku/calibration.hpp"
+#include "wetting/materials.hpp"
 
 namespace shizuku::viewer {
 
@@ -100,6 +101,50 @@ float hysteresis_k_ca(const SceneConfig& scene, float static_deg, float hysteres
   return scene.fluid.liquid == LiquidModel::kRelaxing
              ? calibration::relaxing_k_ca_for(static_deg, hysteresis_deg, res)
              : calibration::k_ca_for(static_deg, hysteresis_deg, res);
+}
+
+std::vector<MaterialChoice> material_choices(const SceneConfig& scene) {
+  const float res = calibration::scene_resolution(scene);
+  const auto [lo, hi] =
+      scene.fluid.liquid == LiquidModel::kRelaxing
+          ? calibration::relaxing_angle_range(res)
+          : calibration::angle_range(calibration::shipped_for(scene.fluid.liquid), res);
+  std::vector<MaterialChoice> out;
+  for (const materials::Material& m : materials::kMaterials) {
+    MaterialChoice c;
+    c.material = &m;
+    c.lo_deg = lo;
+    c.hi_deg = hi;
+    c.reachable = m.static_deg >= lo && m.static_deg <= hi;
+    const float published = m.advancing_deg - m.receding_deg;
+    const HysteresisSlider h =
+        c.reachable ? hysteresis_slider(scene, m.static_deg) : HysteresisSlider{};
+    c.hysteresis_deg = h.offered ? std::min(published, h.most_deg) : 0.0f;
+    c.hysteresis_clipped = c.hysteresis_deg < published;
+    out.push_back(c);
+  }
+  return out;
+}
+
+WettingUi wetting_ui_from(WettingConfig w) {
+  WettingUi u;
+  // A scene's material gives the angles the world was built with (as resolve_degrees does).
+  if (const materials::Material* m = materials::find(w.material)) {
+    u.material = int(m - materials::kMaterials.data());
+    if (w.contact_angle_deg < 0) w.contact_angle_deg = m->static_deg;
+    if (w.hysteresis_deg < 0) w.hysteresis_deg = m->advancing_deg - m->receding_deg;
+  }
+  if (w.model == WettingModel::kAkinci)
+    u.model = 2;
+  else if (w.model == WettingModel::kNone)
+    u.model = 3;
+  else
+    u.model = w.k_ca > 0 || w.hysteresis_deg > 0 ? 1 : 0;
+  if (w.k_ca > 0) u.kinetic_k_ca = w.k_ca;
+  u.by_angle = w.contact_angle_deg >= 0;
+  if (u.by_angle) u.angle = w.contact_angle_deg;
+  if (w.hysteresis_deg >= 0) u.hysteresis = w.hysteresis_deg;
+  return u;
 }
 
 }  // namespace shizuku::viewer

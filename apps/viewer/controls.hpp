@@ -10,6 +10,10 @@
 #include "shizuku/measure.hpp"
 #include "shizuku/vec3.hpp"
 
+namespace shizuku::materials {
+struct Material;
+}
+
 namespace shizuku::viewer {
 
 /// Tilt of the plate, degrees about the world x and z axes. The simulation never moves its
@@ -52,6 +56,34 @@ struct HysteresisSlider {
 };
 HysteresisSlider hysteresis_slider(const SceneConfig& scene, float static_deg);
 float hysteresis_k_ca(const SceneConfig& scene, float static_deg, float hysteresis_deg);
+
+/// A material preset (src/core/wetting/materials.hpp) as the panel offers it for a scene's
+/// drop: whether the liquid's angle table reaches its static angle here, and the hysteresis
+/// the sliders get: its published advancing - receding, down to what the kinetic term holds
+/// (hysteresis_slider), 0 where no sliding-onset curves cover the drop.
+struct MaterialChoice {
+  const materials::Material* material = nullptr;
+  bool reachable = false;
+  float lo_deg = 0.0f, hi_deg = 0.0f;  ///< the angles the liquid reaches at this resolution
+  float hysteresis_deg = 0.0f;
+  bool hysteresis_clipped = false;  ///< less than its published hysteresis (or none offered)
+};
+std::vector<MaterialChoice> material_choices(const SceneConfig& scene);
+
+/// Live state of the panel's wetting widgets.
+struct WettingUi {
+  int model = 0;  ///< 0 abe, 1 abe + kinetic, 2 akinci, 3 none
+  bool by_angle = false;
+  float angle = 90.0f;
+  float hysteresis = 0.0f;        ///< [deg], with "abe + kinetic" by contact angle: sets k_ca
+  bool hysteresis_shown = false;  ///< whether the slider was offered this frame (calibrated here)
+  float kinetic_k_ca = 0.04f;     ///< remembered while "abe" (k_ca = 0) is selected
+  int material = -1;  ///< the preset (materials::kMaterials) the angles came from, -1 none
+};
+
+/// The panel's widgets for a scene's wetting. A material gives the angles the world was
+/// built with, as resolve_degrees fills them in.
+WettingUi wetting_ui_from(WettingConfig w);
 
 /// Chooses how many World::step() calls a frame runs so the frame rate stays interactive:
 /// the frame's wall budget minus the measured drawing time (but at least `min_sim_share` of

@@ -19,6 +19,7 @@
 #include <limits>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "gl/context.hpp"
 #include "gl/renderer.hpp"
@@ -26,6 +27,7 @@
 #include "session.hpp"
 #include "shizuku/calibration.hpp"
 #include "shizuku/io/scene_reader.hpp"
+#include "wetting/materials.hpp"
 
 namespace shizuku::viewer {
 
@@ -96,31 +98,6 @@ struct Stats {
     total_particle_steps += (long long)s.last_substeps * (long long)s.world().fluid().size();
   }
 };
-
-/// Live state of the panel's wetting widgets.
-struct WettingUi {
-  int model = 0;  // 0 abe, 1 abe + kinetic, 2 akinci, 3 none
-  bool by_angle = false;
-  float angle = 90.0f;
-  float hysteresis = 0.0f;        // [deg], with "abe + kinetic" by contact angle: sets k_ca
-  bool hysteresis_shown = false;  // whether the slider was offered this frame (calibrated here)
-  float kinetic_k_ca = 0.04f;     // remembered while "abe" (k_ca = 0) is selected
-};
-
-WettingUi wetting_ui_from(const WettingConfig& w) {
-  WettingUi u;
-  if (w.model == WettingModel::kAkinci)
-    u.model = 2;
-  else if (w.model == WettingModel::kNone)
-    u.model = 3;
-  else
-    u.model = w.k_ca > 0 || w.hysteresis_deg > 0 ? 1 : 0;
-  if (w.k_ca > 0) u.kinetic_k_ca = w.k_ca;
-  u.by_angle = w.contact_angle_deg >= 0;
-  if (u.by_angle) u.angle = w.contact_angle_deg;
-  if (w.hysteresis_deg >= 0) u.hysteresis = w.hysteresis_deg;
-  return u;
-}
 
 class App {
  public:
@@ -394,6 +371,49 @@ class App {
     if (was_pressed(GLFW_KEY_ESCAPE)) quit_ = true;
   }
 
+  /// Material presets: one sets the angle and the hysteresis sliders to its published values
+  /// (the hysteresis down to what the kinetic term holds here); those this liquid's table does
+  /// not reach at this resolution are listed greyed, with the range in their tooltip.
+  void material_combo(const SceneConfig& scene, bool* changed) {
+    const std::vector<MaterialChoice> choices = material_choices(scene);
+    const char* shown =
+        wet_ui_.material >= 0 ? choices[wet_ui_.material].material->name.data() : "(none)";
+    if (ImGui::BeginCombo("material", shown)) {
+      if (ImGui::Selectable("(none)", wet_ui_.material < 0)) wet_ui_.material = -1;
+      for (int i = 0; i < int(choices.size()); ++i) {
+        const MaterialChoice& c = choices[i];
+        const materials::Material& m = *c.material;
+        char label[96];
+        std::snprintf(label, sizeof label, "%s  %.0f deg (%.0f-%.0f)", m.name.data(),
+                      double(m.static_deg), double(m.receding_deg), double(m.advancing_deg));
+        if (ImGui::Selectable(label, wet_ui_.material == i,
+                              c.reachable ? 0 : ImGuiSelectableFlags_Disabled)) {
+          wet_ui_.material = i;
+          wet_ui_.angle = m.static_deg;
+          wet_ui_.hysteresis = c.hysteresis_deg;
+          if (c.hysteresis_deg > 0) wet_ui_.model = 1;  // abe + kinetic
+          *changed = true;
+        }
+        if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
+          if (c.reachable)
+            ImGui::SetTooltip("%s", m.source.data());
+          else
+            ImGui::SetTooltip("%.0f deg is outside the %.0f-%.0f deg this liquid reaches here",
+                              double(m.static_deg), double(c.lo_deg), double(c.hi_deg));
+        }
+      }
+      ImGui::EndCombo();
+    }
+    if (wet_ui_.material >= 0 && choices[wet_ui_.material].hysteresis_clipped) {
+      const MaterialChoice& c = choices[wet_ui_.material];
+      const float published = c.material->advancing_deg - c.material->receding_deg;
+      panel_text(
+          "%s: %.0f deg of hysteresis published, %.1f here (what the kinetic term holds "
+          "for this drop)",
+          c.material->name.data(), double(published), double(c.hysteresis_deg));
+    }
+  }
+
   void apply_wetting(WettingConfig w) {
     switch (wet_ui_.model) {
       case 0:
@@ -413,6 +433,9 @@ class App {
         break;
     }
     w.contact_angle_deg = wet_ui_.by_angle ? wet_ui_.angle : -1.0f;
+    // The angle and hysteresis are given: a scene's material would fill in its published
+    // hysteresis where the slider is not offered.
+    w.material.clear();
     // The hysteresis slider sets k_ca through the calibration (resolve_degrees) where offered.
     w.hysteresis_deg = wet_ui_.by_angle && wet_ui_.model == 1 && wet_ui_.hysteresis_shown
                            ? wet_ui_.hysteresis
@@ -483,8 +506,8 @@ class App {
       WettingConfig w = session_.wetting();
       bool changed = false;
       const char* models[] = {"abe", "abe + kinetic", "akinci", "none"};
-      changed |= ImGui::Combo("model", &wet_ui_.model, models, 4);
-      changed |= ImGui::Checkbox("by contact angle", &wet_ui_.by_angle);
+      bool by_hand = ImGui::Combo("model", &wet_ui_.model, models, 4);
+      by_hand |= ImGui::Checkbox("by contact angle", &wet_ui_.by_angle);
       // As `shizuku run` notes it (calibration::wetting_notes): a colour-set angle below about
       // 90 deg on a drop this large settles steeper.
       auto puddle_note = [this](float colour) {  // model none (3) ignores the colour
@@ -505,7 +528,8 @@ class App {
         const bool relaxing = scene.fluid.liquid == LiquidModel::kRelaxing;
         const auto [lo, hi] = relaxing ? calibration::relaxing_angle_range(res)
                                        : calibration::angle_range(table, res);
-        changed |= ImGui::SliderFloat("angle [deg]", &wet_ui_.angle, lo, hi, "%.0f");
+        material_combo(scene, &changed);
+        by_hand |= ImGui::SliderFloat("angle [deg]", &wet_ui_.angle, lo, hi, "%.0f");
         if (relaxing) {
           const calibration::RelaxingWetting rw =
               calibration::relaxing_wetting_for(wet_ui_.angle, res);
@@ -554,7 +578,7 @@ class App {
         if (slider.offered) {
           wet_ui_.hysteresis_shown = true;
           wet_ui_.hysteresis = std::min(wet_ui_.hysteresis, slider.most_deg);
-          changed |= ImGui::SliderFloat("hysteresis [deg]", &wet_ui_.hysteresis, 0.0f,
+          by_hand |= ImGui::SliderFloat("hysteresis [deg]", &wet_ui_.hysteresis, 0.0f,
                                         slider.most_deg, "%.1f");
           panel_text("-> k_ca %.3f (sliding-onset curves, R/s %.1f)",
                      double(hysteresis_k_ca(scene, wet_ui_.angle, wet_ui_.hysteresis)),
@@ -566,7 +590,8 @@ class App {
       }
       if (wet_ui_.model == 1 && !wet_ui_.hysteresis_shown)
         changed |= ImGui::SliderFloat("k_ca [gamma s]", &w.k_ca, 0.0f, 0.5f, "%.3f");
-      if (changed) apply_wetting(w);
+      if (by_hand) wet_ui_.material = -1;  // a slider moved off the preset
+      if (changed || by_hand) apply_wetting(w);
     }
 
     if (ImGui::CollapsingHeader("Drop", ImGuiTreeNodeFlags_DefaultOpen)) {
