@@ -80,6 +80,16 @@ class ViewerHeadless : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
+  /// Runs `shizuku view SCENE OPTIONS --screenshot DIR/NAME` and loads the picture.
+  ::testing::AssertionResult screenshot(const std::string& scene, const std::string& options,
+                                        const std::string& name, Image* im) const {
+    const fs::path shot = dir_ / name;
+    const Result r = run(std::string(SHIZUKU_BINARY) + " view " + scene + " " + options +
+                         " --screenshot " + shot.string());
+    if (r.status != 0) return ::testing::AssertionFailure() << r.output;
+    if (!im->load(shot.string())) return ::testing::AssertionFailure() << "no " << shot;
+    return ::testing::AssertionSuccess();
+  }
   fs::path dir_;
 };
 
@@ -208,14 +218,10 @@ TEST_F(ViewerHeadless, WithThePanelTheDropIsDrawnBesideIt) {
   // drop in the middle of what it leaves (about 860 px across), not at 640 px behind it. Only
   // pixels right of 500 px are counted, as the panel's widgets are blue too.
   Image im[2];
-  for (int k = 0; k < 2; ++k) {
-    const fs::path shot = dir_ / (k == 0 ? "panel.png" : "bare.png");
-    const Result r = run(std::string(SHIZUKU_BINARY) + " view " + kScene +
-                         " --frames 2 --sim-per-frame 0.001 --screenshot " + shot.string() +
-                         (k == 0 ? "" : " --no-ui"));
-    ASSERT_EQ(r.status, 0) << r.output;
-    ASSERT_TRUE(im[k].load(shot.string()));
-  }
+  for (int k = 0; k < 2; ++k)
+    ASSERT_TRUE(screenshot(
+        kScene, std::string("--frames 2 --sim-per-frame 0.001") + (k == 0 ? "" : " --no-ui"),
+        k == 0 ? "panel.png" : "bare.png", &im[k]));
   const double with_panel = fluid_centroid_x(im[0], 500), bare = fluid_centroid_x(im[1]);
   std::printf("drop centroid x: %.1f px beside the panel, %.1f px without it\n", with_panel, bare);
   EXPECT_NEAR(bare, 640.0, 30.0);
@@ -223,13 +229,9 @@ TEST_F(ViewerHeadless, WithThePanelTheDropIsDrawnBesideIt) {
   EXPECT_LT(with_panel, 940.0);
   // The water look's passes (sky, composite) take the same shift: water-tinted pixels beside
   // the panel, where the drop is.
-  const fs::path shot = dir_ / "water_panel.png";
-  const Result r =
-      run(std::string(SHIZUKU_BINARY) + " view " + kScene +
-          " --frames 2 --sim-per-frame 0.001 --mode water --screenshot " + shot.string());
-  ASSERT_EQ(r.status, 0) << r.output;
   Image water;
-  ASSERT_TRUE(water.load(shot.string()));
+  ASSERT_TRUE(screenshot(kScene, "--frames 2 --sim-per-frame 0.001 --mode water", "water_panel.png",
+                         &water));
   double sx = 0;
   long n = 0;
   for (int y = 0; y < water.h; ++y)
@@ -240,14 +242,9 @@ TEST_F(ViewerHeadless, WithThePanelTheDropIsDrawnBesideIt) {
 }
 
 TEST_F(ViewerHeadless, WaterModeRendersADropNotParticles) {
-  const fs::path shot = dir_ / "water.png";
-  const Result r =
-      run(std::string(SHIZUKU_BINARY) + " view " + kScene +
-          " --frames 2 --sim-per-frame 0.001 --mode water --size 640x360 --screenshot " +
-          shot.string());
-  ASSERT_EQ(r.status, 0) << r.output;
   Image im;
-  ASSERT_TRUE(im.load(shot.string()));
+  ASSERT_TRUE(screenshot(kScene, "--frames 2 --sim-per-frame 0.001 --mode water --size 640x360",
+                         "water.png", &im));
   EXPECT_EQ(im.w, kW);
   // No red particles in the water look, and water-tinted pixels (blue above red) where the
   // drop is.
@@ -265,15 +262,10 @@ TEST_F(ViewerHeadless, WaterModeRendersADropNotParticles) {
 TEST_F(ViewerHeadless, TheWaterLookHasNoStreaksOfSkyAtTheDropsTop) {
   // At the grazing top of a drop the mirror shows the depth smoothing's row-to-row
   // differences as streaks: bright pixels (luma over 170) darker by 50 two columns away on
-  // both sides. The 150-particle drop at 0.33 s had 233 of them under the bilateral filter
+  // both sides. The 150-particle drop at 0.33 s had 237 of them under the bilateral filter
   // that left the fluid's edge out, 7 under the narrow-range one (docs/viewer.md).
-  const fs::path shot = dir_ / "water.png";
-  const Result r =
-      run(std::string(SHIZUKU_BINARY) + " view " + kScene +
-          " --threads 1 --frames 20 --mode water --no-ui --screenshot " + shot.string());
-  ASSERT_EQ(r.status, 0) << r.output;
   Image im;
-  ASSERT_TRUE(im.load(shot.string()));
+  ASSERT_TRUE(screenshot(kScene, "--threads 1 --frames 20 --mode water --no-ui", "water.png", &im));
   auto luma = [&](int x, int y) {
     const unsigned char* p = im.at(x, y);
     return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];

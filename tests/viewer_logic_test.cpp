@@ -114,36 +114,48 @@ TEST(ViewerCamera, TheTargetIsCentredInWhatThePanelLeaves) {
 TEST(ViewerCamera, TheFollowerTracksMotionExactlyAndGlidesOverJumps) {
   Follower f;
   const float dt = 1.0f / 60.0f, jump = 3e-4f;
+  const Mat3 I;  // the plate untilted
   // Following begins where the camera looks: the way from there to the point is a glide.
   Vec3 p{0.01f, 0, 0};
-  Vec3 t = f.update(p, {}, {0, 0, 0}, jump, dt);
+  Vec3 t = f.update(p, {}, I, {0, 0, 0}, jump, dt);
   EXPECT_GT(length(t - p), 0.9f * 0.01f);  // one frame takes up e^(-dt / 0.25 s), 6.5 %
-  for (int i = 0; i < 60; ++i) t = f.update(p, {}, t, jump, dt);  // one second
-  EXPECT_LT(length(t - p), 0.02f * 0.01f);                        // e^-4
+  for (int i = 0; i < 60; ++i) t = f.update(p, {}, I, t, jump, dt);  // one second
+  EXPECT_LT(length(t - p), 0.02f * 0.01f);                           // e^-4
   // Settled, the point's own motion, however fast, is followed exactly...
-  for (int i = 0; i < 300; ++i) t = f.update(p, {}, t, jump, dt);
+  for (int i = 0; i < 300; ++i) t = f.update(p, {}, I, t, jump, dt);
   const Vec3 v{0.0f, -2e-3f, 0.0f};  // 2 mm per frame: a falling drop
   for (int i = 0; i < 10; ++i) {
     p = p + v;
-    t = f.update(p, v, t, jump, dt);
+    t = f.update(p, v, I, t, jump, dt);
   }
   EXPECT_LT(length(t - p), 1e-6f);
   // ... and so are small corrections of it (a new measurement), where a jump beyond `jump`
   // (the largest drop changing) is eased.
   p = p + Vec3{1e-4f, 0, 0};
-  t = f.update(p, {}, t, jump, dt);
+  t = f.update(p, {}, I, t, jump, dt);
   EXPECT_LT(length(t - p), 1e-6f);
   const Vec3 before = t;
   p = p + Vec3{0, 0, 5e-3f};
-  t = f.update(p, {}, t, jump, dt);
+  t = f.update(p, {}, I, t, jump, dt);
   EXPECT_LT(length(t - before), 0.1f * 5e-3f);
-  for (int i = 0; i < 60; ++i) t = f.update(p, {}, t, jump, dt);
+  for (int i = 0; i < 60; ++i) t = f.update(p, {}, I, t, jump, dt);
   EXPECT_LT(length(t - p), 0.02f * 5e-3f);
   // Stopped (a pan, a drag) and taken up again, it glides from where the camera was left.
   f.stop();
   const Vec3 panned = p + Vec3{0.02f, 0, 0};
-  t = f.update(p, {}, panned, jump, dt);
+  t = f.update(p, {}, I, panned, jump, dt);
   EXPECT_GT(length(t - p), 0.9f * 0.02f);
+  // Tilting the plate moves the point in the world but not on the plate: no glide, the
+  // target turns with it.
+  for (int i = 0; i < 300; ++i) t = f.update(p, {}, I, t, jump, dt);
+  const Mat3 tilted = rotation_xyz_deg({0, 0, 30});
+  t = f.update(p, {}, tilted, t, jump, dt);
+  EXPECT_LT(length(t - tilted * p), 1e-6f) << "moved " << length(tilted * p - p);
+  // A frame of no wall time (or a NaN one) holds the glide where it is, and keeps it finite.
+  p = p + Vec3{0, 0, 5e-3f};
+  t = f.update(p, {}, tilted, t, jump, std::numeric_limits<float>::quiet_NaN());
+  EXPECT_TRUE(std::isfinite(t.x) && std::isfinite(t.y) && std::isfinite(t.z));
+  EXPECT_NEAR(length(t - tilted * p), 5e-3f, 1e-6f);
 }
 
 TEST(ViewerCamera, RotateZoomPanAndFrame) {
@@ -287,8 +299,10 @@ TEST(ViewerWetting, MaterialsAreOfferedWhereTheLiquidReachesThem) {
   EXPECT_TRUE(wax.reachable);
   const HysteresisSlider h = hysteresis_slider(sc, 90);
   ASSERT_TRUE(h.offered);
-  EXPECT_FLOAT_EQ(wax.hysteresis_deg, std::min(25.0f, h.most_deg));
-  EXPECT_EQ(wax.hysteresis_clipped, h.most_deg < 25.0f);
+  EXPECT_GT(h.most_deg, 25.0f);
+  EXPECT_FLOAT_EQ(wax.hysteresis_deg, 25.0f) << "held in full (docs/viewer.md)";
+  EXPECT_FALSE(wax.hysteresis_clipped);
+  EXPECT_TRUE(wax.hysteresis_offered);
   const MaterialChoice ptfe = by_name(cs, "ptfe");
   EXPECT_FALSE(ptfe.reachable) << ptfe.lo_deg << "-" << ptfe.hi_deg;
   EXPECT_LT(ptfe.hi_deg, 110.0f);
@@ -303,11 +317,12 @@ TEST(ViewerWetting, MaterialsAreOfferedWhereTheLiquidReachesThem) {
   EXPECT_FALSE(by_name(cs, "clean_glass").reachable);
   const MaterialChoice rp = by_name(cs, "ptfe");
   EXPECT_TRUE(rp.reachable);
-  EXPECT_GT(rp.hysteresis_deg, 0.0f);
+  EXPECT_FLOAT_EQ(rp.hysteresis_deg, 26.0f) << "held in full (docs/viewer.md)";
   const MaterialChoice sh = by_name(cs, "superhydrophobic");
   EXPECT_TRUE(sh.reachable);
   EXPECT_EQ(sh.hysteresis_deg, 0.0f);
   EXPECT_TRUE(sh.hysteresis_clipped);
+  EXPECT_FALSE(sh.hysteresis_offered);
 }
 
 TEST(ViewerWetting, ThePanelShowsTheAnglesOfTheScenesMaterial) {
@@ -328,6 +343,11 @@ TEST(ViewerWetting, ThePanelShowsTheAnglesOfTheScenesMaterial) {
   u = wetting_ui_from(w);
   EXPECT_FLOAT_EQ(u.angle, 80.0f);
   EXPECT_EQ(u.model, 0);
+  EXPECT_EQ(u.material, -1) << "not the preset's angles: the list does not name it";
+  w.contact_angle_deg = -1;  // the preset's angle, another hysteresis
+  u = wetting_ui_from(w);
+  EXPECT_FLOAT_EQ(u.angle, 90.0f);
+  EXPECT_EQ(u.material, -1);
   // No material: the raw constants.
   u = wetting_ui_from(WettingConfig{});
   EXPECT_FALSE(u.by_angle);
@@ -480,6 +500,11 @@ TEST(ViewerSession, ADropThatLeavesThePlateIsNotFollowed) {
   EXPECT_FALSE(s.drop_over_plate()) << "fallen below it";
   s.last_metrics.volume = 0;  // no drop left (every particle left the domain)
   EXPECT_FALSE(s.drop_over_plate());
+  // With no solids there is nothing to leave: the drop is followed.
+  sc.solids.clear();
+  Session free(sc);
+  free.single_step();
+  EXPECT_TRUE(free.drop_over_plate());
 }
 
 TEST(ViewerSession, TiltPushWettingDropAndReset) {

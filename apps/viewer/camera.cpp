@@ -93,17 +93,20 @@ float centred_beside(float panel_left, float panel_right, float width) {
   return 2.0f * middle / width - 1.0f;
 }
 
-Vec3 Follower::update(Vec3 point, Vec3 expected_move, Vec3 shown, float jump, float wall_dt) {
+Vec3 Follower::update(Vec3 point, Vec3 expected_move, const Mat3& to_world, Vec3 shown, float jump,
+                      float wall_dt) {
+  const Vec3 world = to_world * point;
   if (!active_) {
-    offset_ = shown - point;
+    offset_ = shown - world;
     active_ = true;
   } else {
     const Vec3 off_course = point - (last_ + expected_move);
-    if (length(off_course) > jump) offset_ = offset_ - off_course;
+    if (length(off_course) > jump) offset_ = offset_ - to_world * off_course;
   }
   last_ = point;
-  offset_ = offset_ * std::exp(-std::max(wall_dt, 0.0f) / kGlideSeconds);
-  return point + offset_;
+  const float dt = wall_dt > 0 ? wall_dt : 0.0f;  // also NaN
+  offset_ = offset_ * std::exp(-dt / kGlideSeconds);
+  return world + offset_;
 }
 
 std::optional<Vec3> intersect_plane(const Ray& ray, const SurfacePlane& plane) {

@@ -67,25 +67,28 @@ float centred_beside(float panel_left, float panel_right, float width);
 
 /// Eases the camera's target after a point that moves smoothly but may jump: the largest drop
 /// changing (a split, a new drop as large), following taken up again after a pan or a drag.
-/// The point's own motion is followed exactly; a move of more than `jump` beyond it, and the
-/// way from where the camera was when following began, are taken up over about
-/// kGlideSeconds of wall time instead of in one frame.
+/// The point's own motion is followed exactly, and so is the plate's tilt (the point is given
+/// in the plate frame); a move of more than `jump` beyond it, and the way from where the
+/// camera was when following began, decay with the e-folding time kGlideSeconds of wall time
+/// (95 % in three of them) instead of being taken in one frame.
 class Follower {
  public:
   static constexpr float kGlideSeconds = 0.25f;  ///< e-folding time of a jump [s]
 
-  /// This frame's target: `point` now, `expected_move` the point's own motion since the last
-  /// call (its velocity times the simulated time), `shown` the camera's target (where a glide
-  /// starts when following begins), `wall_dt` the frame's wall time [s].
-  Vec3 update(Vec3 point, Vec3 expected_move, Vec3 shown, float jump, float wall_dt);
+  /// This frame's target, in the world frame: `point` now and `expected_move`, the point's own
+  /// motion since the last call (its velocity times the simulated time), both in the plate
+  /// frame, which `to_world` turns into the world's; `shown` the camera's target (where a
+  /// glide starts when following begins); `wall_dt` the frame's wall time [s].
+  Vec3 update(Vec3 point, Vec3 expected_move, const Mat3& to_world, Vec3 shown, float jump,
+              float wall_dt);
   /// The camera holds still (not following): the next update glides from where it is.
   void stop() { active_ = false; }
   bool active() const { return active_; }
 
  private:
   bool active_ = false;
-  Vec3 last_{};    ///< the point at the last update
-  Vec3 offset_{};  ///< target minus point, decaying
+  Vec3 last_{};    ///< the point at the last update (plate frame)
+  Vec3 offset_{};  ///< target minus point, decaying (world frame)
 };
 
 /// Intersection of a ray with a plane, only in front of the ray's origin.

@@ -105,10 +105,7 @@ float hysteresis_k_ca(const SceneConfig& scene, float static_deg, float hysteres
 
 std::vector<MaterialChoice> material_choices(const SceneConfig& scene) {
   const float res = calibration::scene_resolution(scene);
-  const auto [lo, hi] =
-      scene.fluid.liquid == LiquidModel::kRelaxing
-          ? calibration::relaxing_angle_range(res)
-          : calibration::angle_range(calibration::shipped_for(scene.fluid.liquid), res);
+  const auto [lo, hi] = calibration::liquid_angle_range(scene.fluid.liquid, res);
   std::vector<MaterialChoice> out;
   for (const materials::Material& m : materials::kMaterials) {
     MaterialChoice c;
@@ -116,11 +113,11 @@ std::vector<MaterialChoice> material_choices(const SceneConfig& scene) {
     c.lo_deg = lo;
     c.hi_deg = hi;
     c.reachable = m.static_deg >= lo && m.static_deg <= hi;
-    const float published = m.advancing_deg - m.receding_deg;
     const HysteresisSlider h =
         c.reachable ? hysteresis_slider(scene, m.static_deg) : HysteresisSlider{};
-    c.hysteresis_deg = h.offered ? std::min(published, h.most_deg) : 0.0f;
-    c.hysteresis_clipped = c.hysteresis_deg < published;
+    c.hysteresis_offered = h.offered;
+    c.hysteresis_deg = h.offered ? std::min(m.hysteresis_deg(), h.most_deg) : 0.0f;
+    c.hysteresis_clipped = c.hysteresis_deg < m.hysteresis_deg();
     out.push_back(c);
   }
   return out;
@@ -128,11 +125,12 @@ std::vector<MaterialChoice> material_choices(const SceneConfig& scene) {
 
 WettingUi wetting_ui_from(WettingConfig w) {
   WettingUi u;
-  // A scene's material gives the angles the world was built with (as resolve_degrees does).
+  // A scene's material gives the angles the world was built with (as resolve_degrees does);
+  // the panel names it only where the scene did not give other angles beside it.
   if (const materials::Material* m = materials::find(w.material)) {
-    u.material = int(m - materials::kMaterials.data());
-    if (w.contact_angle_deg < 0) w.contact_angle_deg = m->static_deg;
-    if (w.hysteresis_deg < 0) w.hysteresis_deg = m->advancing_deg - m->receding_deg;
+    materials::fill_in(*m, &w.contact_angle_deg, &w.hysteresis_deg);
+    if (w.contact_angle_deg == m->static_deg && w.hysteresis_deg == m->hysteresis_deg())
+      u.material = int(m - materials::kMaterials.data());
   }
   if (w.model == WettingModel::kAkinci)
     u.model = 2;

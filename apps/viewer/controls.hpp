@@ -65,6 +65,7 @@ struct MaterialChoice {
   const materials::Material* material = nullptr;
   bool reachable = false;
   float lo_deg = 0.0f, hi_deg = 0.0f;  ///< the angles the liquid reaches at this resolution
+  bool hysteresis_offered = false;     ///< whether sliding-onset curves cover the drop here
   float hysteresis_deg = 0.0f;
   bool hysteresis_clipped = false;  ///< less than its published hysteresis (or none offered)
 };

@@ -20,6 +20,7 @@ double now_seconds() {
 
 Session::Session(SceneConfig scene) : scene_(std::move(scene)) {
   if (!scene_.solids.empty()) wetting_ = scene_.solids.front().wetting;
+  solid_bounds(scene_.solids, &solids_lo_, &solids_hi_);  // meshes: once, not per frame
   reset();
 }
 
@@ -69,8 +70,7 @@ bool Session::drop_at(Vec3 surface_point, std::string* error) {
   DropConfig d = scene_.drops.empty() ? DropConfig{} : scene_.drops.front();
   const SurfacePlane plane = plate_plane();
   // The mouse ray meets the plate's infinite plane; off the solids a drop would only fall.
-  Vec3 lo, hi;
-  solid_bounds(scene_.solids, &lo, &hi);
+  const Vec3 lo = solids_lo_, hi = solids_hi_;
   const float m = 1e-6f;
   if (surface_point.x < lo.x - m || surface_point.x > hi.x + m || surface_point.z < lo.z - m ||
       surface_point.z > hi.z + m) {
@@ -118,8 +118,8 @@ Vec3 Session::drop_centre_now() const {
 
 bool Session::drop_over_plate() const {
   if (last_metrics.volume <= 0) return false;
-  Vec3 lo, hi;
-  solid_bounds(scene_.solids, &lo, &hi);
+  if (scene_.solids.empty()) return true;  // nothing to leave
+  const Vec3 lo = solids_lo_, hi = solids_hi_;
   const float r = std::cbrt(3.0f * last_metrics.volume / (4.0f * std::numbers::pi_v<float>));
   const Vec3 c = drop_centre_now();
   return c.x >= lo.x - r && c.x <= hi.x + r && c.y >= lo.y - r && c.z >= lo.z - r &&

@@ -68,7 +68,7 @@ class Session {
   Vec3 drop_centre_now() const;
   /// Whether that centre is over the solids: within their extent in x and z grown by the
   /// drop's radius, and not below them by more than that (above them, falling onto them, is
-  /// over). A drop that slid or fell off the plate is not followed.
+  /// over). A drop that slid or fell off the plate is not followed; with no solids, always.
   bool drop_over_plate() const;
   /// last_metrics.young_laplace_angle, the angle the relaxing liquid's tables promise, is
   /// refitted at most every `young_laplace_every` simulated seconds, as the fit costs ~40x the
@@ -92,6 +92,7 @@ class Session {
   SceneConfig scene_;
   WettingConfig wetting_;
   std::unique_ptr<World> world_;
+  Vec3 solids_lo_, solids_hi_;  ///< the solids' extent (plate frame)
   double next_measure_ = 0;
   double next_fit_ = 0;
 };

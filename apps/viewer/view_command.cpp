@@ -186,7 +186,7 @@ class App {
         const double d0 = now_seconds();
         // Frames of fixed simulated time (recordings, tests) are shown as 60 per second, so
         // that what eases over wall time (the camera's glide) comes out the same every run.
-        draw_frame(headless, sim_per_frame > 0 ? 1.0 / 60.0 : frame_dt);
+        draw_frame(headless, frame_dt, sim_per_frame > 0 ? 1.0 / 60.0 : frame_dt);
         if (!opt_.record.empty()) {
           char name[32];
           std::snprintf(name, sizeof name, "frame_%05lld.png", f);
@@ -242,7 +242,9 @@ class App {
         1e3 * cpu_loop_ / n);
   }
 
-  void draw_frame(bool headless, double frame_dt) {
+  /// `glide_dt` is the time the camera's glide advances by: the frame's wall time, or 1/60 s
+  /// for frames of fixed simulated time.
+  void draw_frame(bool headless, double frame_dt, double glide_dt) {
     int fbw = opt_.width, fbh = opt_.height;
     if (context_->glfw()) {
       glfwGetFramebufferSize(context_->glfw(), &fbw, &fbh);
@@ -273,11 +275,10 @@ class App {
     // Nor once the drop has left the plate: the camera holds where it fell off. A jump of the
     // followed centre (the largest drop changing) is a glide, not a cut.
     if (follow_ && !dragging_ && session_.drop_over_plate()) {
-      const Mat3 r = plate_rotation(session_.tilt);
       const Vec3 move = session_.last_metrics.centroid_velocity * float(session_.last_sim_advance);
-      camera_.target =
-          follower_.update(r * session_.drop_centre_now(), r * move, camera_.target,
-                           3.0f * session_.world().constants().spacing, float(frame_dt));
+      camera_.target = follower_.update(
+          session_.drop_centre_now(), move, plate_rotation(session_.tilt), camera_.target,
+          3.0f * session_.world().constants().spacing, float(glide_dt));
     } else {
       follower_.stop();
     }
@@ -406,11 +407,17 @@ class App {
     }
     if (wet_ui_.material >= 0 && choices[wet_ui_.material].hysteresis_clipped) {
       const MaterialChoice& c = choices[wet_ui_.material];
-      const float published = c.material->advancing_deg - c.material->receding_deg;
-      panel_text(
-          "%s: %.0f deg of hysteresis published, %.1f here (what the kinetic term holds "
-          "for this drop)",
-          c.material->name.data(), double(published), double(c.hysteresis_deg));
+      const float published = c.material->hysteresis_deg();
+      if (c.hysteresis_offered)
+        panel_text(
+            "%s: %.0f deg of hysteresis published, %.1f here (what the kinetic term holds "
+            "for this drop)",
+            c.material->name.data(), double(published), double(c.hysteresis_deg));
+      else
+        panel_text(
+            "%s: %.0f deg of hysteresis published, none here (no sliding-onset curves for "
+            "this liquid near %.0f deg at this drop's resolution)",
+            c.material->name.data(), double(published), double(c.material->static_deg));
     }
   }
 
@@ -526,8 +533,7 @@ class App {
         const calibration::Table& table = calibration::shipped_for(scene.fluid.liquid);
         const float res = calibration::scene_resolution(scene);
         const bool relaxing = scene.fluid.liquid == LiquidModel::kRelaxing;
-        const auto [lo, hi] = relaxing ? calibration::relaxing_angle_range(res)
-                                       : calibration::angle_range(table, res);
+        const auto [lo, hi] = calibration::liquid_angle_range(scene.fluid.liquid, res);
         material_combo(scene, &changed);
         by_hand |= ImGui::SliderFloat("angle [deg]", &wet_ui_.angle, lo, hi, "%.0f");
         if (relaxing) {

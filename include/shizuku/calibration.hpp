@@ -87,6 +87,9 @@ std::string to_csv(const Table& table, const std::string& comment);
 
 /// Angles reachable at `resolution`: each table resolution's range, interpolated in log(R/s).
 std::pair<float, float> angle_range(const Table& table, float resolution);
+/// Angles a liquid's calibration reaches at `resolution`: the cohesive k_ift table's range, or
+/// relaxing_angle_range.
+std::pair<float, float> liquid_angle_range(LiquidModel liquid, float resolution);
 
 /// The constant (k_ift or beta) that gives `angle_deg` for a drop of `resolution` R/s: the
 /// angle curve of each table resolution is inverted (piecewise linear, made monotone: a running

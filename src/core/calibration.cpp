@@ -216,6 +216,11 @@ const char* fit_name(AngleFit fit) {
   return fit == AngleFit::kYoungLaplace ? "young-laplace" : "spherical-cap";
 }
 
+std::pair<float, float> liquid_angle_range(LiquidModel liquid, float resolution) {
+  return liquid == LiquidModel::kRelaxing ? relaxing_angle_range(resolution)
+                                          : angle_range(shipped_for(liquid), resolution);
+}
+
 std::pair<float, float> angle_range(const Table& t, float resolution) {
   // Each resolution's reachable range (running maximum, as the inversion sees it), then the
   // same log interpolation as value_for.
@@ -556,8 +561,7 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
              " (also " + aliases + ")";
     }
     w.material = std::string(m->name);  // "Teflon" is reported as the preset it means
-    if (w.contact_angle_deg < 0) w.contact_angle_deg = m->static_deg;
-    if (w.hysteresis_deg < 0) w.hysteresis_deg = m->advancing_deg - m->receding_deg;
+    materials::fill_in(*m, &w.contact_angle_deg, &w.hysteresis_deg);
   }
   if (w.hysteresis_deg >= 0 && w.contact_angle_deg < 0)
     return key + ".hysteresis_deg: needs the static angle too; give contact_angle_deg";
@@ -605,7 +609,7 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
              " (give k_ift and beta, or \"liquid\": \"relaxing\")";
   }
   const Table& t = shipped_for(fluid.liquid);
-  const auto [lo, hi] = relaxing ? relaxing_angle_range(resolution) : angle_range(t, resolution);
+  const auto [lo, hi] = liquid_angle_range(fluid.liquid, resolution);
   if (w.contact_angle_deg < lo || w.contact_angle_deg > hi) {
     // The cohesive table stops near 110-130 deg; where the relaxing liquid's reaches the angle,
     // say so, since that is the one-key way to get it (PTFE, superhydrophobic coatings).

@@ -186,10 +186,11 @@ void main() {
   float sigma = clamp(u_sigma_m * u_px_per_m / d, 0.5, 10.0);
   int taps = int(ceil(2.0 * sigma));
   float sum = d, wsum = 1.0;
+  ivec2 last = textureSize(u_src, 0) - 1;  // reads past the window's edge are undefined
   for (int i = -taps; i <= taps; ++i) {
     if (i == 0) continue;
     float x = float(i);
-    float s = texelFetch(u_src, q + u_axis * i, 0).r;
+    float s = texelFetch(u_src, clamp(q + u_axis * i, ivec2(0), last), 0).r;
     if (s > 0.0 && s < d - u_range_m) continue;
     if (s <= 0.0 || s > d + u_range_m) s = d + u_clamp_m;
     float w = exp(-0.5 * x * x / (sigma * sigma));

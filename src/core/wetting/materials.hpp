@@ -15,6 +15,8 @@ struct Material {
   std::string_view name;
   float static_deg, advancing_deg, receding_deg;
   std::string_view source;
+  /// Advancing minus receding [deg].
+  constexpr float hysteresis_deg() const { return advancing_deg - receding_deg; }
 };
 
 inline constexpr std::array<Material, 6> kMaterials{{
@@ -35,6 +37,13 @@ inline constexpr std::array<Material, 6> kMaterials{{
     {"lotus_leaf", 160.0f, 162.0f, 158.0f,
      "Nelumbo nucifera leaf: Barthlott & Neinhuis, Planta 202 (1997) 1"},
 }};
+
+/// Fills in a wetting's static angle and hysteresis from the material where they are not
+/// given (negative): angles given beside a material win.
+inline void fill_in(const Material& m, float* static_deg, float* hysteresis_deg) {
+  if (*static_deg < 0) *static_deg = m.static_deg;
+  if (*hysteresis_deg < 0) *hysteresis_deg = m.hysteresis_deg();
+}
 
 /// Other names people give the same surfaces, and the preset each means.
 inline constexpr std::array<std::array<std::string_view, 2>, 4> kAliases{{
