@@ -372,9 +372,10 @@ class App {
     if (was_pressed(GLFW_KEY_ESCAPE)) quit_ = true;
   }
 
-  /// Material presets: one sets the angle and the hysteresis sliders to its published values
-  /// (the hysteresis down to what the kinetic term holds here); those this liquid's table does
-  /// not reach at this resolution are listed greyed, with the range in their tooltip.
+  /// Material presets: one turns "by contact angle" on and sets the angle and the hysteresis
+  /// sliders to its published values (the hysteresis down to what the kinetic term holds
+  /// here), on the abe model; those this liquid's table does not reach at this resolution are
+  /// listed greyed, with the range in their tooltip.
   void material_combo(const SceneConfig& scene, bool* changed) {
     const std::vector<MaterialChoice> choices = material_choices(scene);
     const char* shown =
@@ -390,9 +391,14 @@ class App {
         if (ImGui::Selectable(label, wet_ui_.material == i,
                               c.reachable ? 0 : ImGuiSelectableFlags_Disabled)) {
           wet_ui_.material = i;
+          wet_ui_.by_angle = true;
           wet_ui_.angle = m.static_deg;
           wet_ui_.hysteresis = c.hysteresis_deg;
-          if (c.hysteresis_deg > 0) wet_ui_.model = 1;  // abe + kinetic
+          // The angles in degrees are Abe's: abe + kinetic where there is a hysteresis.
+          if (c.hysteresis_deg > 0)
+            wet_ui_.model = 1;
+          else if (wet_ui_.model > 1)
+            wet_ui_.model = 0;
           *changed = true;
         }
         if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) {
@@ -526,6 +532,7 @@ class App {
               "about 90 deg (at Bo 5: 75 deg asked settles at 83, 45 at 57 from a sphere)",
               bond);
       };
+      material_combo(session_.world().scene(), &changed);
       if (wet_ui_.by_angle) {
         // The calibrated range and constant for this scene's liquid and drop resolution
         // (calibration.md).
@@ -534,7 +541,6 @@ class App {
         const float res = calibration::scene_resolution(scene);
         const bool relaxing = scene.fluid.liquid == LiquidModel::kRelaxing;
         const auto [lo, hi] = calibration::liquid_angle_range(scene.fluid.liquid, res);
-        material_combo(scene, &changed);
         by_hand |= ImGui::SliderFloat("angle [deg]", &wet_ui_.angle, lo, hi, "%.0f");
         if (relaxing) {
           const calibration::RelaxingWetting rw =
