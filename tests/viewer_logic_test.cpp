@@ -307,6 +307,8 @@ TEST(ViewerWetting, MaterialsAreOfferedWhereTheLiquidReachesThem) {
   EXPECT_FALSE(ptfe.reachable) << ptfe.lo_deg << "-" << ptfe.hi_deg;
   EXPECT_LT(ptfe.hi_deg, 110.0f);
   EXPECT_EQ(ptfe.hysteresis_deg, 0.0f);
+  EXPECT_TRUE(ptfe.relaxing_reaches) << "the list says the relaxing liquid reaches PTFE";
+  EXPECT_FALSE(by_name(cs, "clean_glass").relaxing_reaches) << "5 deg: neither liquid";
   // The relaxing liquid reaches all but clean glass's 5 deg; a hysteresis only near its
   // sliding-onset curves (100-130 deg): PTFE's, not the superhydrophobic coating's.
   sc.fluid = relaxing_liquid();
@@ -315,6 +317,7 @@ TEST(ViewerWetting, MaterialsAreOfferedWhereTheLiquidReachesThem) {
   for (const MaterialChoice& c : cs) reachable += c.reachable;
   EXPECT_EQ(reachable, 5);
   EXPECT_FALSE(by_name(cs, "clean_glass").reachable);
+  EXPECT_FALSE(by_name(cs, "clean_glass").relaxing_reaches) << "already the relaxing liquid";
   const MaterialChoice rp = by_name(cs, "ptfe");
   EXPECT_TRUE(rp.reachable);
   EXPECT_FLOAT_EQ(rp.hysteresis_deg, 26.0f) << "held in full (docs/viewer.md)";

@@ -113,6 +113,10 @@ std::vector<MaterialChoice> material_choices(const SceneConfig& scene) {
     c.lo_deg = lo;
     c.hi_deg = hi;
     c.reachable = m.static_deg >= lo && m.static_deg <= hi;
+    if (!c.reachable && scene.fluid.liquid != LiquidModel::kRelaxing) {
+      const auto [rlo, rhi] = calibration::relaxing_angle_range(res);
+      c.relaxing_reaches = m.static_deg >= rlo && m.static_deg <= rhi;
+    }
     const HysteresisSlider h =
         c.reachable ? hysteresis_slider(scene, m.static_deg) : HysteresisSlider{};
     c.hysteresis_offered = h.offered;

@@ -65,7 +65,10 @@ struct MaterialChoice {
   const materials::Material* material = nullptr;
   bool reachable = false;
   float lo_deg = 0.0f, hi_deg = 0.0f;  ///< the angles the liquid reaches at this resolution
-  bool hysteresis_offered = false;     ///< whether sliding-onset curves cover the drop here
+  /// Out of this (cohesive) liquid's reach, but within the relaxing liquid's here: the liquid
+  /// is chosen when the world is built, so that takes a restart.
+  bool relaxing_reaches = false;
+  bool hysteresis_offered = false;  ///< whether sliding-onset curves cover the drop here
   float hysteresis_deg = 0.0f;
   bool hysteresis_clipped = false;  ///< less than its published hysteresis (or none offered)
 };

@@ -386,8 +386,9 @@ class App {
         const MaterialChoice& c = choices[i];
         const materials::Material& m = *c.material;
         char label[96];
-        std::snprintf(label, sizeof label, "%s  %.0f deg (%.0f-%.0f)", m.name.data(),
-                      double(m.static_deg), double(m.receding_deg), double(m.advancing_deg));
+        std::snprintf(label, sizeof label, "%s  %.0f deg (%.0f-%.0f)%s", m.name.data(),
+                      double(m.static_deg), double(m.receding_deg), double(m.advancing_deg),
+                      c.relaxing_reaches ? "  relaxing liquid" : "");
         if (ImGui::Selectable(label, wet_ui_.material == i,
                               c.reachable ? 0 : ImGuiSelectableFlags_Disabled)) {
           wet_ui_.material = i;
@@ -405,8 +406,12 @@ class App {
           if (c.reachable)
             ImGui::SetTooltip("%s", m.source.data());
           else
-            ImGui::SetTooltip("%.0f deg is outside the %.0f-%.0f deg this liquid reaches here",
-                              double(m.static_deg), double(c.lo_deg), double(c.hi_deg));
+            ImGui::SetTooltip(
+                "%.0f deg is outside the %.0f-%.0f deg this liquid reaches here%s",
+                double(m.static_deg), double(c.lo_deg), double(c.hi_deg),
+                c.relaxing_reaches
+                    ? "; the relaxing liquid reaches it (restart with --set fluid.liquid=relaxing)"
+                    : "");
         }
       }
       ImGui::EndCombo();
