@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,9 @@
 #include <string>
 
 #include "shell.hpp"
+#include "shizuku/config.hpp"
+#include "shizuku/io/pov_writer.hpp"
+#include "shizuku/world.hpp"
 
 namespace {
 
@@ -127,6 +131,55 @@ TEST_F(Exports, SceneRendersAsBlobAndAsMesh) {
     EXPECT_NE(text.str().find(std::string(fluid) == "blob" ? "blob {" : "mesh2 {"),
               std::string::npos);
   }
+}
+
+// The camera frames the drops, not a trail of shed particles: the paper's comparison figure
+// zoomed out where the kinetic drop left a few particles behind (docs/exports.md).
+TEST(PovFraming, ShedParticlesDoNotWidenTheFrame) {
+  constexpr float s = 2.0e-4f;
+  auto add = [](shizuku::FluidParticles& f, float x, float y, float z) {
+    f.x.push_back(x), f.y.push_back(y), f.z.push_back(z);
+  };
+  shizuku::FluidParticles drop;
+  for (int i = -4; i <= 4; ++i)  // a 9 x 5 x 9 block of 405 particles on y = 0
+    for (int j = 0; j < 5; ++j)
+      for (int k = -4; k <= 4; ++k) add(drop, float(i) * s, (float(j) + 0.5f) * s, float(k) * s);
+  shizuku::FluidParticles trail = drop, pair = drop;
+  for (int i = 0; i < 12; ++i)  // 12 particles in 6 pairs, 10-20 mm to the side
+    add(trail, 0.01f + float(i / 2) * 0.002f, 0.5f * s, float(i % 2) * s);
+  shizuku::FluidParticles tail = drop;
+  for (int i = 5; i <= 12; ++i)  // 16 particles left behind, in two rows joined to the drop
+    for (int k = 0; k < 2; ++k) add(tail, float(i) * s, 0.5f * s, float(k) * s);
+  for (std::size_t i = 0; i < drop.x.size(); ++i)  // an equal drop 6 mm to the side
+    add(pair, drop.x[i] + 0.006f, drop.y[i], drop.z[i]);
+  for (shizuku::FluidParticles* f : {&drop, &trail, &tail, &pair}) f->resize(f->x.size());
+
+  const shizuku::SceneConfig scene;
+  auto camera = [&](const shizuku::FluidParticles& f) {
+    const std::string pov = shizuku::io::pov_scene(scene, f, s, 0.0);
+    const std::size_t at = pov.find("camera { perspective location ");
+    EXPECT_NE(at, std::string::npos);
+    return pov.substr(at, pov.find('\n', at) - at);
+  };
+  auto look_at_x = [&](const shizuku::FluidParticles& f) {  // [mm]
+    const std::string c = camera(f);
+    return std::stod(c.substr(c.find("look_at <") + 9));
+  };
+  auto distance = [&](const shizuku::FluidParticles& f) {  // camera to look_at [mm]
+    const std::string c = camera(f);
+    double p[6];
+    std::sscanf(c.c_str(), "camera { perspective location <%lf, %lf, %lf> look_at <%lf, %lf, %lf>",
+                &p[0], &p[1], &p[2], &p[3], &p[4], &p[5]);
+    return std::hypot(p[0] - p[3], p[1] - p[4], p[2] - p[5]);
+  };
+  EXPECT_EQ(camera(trail), camera(drop));
+  // The tail reaches 2.6 times as far as the drop's edge; by the outermost particle the frame
+  // would be 1.8 times as wide.
+  EXPECT_NEAR(distance(tail), distance(drop), 0.03 * distance(drop));
+  EXPECT_NEAR(look_at_x(drop), 0.0, 1e-4);
+  // Both of two equal drops are framed: the camera looks between them, from farther away.
+  EXPECT_NEAR(look_at_x(pair), 3.0, 1e-4);
+  EXPECT_NE(camera(pair), camera(drop));
 }
 
 TEST_F(Exports, PlotWritesPngsThatDecode) {

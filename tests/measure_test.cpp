@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -291,6 +292,36 @@ TEST(MeasureComponents, StrayParticlesFarAwayAreIgnored) {
   EXPECT_FLOAT_EQ(m.contact_angle, ref.contact_angle);
   EXPECT_FLOAT_EQ(m.centroid.x, ref.centroid.x);
   EXPECT_FLOAT_EQ(m.centroid.y, ref.centroid.y);
+}
+
+TEST(MeasureComponents, DropsAreLabelledBySize) {
+  Cloud c;
+  auto add = [&](double x, double y, double z) {
+    c.x.push_back(static_cast<float>(x * kS));
+    c.y.push_back(static_cast<float>(y * kS));
+    c.z.push_back(static_cast<float>(z * kS));
+  };
+  auto block = [&](double x0, int n) {  // an n x n x n block, links of one spacing
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        for (int k = 0; k < n; ++k) add(x0 + i, 0.5 + j, k);
+  };
+  add(-40, 0.5, 0);                    // a lone particle, first in the input
+  block(0, 2);                         // 8 particles
+  block(20, 3);                        // 27 particles
+  add(40, 0.5, 0), add(41.4, 0.5, 0);  // a pair: linked at 1.4 s (< 1.5 s)
+  add(60, 0.5, 0), add(61.6, 0.5, 0);  // not linked at 1.6 s
+  c.x.push_back(std::numeric_limits<float>::quiet_NaN()), c.y.push_back(0), c.z.push_back(0);
+  const std::vector<int> label = label_drops(c.x.data(), c.y.data(), c.z.data(), c.x.size(), kS);
+  ASSERT_EQ(label.size(), c.x.size());
+  std::vector<int> expect;
+  expect.push_back(3);  // the lone particle: the first of the singles
+  for (int i = 0; i < 8; ++i) expect.push_back(1);
+  for (int i = 0; i < 27; ++i) expect.push_back(0);
+  expect.insert(expect.end(), {2, 2, 4, 5, -1});
+  EXPECT_EQ(label, expect);
+  EXPECT_TRUE(label_drops(c.x.data(), c.y.data(), c.z.data(), 0, kS).empty());
+  EXPECT_EQ(label_drops(c.x.data(), c.y.data(), c.z.data(), 3, 0.0f), std::vector<int>(3, -1));
 }
 
 TEST(MeasureComponents, OneLooseParticleDoesNotMoveTheBaseOrTheApex) {

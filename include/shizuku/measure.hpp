@@ -69,6 +69,12 @@ struct MeasureInput {
 /// Measures the largest connected drop among the particles.
 DropMetrics measure_drop(const MeasureInput& in);
 
+/// The connected drops among `count` particles, joined by links shorter than 1.5 spacings as
+/// in measure_drop: for each particle the number of its drop, 0 the largest, then in order of
+/// size (equal sizes by their first particle); -1 for a particle whose position is not finite.
+std::vector<int> label_drops(const float* x, const float* y, const float* z, std::size_t count,
+                             float spacing);
+
 /// Particles of a spherical cap of contact angle `theta_deg` sitting on the plane y = 0,
 /// sampled on a cubic lattice of spacing s (centres at y = s/2, 3s/2, ...), with volume as
 /// close as the lattice allows to `volume`. For testing the estimators.

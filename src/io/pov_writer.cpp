@@ -9,12 +9,15 @@
 #include "shizuku/io/pov_writer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <vector>
 
 #include "shizuku/io/results.hpp"
 #include "shizuku/io/surface_mesh.hpp"
+#include "shizuku/measure.hpp"
 
 namespace shizuku::io {
 namespace {
@@ -22,6 +25,7 @@ namespace {
 constexpr double kMm = 1000.0;        // POV units per metre
 constexpr double kFovDeg = 32.0;      // horizontal field of view
 constexpr double kLabelDepth = 0.45;  // caption plane, as a fraction of the camera distance
+constexpr double kFramedShare = 0.1;  // drops framed: at least this share of the largest one
 
 struct P3 {
   double x = 0, y = 0, z = 0;
@@ -124,27 +128,56 @@ std::string pov_scene(const SceneConfig& scene, const FluidParticles& f, float s
   const std::size_t n = f.size();
   const double s = spacing;
 
-  // --- framing: centroid, extent and volume-equivalent radius of the fluid ---
-  Vec3 centre{0, 0, 0}, lo{0, 0, 0}, hi{0, 0, 0};
-  if (n > 0) {
-    double sx = 0, sy = 0, sz = 0;
-    lo = hi = {f.x[0], f.y[0], f.z[0]};
-    for (std::size_t i = 0; i < n; ++i) {
-      sx += f.x[i];
-      sy += f.y[i];
-      sz += f.z[i];
-      lo = {std::min(lo.x, f.x[i]), std::min(lo.y, f.y[i]), std::min(lo.z, f.z[i])};
-      hi = {std::max(hi.x, f.x[i]), std::max(hi.y, f.y[i]), std::max(hi.z, f.z[i])};
-    }
-    centre = {float(sx / double(n)), float(sy / double(n)), float(sz / double(n))};
+  // --- framing: centroid, extent and volume-equivalent radius of the drops ---
+  // The drops are the connected ones of at least kFramedShare of the largest one's particles,
+  // and each one's extent about its own centroid is read from its second moments (2 rms per
+  // axis, a flat disc's radius), not from its outermost particle: spray, and a trail of
+  // particles a sliding drop leaves behind, are drawn but do not widen the frame.
+  const std::vector<int> label = label_drops(f.x.data(), f.y.data(), f.z.data(), n, spacing);
+  struct Moments {
+    double count = 0;
+    std::array<double, 3> sum{}, sum2{};
+  };
+  std::vector<Moments> drops;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (label[i] < 0) continue;
+    const std::size_t d = std::size_t(label[i]);
+    if (d >= drops.size()) drops.resize(d + 1);
+    const std::array<double, 3> p{f.x[i], f.y[i], f.z[i]};
+    drops[d].count += 1;
+    for (int a = 0; a < 3; ++a) drops[d].sum[a] += p[a], drops[d].sum2[a] += p[a] * p[a];
   }
-  const double r_eq = std::cbrt(3.0 * double(n) * s * s * s / (4.0 * std::numbers::pi));
+  while (!drops.empty() && drops.back().count < kFramedShare * drops.front().count)
+    drops.pop_back();  // numbered by size: the rest are smaller still
+  Vec3 centre{0, 0, 0}, lo{0, 0, 0}, hi{0, 0, 0};
+  double n_framed = 0;
+  for (const Moments& d : drops) n_framed += d.count;
+  if (n_framed > 0) {
+    std::array<double, 3> c{};
+    for (const Moments& d : drops)
+      for (int a = 0; a < 3; ++a) c[a] += d.sum[a] / n_framed;
+    centre = {float(c[0]), float(c[1]), float(c[2])};
+    bool first = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (label[i] < 0 || std::size_t(label[i]) >= drops.size()) continue;
+      const Vec3 p{f.x[i], f.y[i], f.z[i]};
+      if (first) lo = hi = p, first = false;
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+    }
+  }
+  const double r_eq = std::cbrt(3.0 * n_framed * s * s * s / (4.0 * std::numbers::pi));
   double half = o.frame_half_width;
   if (!(half > 0)) {
-    const double extent = std::max({double(centre.x - lo.x), double(hi.x - centre.x),
-                                    double(centre.z - lo.z), double(hi.z - centre.z)}) +
-                          0.5 * s;
-    half = std::max({1.8 * r_eq, 1.2 * extent, 2.0 * s});
+    double extent = 0;
+    for (const Moments& d : drops)
+      for (int a : {0, 2}) {
+        const double mean = d.sum[a] / d.count;
+        const double var = std::max(0.0, d.sum2[a] / d.count - mean * mean);
+        const double c = a == 0 ? centre.x : centre.z;
+        extent = std::max(extent, std::fabs(mean - c) + 2.0 * std::sqrt(var));
+      }
+    half = std::max({1.8 * r_eq, 1.2 * (extent + 0.5 * s), 2.0 * s});
   }
   const double el = o.elevation_deg * std::numbers::pi / 180.0;
   const double az = o.azimuth_deg * std::numbers::pi / 180.0;

@@ -132,6 +132,22 @@ struct UnionFind {
   }
 };
 
+/// The particles joined by links shorter than kLinkRadius spacings, and each one's link count.
+struct Links {
+  UnionFind uf;
+  std::vector<int> count;
+};
+Links connect(const std::vector<Local>& pts, double s) {
+  Links l{UnionFind(pts.size()), std::vector<int>(pts.size(), 0)};
+  const CellHash grid(pts, kLinkRadius * s);
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    grid.for_each_near(i, kLinkRadius * s, [&](std::size_t j, double) {
+      ++l.count[i];
+      if (j > i) l.uf.unite(i, j);
+    });
+  return l;
+}
+
 /// Solves the N x N system [A | b] by Gaussian elimination with partial pivoting.
 template <int N>
 bool solve(std::array<std::array<double, N + 1>, N> m, std::array<double, N>& x) {
@@ -447,16 +463,9 @@ DropMetrics measure_drop(const MeasureInput& in) {
     pts.push_back(frame.to_local(in.x[i], in.y[i], in.z[i]));
   }
   if (pts.empty()) return m;
-  UnionFind uf(pts.size());
-  std::vector<int> links(pts.size(), 0);
-  {
-    const CellHash grid(pts, kLinkRadius * s);
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      grid.for_each_near(i, kLinkRadius * s, [&](std::size_t j, double) {
-        ++links[i];
-        if (j > i) uf.unite(i, j);
-      });
-  }
+  Links connected = connect(pts, s);
+  UnionFind& uf = connected.uf;
+  const std::vector<int>& links = connected.count;
   std::size_t best = uf.find(0);
   for (std::size_t i = 1; i < pts.size(); ++i) {
     const std::size_t r = uf.find(i);
@@ -708,6 +717,35 @@ DropMetrics measure_drop(const MeasureInput& in) {
   m.advancing_angle = static_cast<float>(contact_line_angle(+1));
   m.receding_angle = static_cast<float>(contact_line_angle(-1));
   return m;
+}
+
+std::vector<int> label_drops(const float* x, const float* y, const float* z, std::size_t count,
+                             float spacing) {
+  std::vector<int> label(count, -1);
+  if (count == 0 || !(spacing > 0) || !x || !y || !z) return label;
+  std::vector<std::size_t> src;
+  std::vector<Local> pts;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i]) || !std::isfinite(z[i])) continue;
+    src.push_back(i);
+    pts.push_back({x[i], y[i], z[i]});
+  }
+  if (pts.empty()) return label;
+  Links connected = connect(pts, spacing);
+  // Drops in order of size, largest first; equal sizes by their first particle.
+  std::vector<std::size_t> roots;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (connected.uf.find(i) == i) roots.push_back(i);
+  std::vector<std::size_t> first(pts.size(), pts.size());
+  for (std::size_t i = pts.size(); i-- > 0;) first[connected.uf.find(i)] = i;
+  std::sort(roots.begin(), roots.end(), [&](std::size_t a, std::size_t b) {
+    const std::size_t na = connected.uf.size[a], nb = connected.uf.size[b];
+    return na != nb ? na > nb : first[a] < first[b];
+  });
+  std::vector<int> rank(pts.size(), -1);
+  for (std::size_t k = 0; k < roots.size(); ++k) rank[roots[k]] = static_cast<int>(k);
+  for (std::size_t i = 0; i < pts.size(); ++i) label[src[i]] = rank[connected.uf.find(i)];
+  return label;
 }
 
 CapSample sample_spherical_cap(float theta_deg, float volume, float spacing) {
