@@ -441,6 +441,26 @@ TEST(SceneReaderErrors, AdvancingAndRecedingAngles) {
       << e;
 }
 
+// The config keeps -1 for "not given": a negative angle must be refused, not read as absent.
+TEST(SceneReaderErrors, NegativeAnglesAreRefusedNotDropped) {
+  std::string e = parse_error(one_solid(R"("wetting": {"contact_angle_deg": -90})"));
+  EXPECT_EQ(e,
+            "scenes/x.json: solids[0].wetting.contact_angle_deg: expected an angle from 0 to 180 "
+            "degrees, got number -90");
+  e = parse_error(one_solid(R"("wetting": {"contact_angle_deg": 90, "hysteresis_deg": -10})"));
+  EXPECT_NE(e.find("solids[0].wetting.hysteresis_deg: expected an angle from 0 to 180 degrees, "
+                   "got number -10"),
+            std::string::npos)
+      << e;
+  e = parse_error(one_solid(R"("wetting": {"contact_angle_deg": 181})"));
+  EXPECT_NE(e.find("solids[0].wetting.contact_angle_deg: expected an angle"), std::string::npos)
+      << e;
+  e = parse_error(R"({"drops": [{"radius": 1e-3, "cap_angle_deg": -5}]})");
+  EXPECT_EQ(e,
+            "scenes/x.json: drops[0].cap_angle_deg: expected an angle from 10 to 170 degrees, "
+            "got number -5");
+}
+
 TEST(SceneReaderErrors, DuplicateKeysNameTheirPath) {
   EXPECT_EQ(parse_error(R"({"drops": [{"radius": 1e-3, "radius": 2e-3}]})"),
             "scenes/x.json: drops[0].radius: duplicate key");
@@ -554,6 +574,17 @@ TEST(SceneReaderOverride, BadPaths) {
   // object where a string belongs, and still names the override that made it.
   EXPECT_EQ(parse_error(scene, {"name.first=a"}),
             "scenes/x.json: name (from --set name.first=a): expected a string, got object");
+}
+
+TEST(SceneReaderOverride, LateChecksAndDuplicateKeysNameTheOverride) {
+  // A value refused by the checks after conversion names the --set that wrote it.
+  std::string e = parse_error(R"({"drops": [{"radius": 1e-3}]})", {"simulation.duration=-1"});
+  EXPECT_EQ(e,
+            "scenes/x.json: simulation.duration (from --set simulation.duration=-1): must be >= 0 "
+            "s, got -1");
+  // A key repeated in an object given whole is refused, as in a file.
+  e = parse_error(R"({"drops": [{"radius": 1e-3}]})", {R"(drops.0={"radius":1e-3,"radius":2e-3})"});
+  EXPECT_EQ(e, R"(--set drops.0={"radius":1e-3,"radius":2e-3}: radius: duplicate key)");
 }
 
 TEST(SceneReaderOverride, PathThroughAScalar) {

@@ -154,13 +154,16 @@ inline FluidConfig relaxing_liquid() {
   return f;
 }
 
+/// The most worker threads a scene or --threads may ask for (OpenMP allocates per thread).
+inline constexpr int kMaxThreads = 1024;
+
 struct SimulationConfig {
   float particle_spacing = 2.0e-4f;  ///< s [m]; support radius h = 2 s
   float duration = 1.0f;             ///< simulated time [s]
   float time_step = 0.0f;            ///< fixed dt [s]; <= 0 means "auto"
   float cfl = 0.4f;                  ///< CFL number for the automatic time step
   Vec3 gravity{0, -9.81f, 0};        ///< [m/s^2]
-  int threads = 0;                   ///< 0 = all hardware threads
+  int threads = 0;                   ///< 0 = all hardware threads; at most kMaxThreads
   /// A gentle deposit: until this time the fluid's velocities are multiplied by
   /// exp(-dt / settle_damping) after each step, so a drop spreads onto its solid without the
   /// inertia that would carry it past its footprint; then it moves freely [s]. 0 = off.

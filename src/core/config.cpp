@@ -82,7 +82,9 @@ std::string validate(const SceneConfig& sc) {
   if (!(sim.cfl > 0 && sim.cfl <= 1))
     return "simulation.cfl: must be in (0, 1], got " + num(sim.cfl);
   if (!finite(sim.gravity)) return "simulation.gravity: must be finite";
-  if (sim.threads < 0) return "simulation.threads: must be >= 0, got " + num(float(sim.threads));
+  if (sim.threads < 0 || sim.threads > kMaxThreads)
+    return "simulation.threads: expected 0 (all hardware threads) to " +
+           std::to_string(kMaxThreads) + ", got " + std::to_string(sim.threads);
   if (!(sim.settle_time >= 0) || !std::isfinite(sim.settle_time))
     return "simulation.settle_time: must be >= 0 s, got " + num(sim.settle_time);
   if (!(sim.settle_damping >= 0) || !std::isfinite(sim.settle_damping))

@@ -326,7 +326,9 @@ std::string apply_override(json& doc, const Override& o) {
   }
 
   // The value is JSON where it parses ("2", "[0,0.001,0]", "true"), else a string ("abe").
-  json value = json::parse(o.value, nullptr, /*allow_exceptions=*/false);
+  // A key repeated in an object given whole is refused, as in a scene file.
+  const Context value_ctx(set_text(o));
+  json value = json::parse(o.value, DuplicateKeyCheck(value_ctx), /*allow_exceptions=*/false);
   *node = value.is_discarded() ? json(o.value) : std::move(value);
   return display;
 }
@@ -455,6 +457,18 @@ void get_count(const Node& n, std::string_view key, int& out) {
 void get_or_auto(const Node& n, std::string_view key, float& out) {
   if (n.find(key)) out = to_float_or_auto(n.child(key));
 }
+/// An angle [deg] that, where given, must lie in [lo, hi]: the config reads a negative angle
+/// as "not given", so one must not get past here.
+void get_angle(const Node& n, std::string_view key, float& out, int lo, int hi) {
+  if (!n.find(key)) return;
+  const Node v = n.child(key);
+  const float angle = to_float(v);
+  if (!(angle >= float(lo) && angle <= float(hi))) {
+    v.fail("expected an angle from " + std::to_string(lo) + " to " + std::to_string(hi) +
+           " degrees, got " + describe(v.j));
+  }
+  out = angle;
+}
 template <typename Enum>
 void get_enum(const Node& n, std::string_view key, Enum& out, Names<Enum> names) {
   if (n.find(key)) out = to_enum(n.child(key), names);
@@ -519,8 +533,8 @@ WettingConfig read_wetting(const Node& n) {
   get(n, "beta", w.beta);
   get(n, "colour", w.colour);
   get(n, "material", w.material);
-  get(n, "contact_angle_deg", w.contact_angle_deg);
-  get(n, "hysteresis_deg", w.hysteresis_deg);
+  get_angle(n, "contact_angle_deg", w.contact_angle_deg, 0, 180);
+  get_angle(n, "hysteresis_deg", w.hysteresis_deg, 0, 180);
 
   // Advancing/receding is another way to state (angle, hysteresis). The config keeps only the
   // latter pair, so inconsistent or partial input has to be caught here: afterwards a negative
@@ -625,7 +639,7 @@ DropConfig read_drop(const Node& n) {
   get(n, "radius", d.radius);
   get_count(n, "particles", d.particles);
   get(n, "velocity", d.velocity);
-  get(n, "cap_angle_deg", d.cap_angle_deg);
+  get_angle(n, "cap_angle_deg", d.cap_angle_deg, 10, 170);
   return d;
 }
 
@@ -690,24 +704,41 @@ SceneConfig parse_scene(const std::string& json_text, const std::string& origin,
   for (const Override& o : overrides) ctx.note_override(apply_override(doc, o), set_text(o));
 
   SceneConfig scene = read_scene(Node{doc, "", ctx}, base_dir);
-  if (const std::string problem = validate(scene); !problem.empty()) {
-    throw SceneError(origin + ": " + one_line(problem));
+  if (const std::string problem = one_line(validate(scene)); !problem.empty()) {
+    // validate() names the key first ("simulation.duration: must be ..."): through the
+    // context, a value an override wrote says so.
+    const std::size_t colon = problem.find(": ");
+    const std::string key = colon == std::string::npos ? "" : problem.substr(0, colon);
+    if (!key.empty() && key.find(' ') == std::string::npos)
+      ctx.fail(key, problem.substr(colon + 2));
+    throw SceneError(origin + ": " + problem);
   }
   return scene;
 }
 
-SceneConfig load_scene(const std::string& path, const std::vector<Override>& overrides) {
+std::string read_scene_text(const std::string& path) {
   // A directory opens as a stream on Linux and would read as empty: "invalid JSON" misleads.
   if (std::filesystem::is_directory(path)) {
     throw SceneError(path + ": cannot open scene file: " + std::strerror(EISDIR));
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path + ": cannot open scene file: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
+  std::string text;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, std::size_t(in.gcount()));
+    if (text.size() > kMaxSceneBytes) {
+      throw SceneError(path + ": not a scene file: more than " +
+                       std::to_string(kMaxSceneBytes >> 20) + " MiB");
+    }
+  }
   if (in.bad()) throw SceneError(path + ": cannot read scene file: " + std::strerror(errno));
-  return parse_scene(text.str(), path, std::filesystem::path(path).parent_path().string(),
-                     overrides);
+  return text;
+}
+
+SceneConfig load_scene(const std::string& path, const std::vector<Override>& overrides) {
+  return parse_scene(read_scene_text(path), path,
+                     std::filesystem::path(path).parent_path().string(), overrides);
 }
 
 std::vector<Triangle> load_obj_triangles(const std::string& path) {

@@ -27,6 +27,12 @@ struct Override {
 /// Parses "key.path=value"; throws SceneError on a malformed override.
 Override parse_override(const std::string& text);
 
+/// A scene file's text; throws SceneError naming the file where it cannot be opened or read,
+/// or holds more than kMaxSceneBytes (a device such as /dev/zero would be read forever).
+/// Read once: a pipe (/dev/stdin) cannot be read again.
+inline constexpr std::size_t kMaxSceneBytes = std::size_t(64) << 20;
+std::string read_scene_text(const std::string& path);
+
 /// Reads a scene file, applies overrides in order, and converts it. Mesh files are loaded
 /// relative to the scene's directory. Runs shizuku::validate() and reports its message too.
 SceneConfig load_scene(const std::string& path, const std::vector<Override>& overrides = {});
