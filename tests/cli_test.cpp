@@ -147,6 +147,16 @@ TEST_F(Cli, BadCalibrationValuesAreNamed) {
        "--beta: only for the k_ift table, not with --relaxing-colours"},
       {"calibrate --relaxing-colours 0.5,1 --relaxing-betas 0.5,0.9",
        "--k-ca, --relaxing-betas and --relaxing-colours: give one calibration at a time"},
+      // Refused before any run (they aborted inside the parallel runs), and an --out that
+      // cannot be written before hours of runs.
+      {"calibrate --resolutions 3.3 --k-ift nan,0.5", "--k-ift: expected finite values"},
+      {"calibrate --resolutions 3.3 --beta -5", "--beta: expected a finite value >= 0, got -5"},
+      {"calibrate --resolutions 3.3 --c -3", "--c: expected a finite value >= 0"},
+      {"calibrate --resolutions 3.3 --k-ift 0.5,0.5", "0.5 is given twice"},
+      {"calibrate --resolutions 3.3 --check 0", "--check: expected angles between 0 and 180"},
+      {"calibrate --resolutions 3.3 --out /no/such/dir/t.csv",
+       "--out /no/such/dir/t.csv: its directory does not exist"},
+      {"calibrate --resolutions 3.3 --threads 5000", "--threads: Value 5000 not in range"},
   };
   for (const auto& [args, message] : cases) {
     const Result r = run_shizuku(args);

@@ -288,6 +288,27 @@ TEST_F(Exports, BadInputIsNamedWithStatusTwo) {
     EXPECT_NE(r.output.find(c.needle), std::string::npos) << c.args << "\n" << r.output;
     EXPECT_FALSE(fs::exists(png)) << c.args;
   }
+  // What --out names is left alone when it is refused: the scene given as input, a directory.
+  const std::string before = [&] {
+    std::ifstream in(scene());
+    std::stringstream t;
+    t << in.rdbuf();
+    return t.str();
+  }();
+  for (const Case& c : std::vector<Case>{
+           {"render " + scene() + " --out " + scene(), "is the input"},
+           {"render " + scene() + " --out " + (dir_ / "empty").string(), "is not a file"},
+           {"render " + scene() + " --out " + png + " --frame -5", "--frame -5"},
+       }) {
+    const Result r = shizuku(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.needle), std::string::npos) << c.args << "\n" << r.output;
+  }
+  std::ifstream in(scene());
+  std::stringstream after;
+  after << in.rdbuf();
+  EXPECT_EQ(after.str(), before);
+  EXPECT_TRUE(fs::is_directory(dir_ / "empty"));
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -255,6 +256,31 @@ TEST_F(Reliability, BadRunOptionsExitTwo) {
   EXPECT_EQ(run({"run", scene_, "--resume", out("a")}, log_), 2);
   EXPECT_EQ(run({"run", scene_}, log_), 2);
   EXPECT_NE(log().find("--on-instability"), std::string::npos) << log();
+  // Thread counts OpenMP would fail to allocate, or a negative one read as "all".
+  EXPECT_EQ(run({"run", scene_, "--out", out("a"), "--threads", "2147483647"}, log_), 2);
+  EXPECT_EQ(run({"run", scene_, "--out", out("a"), "--threads", "-5"}, log_), 2);
+  EXPECT_EQ(run({"run", scene_, "--out", out("a"), "--set", "simulation.threads=5000"}, log_), 2);
+  EXPECT_NE(log().find("simulation.threads (from --set simulation.threads=5000): expected 0 "
+                       "(all hardware threads) to 1024"),
+            std::string::npos)
+      << log();
+  // A device is no scene file: refused, not read forever.
+  EXPECT_EQ(run({"run", "/dev/zero", "--out", out("a")}, log_), 2);
+  EXPECT_NE(log().find("/dev/zero: not a scene file: more than 64 MiB"), std::string::npos)
+      << log();
+  EXPECT_FALSE(fs::exists(out("a")));
+}
+
+TEST_F(Reliability, ResumeRefusesSetAndAPipedSceneResumes) {
+  // The scene through a pipe: read once, for the run and its checkpoint.
+  const std::string cmd = "cat " + scene_ + " | " + std::string(SHIZUKU_BINARY) + " run " +
+                          "/dev/stdin --out " + out("a") +
+                          " --quiet --checkpoint-every 0.005 --set simulation.duration=0.01";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(run({"run", "--resume", out("a"), "--set", "simulation.duration=0.02"}, log_), 2);
+  EXPECT_NE(log().find("drop --set simulation.duration=0.02"), std::string::npos) << log();
+  ASSERT_EQ(run({"run", "--resume", out("a"), "--quiet"}, log_), 0) << log();
+  EXPECT_EQ(summary_of(out("a"))["sessions"], 2);
 }
 
 }  // namespace

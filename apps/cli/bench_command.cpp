@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "shizuku/io/resources.hpp"
+#include "shizuku/io/results.hpp"
 #include "shizuku/io/scene_reader.hpp"
 #include "shizuku/world.hpp"
 
@@ -16,6 +18,8 @@
 #endif
 
 namespace shizuku::cli {
+
+namespace fs = std::filesystem;
 
 int bench_command(const BenchOptions& opt) {
   using json = nlohmann::json;
@@ -33,6 +37,21 @@ int bench_command(const BenchOptions& opt) {
       std::fprintf(stderr, "shizuku: --particles: counts must be > 0, got %d\n", n);
       return kExitBadInput;
     }
+  for (int n : opt.particles)
+    if (std::string m =
+            io::check_memory(resized_bench_scene(base, n), io::available_memory_bytes());
+        !m.empty()) {
+      std::fprintf(stderr, "shizuku: --particles %d: %s\n", n, m.c_str());
+      return kExitBadInput;
+    }
+  if (!opt.json.empty()) {  // refused now, not after the whole bench
+    const fs::path parent = fs::absolute(opt.json).parent_path();
+    if (!fs::is_directory(parent) || fs::is_directory(opt.json)) {
+      std::fprintf(stderr, "shizuku: --json %s: %s\n", opt.json.c_str(),
+                   fs::is_directory(opt.json) ? "is a directory" : "its directory does not exist");
+      return kExitBadInput;
+    }
+  }
   json rows = json::array();
   std::printf("%9s %7s %7s %9s %12s %8s | %7s %7s %7s %7s %7s %7s | %6s\n", "particles", "threads",
               "steps", "steps/s", "p-steps/s", "ms/step", "nsearch", "density", "normals", "forces",
@@ -81,10 +100,10 @@ int bench_command(const BenchOptions& opt) {
     }
   }
   if (!opt.json.empty()) {
-    std::ofstream out(opt.json);
-    out << rows.dump(2) << "\n";
-    if (!out) {
-      std::fprintf(stderr, "shizuku: --json %s: cannot write\n", opt.json.c_str());
+    try {
+      io::write_file_atomic(opt.json, rows.dump(2) + "\n");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "shizuku: --json %s: cannot write: %s\n", opt.json.c_str(), e.what());
       return 1;
     }
   }

@@ -19,6 +19,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,6 +30,8 @@
 #include "shizuku/world.hpp"
 
 namespace shizuku::cli {
+
+namespace fs = std::filesystem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -436,6 +439,42 @@ int calibrate_command(const CalibrateOptions& opt) {
       std::fprintf(stderr, "shizuku: --resolutions: R/s must be from 2 to 40, got %g\n", double(r));
       return kExitBadInput;
     }
+  // Values a run would refuse are refused before any run: a World that throws inside the
+  // parallel loop would abort the program there (--k-ca and the relaxing tables check theirs
+  // below).
+  auto refused = [](const char* option, const std::vector<float>& values, float lo, float hi,
+                    const char* expected) {
+    for (float v : values)
+      if (!(v >= lo && v <= hi)) {
+        std::fprintf(stderr, "shizuku: %s: expected %s, got %g\n", option, expected, double(v));
+        return true;
+      }
+    return false;
+  };
+  constexpr float kHuge = 1e30f;
+  if (refused("--k-ift", opt.k_ift, -kHuge, kHuge, "finite values [gamma s]") ||
+      refused("--beta", {opt.beta}, 0, kHuge, "a finite value >= 0") ||
+      refused("--c", {opt.c}, 0, kHuge, "a finite value >= 0 (0 disables the threshold)") ||
+      refused("--check", opt.check, 1e-3f, 180 - 1e-3f, "angles between 0 and 180 deg"))
+    return kExitBadInput;
+  for (const std::vector<float>* values :
+       {&opt.k_ift, &opt.k_ca, &opt.relaxing_betas, &opt.relaxing_colours}) {
+    std::vector<float> sorted = *values;
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
+      std::fprintf(stderr, "shizuku: %g is given twice: a table's values must differ\n",
+                   double(*std::adjacent_find(sorted.begin(), sorted.end())));
+      return kExitBadInput;
+    }
+  }
+  if (!opt.out.empty()) {  // refused now, not after hours of runs
+    const fs::path parent = fs::absolute(opt.out).parent_path();
+    if (!fs::is_directory(parent) || fs::is_directory(opt.out)) {
+      std::fprintf(stderr, "shizuku: --out %s: %s\n", opt.out.c_str(),
+                   fs::is_directory(opt.out) ? "is a directory" : "its directory does not exist");
+      return kExitBadInput;
+    }
+  }
   if (!opt.k_ca.empty()) return calibrate_kinetic(opt);
   if (!opt.relaxing_betas.empty() || !opt.relaxing_colours.empty()) return calibrate_relaxing(opt);
   if (opt.k_ift.size() < 2) {
@@ -491,7 +530,14 @@ int calibrate_command(const CalibrateOptions& opt) {
         "calibrate`\n(duration " +
         std::to_string(opt.duration) + " s, mean of " + std::to_string(np) +
         " placement(s) per point); rebuild to embed it.";
-    io::write_file_atomic(opt.out, calibration::to_csv(table, comment));
+    const std::string csv = calibration::to_csv(table, comment);
+    try {
+      calibration::parse_csv(csv, opt.out);  // a table the library will take
+    } catch (const std::invalid_argument& e) {
+      std::fprintf(stderr, "shizuku: not written: %s\n", e.what());
+      return 1;
+    }
+    io::write_file_atomic(opt.out, csv);
     std::printf("shizuku: wrote %s (rebuild to use it)\n", opt.out.c_str());
   }
   // Check: the interpolated table against fresh runs.

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "shizuku/config.hpp"
 #ifdef SHIZUKU_HAVE_VIEWER
 #include "view_command.hpp"
 #endif
@@ -19,7 +20,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("scene", run.scene, "Scene file (JSON)");
   run_cmd->add_option("--out", run.out, "Output directory");
   run_cmd->add_option("--set", run.sets, "Override a scene value: key.path=value (repeatable)");
-  run_cmd->add_option("--threads", run.threads, "Worker threads (0 = all)");
+  run_cmd->add_option("--threads", run.threads, "Worker threads (0 = all)")
+      ->check(CLI::Range(0, shizuku::kMaxThreads));
   run_cmd->add_flag("--quiet", run.quiet, "No progress line");
   run_cmd->add_option("--checkpoint-every", run.checkpoint_every,
                       "Write DIR/checkpoint.bin every T simulated seconds");
@@ -38,7 +40,9 @@ int main(int argc, char** argv) {
   BenchOptions bench;
   auto* bench_cmd = app.add_subcommand("bench", "Particles-versus-speed table, full model");
   bench_cmd->add_option("--particles", bench.particles, "Particle counts")->delimiter(',');
-  bench_cmd->add_option("--threads", bench.threads, "Thread counts")->delimiter(',');
+  bench_cmd->add_option("--threads", bench.threads, "Thread counts")
+      ->check(CLI::Range(0, shizuku::kMaxThreads))
+      ->delimiter(',');
   bench_cmd->add_option("--json", bench.json, "Write the rows as JSON");
   bench_cmd->add_option("--seconds", bench.seconds, "Timed seconds per row");
 
@@ -58,7 +62,8 @@ int main(int argc, char** argv) {
   cal_cmd->add_option("--duration", cal.duration, "Settling time per run [s]");
   cal_cmd->add_option("--out", cal.out,
                       "Write the table (CSV), e.g. data/contact_angle_calibration.csv");
-  cal_cmd->add_option("--threads", cal.threads, "Runs in parallel (0 = all cores)");
+  cal_cmd->add_option("--threads", cal.threads, "Runs in parallel (0 = all cores)")
+      ->check(CLI::Range(0, shizuku::kMaxThreads));
   cal_cmd->add_flag("--young-laplace", cal.young_laplace,
                     "Angle tables: measure each drop by the Young-Laplace fit instead of the "
                     "spherical-cap fit the shipped tables were measured with");
@@ -93,7 +98,8 @@ int main(int argc, char** argv) {
   auto* view_cmd = app.add_subcommand("view", "Interactive viewer (push, tilt, tune drops live)");
   view_cmd->add_option("scene", view.scene, "Scene file (JSON)")->required();
   view_cmd->add_option("--set", view.sets, "Override a scene value: key.path=value (repeatable)");
-  view_cmd->add_option("--threads", view.threads, "Worker threads (0 = all)");
+  view_cmd->add_option("--threads", view.threads, "Worker threads (0 = all)")
+      ->check(CLI::Range(0, shizuku::kMaxThreads));
   view_cmd->add_option("--particles", view.particles,
                        "Resize the first drop to N particles on a plate 3 radii wide");
   view_cmd->add_option("--frames", view.frames, "Run N frames, then exit (headless, EGL)");
@@ -164,7 +170,8 @@ int main(int argc, char** argv) {
   soak_cmd->add_option("--rain-every", soak.rain_every, "Simulated seconds between drops");
   soak_cmd->add_option("--drop-particles", soak.drop_particles, "Particles per raindrop");
   soak_cmd->add_option("--report-every", soak.report_every, "Wall seconds between soak.csv rows");
-  soak_cmd->add_option("--threads", soak.threads, "Worker threads (0 = all)");
+  soak_cmd->add_option("--threads", soak.threads, "Worker threads (0 = all)")
+      ->check(CLI::Range(0, shizuku::kMaxThreads));
   soak_cmd->add_option("--seed", soak.seed, "Random seed of the drop positions");
 
   try {

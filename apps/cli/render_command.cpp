@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "shizuku/io/pov_writer.hpp"
+#include "shizuku/io/resources.hpp"
 #include "shizuku/io/scene_reader.hpp"
 #include "shizuku/world.hpp"
 #include "tools.hpp"
@@ -58,7 +59,18 @@ int render_command(const RenderOptions& opt) {
   if (!out.parent_path().empty() && !fs::is_directory(out.parent_path()))
     return bad("--out " + opt.out + ": directory " + out.parent_path().string() +
                " does not exist");
-  fs::remove(out);  // no stale picture survives a failed render
+  std::error_code ec;
+  const fs::file_status out_status = fs::status(out, ec);
+  if (fs::exists(out_status) && !fs::is_regular_file(out_status))
+    return bad("--out " + opt.out + ": exists and is not a file; expected the PNG to write");
+  for (const std::string& other : {opt.input, opt.pov})
+    if (!other.empty() && fs::exists(out_status) && fs::equivalent(out, other, ec))
+      return bad("--out " + opt.out + ": is the input " + other + "; name another PNG");
+  if (!opt.pov.empty() &&
+      fs::absolute(out).lexically_normal() == fs::absolute(opt.pov).lexically_normal())
+    return bad("--out " + opt.out + ": is also --pov; name another PNG");
+  if (opt.frame < -1)
+    return bad("--frame " + std::to_string(opt.frame) + ": expected a frame index >= 0");
 
   std::string pov_file;
   std::unique_ptr<ScratchDir> scratch;
@@ -82,6 +94,8 @@ int render_command(const RenderOptions& opt) {
       std::vector<io::Override> overrides;
       for (const std::string& s : opt.sets) overrides.push_back(io::parse_override(s));
       scene = io::load_scene(opt.input, overrides);
+      if (std::string m = io::check_memory(scene, io::available_memory_bytes()); !m.empty())
+        return bad(opt.input + ": " + m);
       world = std::make_unique<World>(scene);
     } catch (const io::SceneError& e) {
       return bad(e.what());
@@ -107,6 +121,7 @@ int render_command(const RenderOptions& opt) {
       return 1;
     }
   }
+  fs::remove(out, ec);  // no stale picture survives a failed render
   try {
     render_pov(pov_file, opt.out, settings);
   } catch (const std::invalid_argument& e) {

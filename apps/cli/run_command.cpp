@@ -164,14 +164,6 @@ LoopState loop_from_json(const std::string& text) {
   return s;
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) throw io::SceneError(path + ": cannot read scene file");
-  return text.str();
-}
-
 /// Leftovers of a killed writer (name.tmp.PID): never a result, removed before a run starts.
 void remove_temporaries(const fs::path& dir) {
   std::error_code ec;
@@ -196,6 +188,9 @@ int run_command(const RunOptions& opt) {
   if (resuming && !opt.out.empty() && fs::path(opt.out) != fs::path(opt.resume))
     return bad("run: --resume " + opt.resume + " writes into that directory; drop --out " +
                opt.out);
+  if (resuming && !opt.sets.empty())
+    return bad("run: --resume " + opt.resume + " continues the run with its own scene and --set " +
+               "values; drop --set " + opt.sets.front() + " (or start a new run)");
   if (opt.checkpoint_every < 0 || !std::isfinite(opt.checkpoint_every))
     return bad("--checkpoint-every: expected a simulated time in s >= 0");
   if (!opt.on_instability.empty() && opt.on_instability != "stop" &&
@@ -223,10 +218,11 @@ int run_command(const RunOptions& opt) {
       scene = io::parse_scene(ck.scene_text, ck.scene_origin, ck.base_dir, ck.overrides);
     } else {
       for (const std::string& s : opt.sets) ck.overrides.push_back(io::parse_override(s));
-      scene = io::load_scene(opt.scene, ck.overrides);
-      ck.scene_text = read_text(opt.scene);
+      // Read once, for the scene and its checkpoint: a piped scene cannot be read again.
+      ck.scene_text = io::read_scene_text(opt.scene);
       ck.scene_origin = opt.scene;
       ck.base_dir = fs::absolute(opt.scene).parent_path().string();
+      scene = io::parse_scene(ck.scene_text, opt.scene, ck.base_dir, ck.overrides);
     }
     if (opt.threads >= 0) loop.threads = opt.threads;
     if (loop.threads >= 0) scene.simulation.threads = loop.threads;
@@ -333,10 +329,10 @@ int run_command(const RunOptions& opt) {
     };
 
     DropMetrics last;
-    bool have_last = false;
+    double last_time = -1;  // simulated time `last` was measured at
     auto frame = [&] {
       last = w.measure(active_push(scene, w.time()));
-      have_last = true;
+      last_time = w.time();
       loop.worst_mean_error = std::max(loop.worst_mean_error, w.mean_density_error());
       csv->append(w.time(), w.steps(), last, w.ift_particle_count(), w.max_density_error(),
                   w.kinetic_energy());
@@ -379,7 +375,8 @@ int run_command(const RunOptions& opt) {
     auto write_summary = [&](const std::string& status, const json& extra) {
       const double wall_s = wall();
       const Constants& k = w.constants();
-      if (!have_last) last = w.measure(active_push(scene, w.time()));
+      // At the end of the run: an interrupted run stops between frames.
+      if (last_time != w.time()) last = w.measure(active_push(scene, w.time()));
       json summary = {
           {"scene", scene.name},
           {"status", status},

@@ -26,6 +26,7 @@
 #include "png.hpp"
 #include "session.hpp"
 #include "shizuku/calibration.hpp"
+#include "shizuku/io/resources.hpp"
 #include "shizuku/io/scene_reader.hpp"
 #include "wetting/materials.hpp"
 
@@ -695,6 +696,8 @@ int view_command(const ViewOptions& opt) {
     scene = io::load_scene(opt.scene, overrides);
     if (opt.particles > 0) scene = resized_bench_scene(scene, opt.particles);
     if (opt.threads >= 0) scene.simulation.threads = opt.threads;
+    if (std::string m = io::check_memory(scene, io::available_memory_bytes()); !m.empty())
+      throw io::SceneError(opt.scene + ": " + m);
     if (opt.mode != "particles" && opt.mode != "water")
       throw io::SceneError("--mode: expected particles or water, got '" + opt.mode + "'");
     if (!opt.camera.empty() && opt.camera.size() != 3)
