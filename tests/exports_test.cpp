@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "shell.hpp"
 #include "shizuku/config.hpp"
@@ -212,6 +213,15 @@ TEST_F(Exports, VideoOfPovFramesDecodes) {
   const Result decode = sh("ffmpeg -nostdin -v error -i " + mp4.string() + " -f null -");
   EXPECT_EQ(decode.status, 0) << decode.output;
   EXPECT_EQ(decode.output, "") << "decoding reported errors";
+  // POV-Ray settings are checked before anything is rendered, and the video made above stays.
+  const std::pair<const char*, const char*> refused[] = {{" --width 3", "--width/--height 3x"},
+                                                         {" --quality 99", "--quality 99"}};
+  for (const auto& [bad, needle] : refused) {
+    const Result b = shizuku("video " + (out / "frames").string() + " --out " + mp4.string() + bad);
+    EXPECT_EQ(b.status, 2) << bad << "\n" << b.output;
+    EXPECT_NE(b.output.find(needle), std::string::npos) << b.output;
+    EXPECT_TRUE(fs::exists(mp4)) << bad;
+  }
 }
 
 TEST_F(Exports, VideoOfPngFramesDecodes) {

@@ -279,8 +279,13 @@ TEST_F(Reliability, ResumeRefusesSetAndAPipedSceneResumes) {
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   EXPECT_EQ(run({"run", "--resume", out("a"), "--set", "simulation.duration=0.02"}, log_), 2);
   EXPECT_NE(log().find("drop --set simulation.duration=0.02"), std::string::npos) << log();
+  // A killed writer's leftover in frames/ is removed on resume, as in the run directory.
+  const fs::path leftover = fs::path(out("a")) / "frames" / "fluid_000001.vtu.tmp.99999";
+  std::ofstream(leftover) << "half a frame";
+  ASSERT_TRUE(fs::exists(leftover));
   ASSERT_EQ(run({"run", "--resume", out("a"), "--quiet"}, log_), 0) << log();
   EXPECT_EQ(summary_of(out("a"))["sessions"], 2);
+  EXPECT_FALSE(fs::exists(leftover));
 }
 
 }  // namespace

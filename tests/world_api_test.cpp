@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <set>
 #include <stdexcept>
+#include <string>
 
 #include "drop_fixture.hpp"
 
@@ -29,6 +30,33 @@ TEST(WorldApi, AddDropAppendsParticlesWithFreshIds) {
   w.step();  // the new particles go through the sort like the others
   EXPECT_EQ(w.fluid().size(), n0 + 100);
   EXPECT_NEAR(w.total_mass(), float(n0 + 100) * w.constants().mass, 1e-3f * w.total_mass());
+}
+
+// Finite values whose derived constants overflow floats are refused by name when the world is
+// built, not found as a "numerical instability" at the first step.
+TEST(WorldApi, ValuesWhoseConstantsOverflowAreRefusedByName) {
+  DropOnPlate setup;
+  setup.particles = 150;
+  auto message = [](const SceneConfig& sc) -> std::string {
+    try {
+      World w(sc);
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  SceneConfig sc = setup.scene();
+  sc.simulation.gravity = {0, -1e30f, 0};
+  EXPECT_EQ(message(sc), "simulation.gravity: its magnitude overflows 32-bit floats");
+  sc = setup.scene();
+  sc.fluid.sound_speed = 1e30f;
+  EXPECT_NE(message(sc).find("overflows 32-bit floats"), std::string::npos) << message(sc);
+  sc = setup.scene();
+  sc.fluid.density = 1e-30f;
+  EXPECT_NE(message(sc).find("fluid.density, simulation.particle_spacing: the particle mass"),
+            std::string::npos)
+      << message(sc);
+  EXPECT_EQ(message(setup.scene()), "");
 }
 
 TEST(WorldApi, AddDropRefusesOverlapWithSolid) {

@@ -164,11 +164,13 @@ LoopState loop_from_json(const std::string& text) {
   return s;
 }
 
-/// Leftovers of a killed writer (name.tmp.PID): never a result, removed before a run starts.
+/// Leftovers of a killed writer (name.tmp.PID), in the run directory and its frames/: never a
+/// result, removed before a run starts or resumes.
 void remove_temporaries(const fs::path& dir) {
   std::error_code ec;
-  for (const auto& e : fs::directory_iterator(dir, ec))
-    if (e.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(e.path(), ec);
+  for (const fs::path& d : {dir, dir / "frames"})
+    for (const auto& e : fs::directory_iterator(d, ec))
+      if (e.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(e.path(), ec);
 }
 
 constexpr int kMaxHalvings = 20;  // shrink-dt: dt / 2^20 ~ 1e-6 dt, then give up
@@ -494,8 +496,11 @@ int run_command(const RunOptions& opt) {
                      "%.6g s) is in %s%s\n",
                      r.message().c_str(), static_cast<long long>(w.steps()), w.time(),
                      checkpoint_path.c_str(),
-                     shrink ? " (the time step was halved 20 times without success)"
-                            : "; try --on-instability=shrink-dt or a smaller simulation.cfl");
+                     r.problem == HealthProblem::kLeftDomain
+                         ? "; if the liquid is meant to leave the domain (a drop falling off "
+                           "the plate), run with --allow-outflow"
+                     : shrink ? " (the time step was halved 20 times without success)"
+                              : "; try --on-instability=shrink-dt or a smaller simulation.cfl");
         return kExitUnstable;
       }
       attempts = 0;

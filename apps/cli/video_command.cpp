@@ -38,12 +38,21 @@ int video_command(const VideoOptions& opt) {
       return bad(opt.frames + ": no .png frames and no fluid_*.pov frames (run with " +
                  "--set output.pov=true)");
   }
+  if (!povs.empty()) {  // the POV-Ray settings, checked as `render` checks them
+    if (opt.width < 8 || opt.height < 8 || opt.width > 16384 || opt.height > 16384)
+      return bad("--width/--height " + std::to_string(opt.width) + "x" +
+                 std::to_string(opt.height) + ": expected 8 to 16384 pixels a side");
+    if (opt.quality < 0 || opt.quality > 11)
+      return bad("--quality " + std::to_string(opt.quality) + ": expected 0 to 11");
+  }
   const fs::path out(opt.out);
   if (!out.parent_path().empty() && !fs::is_directory(out.parent_path()))
     return bad("--out " + opt.out + ": directory " + out.parent_path().string() +
                " does not exist");
   std::error_code ec;
-  fs::remove(out, ec);
+  if (fs::exists(out, ec) && !fs::is_regular_file(out, ec))
+    return bad("--out " + opt.out + ": exists and is not a file; expected the MP4 to write");
+  fs::remove(out, ec);  // no stale video survives a failed encoding
   try {
     require_tool("ffmpeg", "ffmpeg");
     ScratchDir scratch(fs::absolute(out).parent_path().string(), "video");
