@@ -479,7 +479,7 @@ class App {
                 1e3 * stats_.draw_seconds);
     ImGui::Text("%.3g particle-steps/s   real time x %.3g", stats_.particle_steps_per_second,
                 stats_.real_time_factor);
-    ImGui::Text("dt %.2e s   red (receive IFT) %d   drawn %zu", world.last_dt(),
+    ImGui::Text("dt %.2e s   red (receive IFT) %d   drawn %zu", world.next_dt(),
                 world.ift_particle_count(), renderer_->drawn_particles());
 
     if (ImGui::Button(session_.paused ? "Run (space)" : "Pause (space)"))
