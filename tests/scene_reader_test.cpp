@@ -461,6 +461,18 @@ TEST(SceneReaderErrors, NegativeAnglesAreRefusedNotDropped) {
             "got number -5");
 }
 
+// The nearest boundary particle is looked for within 2 spacings: a wider band would be capped
+// silently at 1.5 spacings from a particle's surface.
+TEST(SceneReaderErrors, BandWiderThanTheSearchIsRefused) {
+  const std::string e = parse_error(
+      R"({"simulation": {"particle_spacing": 2e-4}, "drops": [{"radius": 1e-3}],
+          "solids": [{"shape": "box", "min": [-0.004, -0.0006, -0.004], "max": [0.004, 0, 0.004],
+                      "wetting": {"band": 4e-4}}]})");
+  EXPECT_NE(e.find("solids[0].wetting.band: at most 1.5 particle spacings (0.0003 m)"),
+            std::string::npos)
+      << e;
+}
+
 TEST(SceneReaderErrors, DuplicateKeysNameTheirPath) {
   EXPECT_EQ(parse_error(R"({"drops": [{"radius": 1e-3, "radius": 2e-3}]})"),
             "scenes/x.json: drops[0].radius: duplicate key");

@@ -126,6 +126,12 @@ std::string validate(const SceneConfig& sc) {
     if (!(w.c >= 0)) return key + ".wetting.c: must be >= 0 (0 disables), got " + num(w.c);
     if (!(w.k_ca >= 0)) return key + ".wetting.k_ca: must be >= 0, got " + num(w.k_ca);
     if (!(w.beta >= 0)) return key + ".wetting.beta: must be >= 0, got " + num(w.beta);
+    // The nearest boundary particle is looked for within the support h = 2 s, so no band can
+    // reach past h - s/2 from a particle's surface.
+    if (w.band > 1.5f * sim.particle_spacing)
+      return key + ".wetting.band: at most 1.5 particle spacings (" +
+             num(1.5f * sim.particle_spacing) + " m): the nearest boundary particle is looked " +
+             "for within the kernel's support, 2 spacings; got " + num(w.band);
     if (!(w.colour >= 0 && w.colour <= 3))
       return key + ".wetting.colour: expected 0 (the solid as air) to 3, got " + num(w.colour);
     WettingConfig resolved = w;  // the angles in degrees must map to constants
