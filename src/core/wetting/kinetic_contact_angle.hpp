@@ -18,8 +18,11 @@
 //  - where k_ift is 0 (the relaxing liquid: beta sets its angle, there is no Abe force to
 //    follow) the term acts on every particle near the solid, not only on those Abe's criterion
 //    N_i < c picks, with f^ the direction the Abe force would have, sum unit(x_j - x_i). On the
-//    footprint's interior that direction is along the wall normal and |v^ . f^| is small, so the
-//    weight still puts the resistance at the rim. On Abe's set alone a liquid without a yield
+//    footprint's interior that direction is along the wall normal, and so is most of a resting
+//    first-layer particle's velocity (its jitter), so |v^ . f^| is not small there: on this
+//    liquid the term is a friction over the wetted footprint, strongest at the rim (measured,
+//    and the velocity along the solid only, which moves it to the rim without splitting the
+//    held drop's angles more: docs/calibration.md). On Abe's set alone a liquid without a yield
 //    stress flows over its held rim: the front particles are buried (N_i passes c), drop out of
 //    the set and are released, and the drop creeps at 1-4 mm/s at any tilt instead of pinning
 //    (docs/calibration.md, "The relaxing liquid on an incline").
