@@ -473,6 +473,12 @@ TEST(SceneReaderErrors, BandWiderThanTheSearchIsRefused) {
       << e;
 }
 
+TEST(SceneReaderErrors, SpacingBelowTheKernelsFloatRangeIsRefused) {
+  const std::string e =
+      parse_error(R"({"simulation": {"particle_spacing": 1e-8}, "drops": [{"radius": 1e-6}]})");
+  EXPECT_NE(e.find("simulation.particle_spacing: at least 1e-7 m"), std::string::npos) << e;
+}
+
 TEST(SceneReaderErrors, DuplicateKeysNameTheirPath) {
   EXPECT_EQ(parse_error(R"({"drops": [{"radius": 1e-3, "radius": 2e-3}]})"),
             "scenes/x.json: drops[0].radius: duplicate key");

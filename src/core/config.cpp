@@ -74,6 +74,11 @@ std::string validate(const SceneConfig& sc) {
   if (!(sim.particle_spacing > 0) || !std::isfinite(sim.particle_spacing))
     return "simulation.particle_spacing: must be a positive length in m, got " +
            num(sim.particle_spacing);
+  // The kernel gradient grows as 1 / s^5 and passes the float range below about 1.5e-8 m.
+  if (sim.particle_spacing < 1e-7f)
+    return "simulation.particle_spacing: at least 1e-7 m (the kernel's gradient, ~0.24 / s^5, "
+           "overflows 32-bit floats below about 1.5e-8 m), got " +
+           num(sim.particle_spacing);
   if (!(sim.duration >= 0) || !std::isfinite(sim.duration))
     return "simulation.duration: must be >= 0 s, got " + num(sim.duration);
   if (!(sim.time_step >= 0) || !std::isfinite(sim.time_step))
