@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "drop_fixture.hpp"
 
@@ -146,6 +147,15 @@ TEST(Checkpoint, FileRoundTripAndMissingFile) {
   for (const auto& e : fs::directory_iterator(dir))  // no temporary left behind
     EXPECT_EQ(e.path().filename(), "checkpoint.bin");
   EXPECT_THROW(io::read_checkpoint((dir / "absent.bin").string()), io::CheckpointError);
+  // A device would be read without end, a directory reads as empty: both are refused by name.
+  for (const std::string& odd : {std::string("/dev/zero"), dir.string()}) {
+    try {
+      io::read_checkpoint(odd);
+      ADD_FAILURE() << odd << " was read";
+    } catch (const io::CheckpointError& e) {
+      EXPECT_EQ(std::string(e.what()), odd + ": cannot open checkpoint: not a regular file");
+    }
+  }
   fs::remove_all(dir);
 }
 

@@ -183,6 +183,23 @@ TEST(PovFraming, ShedParticlesDoNotWidenTheFrame) {
   EXPECT_NE(camera(pair), camera(drop));
 }
 
+// A scene's or solid's name is written into a `//` comment: a newline in it would make the rest
+// of the name POV-Ray code.
+TEST(PovFraming, NamesCannotEndTheirComment) {
+  shizuku::FluidParticles f;
+  f.x = {0}, f.y = {1e-4f}, f.z = {0};
+  f.resize(1);
+  shizuku::SceneConfig scene;
+  scene.name = "drop\nsphere { 0, 1 }";
+  scene.solids.resize(1);
+  scene.solids[0].name = "plate\n}";
+  const std::string pov = shizuku::io::pov_scene(scene, f, 2e-4f, 0.0);
+  EXPECT_EQ(pov.find("\nsphere { 0, 1 }"), std::string::npos);
+  EXPECT_EQ(pov.find("\n}\""), std::string::npos);
+  EXPECT_NE(pov.find("scene \"drop sphere { 0, 1 }\""), std::string::npos);
+  EXPECT_NE(pov.find("// solid \"plate }\""), std::string::npos);
+}
+
 TEST_F(Exports, PlotWritesPngsThatDecode) {
   const fs::path out = run();
   const Result r = shizuku("plot " + out.string() + " --width 320 --height 240 --quiet");

@@ -43,6 +43,43 @@ TEST(Resources, EstimateBoundsTheMemoryOfASteppedWorld) {
   }
 }
 
+// Each mesh solid is padded by its own bounding sphere (for any tilt), not by the box of the
+// scene so far: a plate given as four meshes needs the grid of one.
+TEST(Resources, MeshSolidsArePaddedByTheirOwnSize) {
+  auto tile = [](float x0, float z0, float side) {
+    SolidConfig sd;
+    sd.shape = SolidShape::kMesh;
+    const Vec3 a{x0, 0, z0}, b{x0 + side, 0, z0}, c{x0 + side, 0, z0 + side}, d{x0, 0, z0 + side};
+    sd.triangles = {{a, b, c}, {a, c, d}};
+    return sd;
+  };
+  testing::DropOnPlate cfg;
+  SceneConfig one = cfg.scene();
+  one.solids = {tile(-0.005f, -0.005f, 0.01f)};
+  SceneConfig four = one;
+  four.solids.clear();
+  for (float x : {-0.005f, 0.0f})
+    for (float z : {-0.005f, 0.0f}) four.solids.push_back(tile(x, z, 0.005f));
+  const double g1 = io::estimate_memory(one).grid_cells, g4 = io::estimate_memory(four).grid_cells;
+  EXPECT_GT(g1, 0);
+  EXPECT_LT(g4, 1.2 * g1) << "one mesh " << g1 << " cells, four quarters " << g4;
+}
+
+// A frame is built whole in memory before it is written; the estimate counts the largest.
+TEST(Resources, FrameExportsAreCounted) {
+  testing::DropOnPlate cfg;
+  SceneConfig sc = cfg.scene();
+  const io::MemoryEstimate bare = io::estimate_memory(sc);
+  EXPECT_EQ(bare.output_bytes, 0);
+  sc.output.vtk = true;
+  const io::MemoryEstimate vtk = io::estimate_memory(sc);
+  EXPECT_DOUBLE_EQ(vtk.output_bytes, bare.fluid_particles * io::kBytesPerParticleVtkFrame);
+  EXPECT_DOUBLE_EQ(vtk.bytes - bare.bytes, vtk.output_bytes);
+  sc.output.mesh = MeshFormat::kPly;
+  EXPECT_DOUBLE_EQ(io::estimate_memory(sc).output_bytes,
+                   bare.fluid_particles * io::kBytesPerParticleMesh);
+}
+
 TEST(Resources, AbsurdSceneIsRefusedWithTheNumbers) {
   testing::DropOnPlate cfg;
   SceneConfig sc = cfg.scene();

@@ -82,9 +82,11 @@ TEST(SurfaceMesh, NormalsPointOutward) {
 }
 
 TEST(SurfaceMesh, SimulatedDropOnAPlateIsClosedWithTheFluidVolume) {
-  // The paper's 250-particle drop, deposited and after settling for 20 ms (it wets to about
-  // 78 degrees), its base cut at the plate. Measured: 0.92 and 0.91 of N m / rho0; at 1000
-  // particles 0.96 (the kernel rounds the rim of a drop only four spacings in radius).
+  // The paper's 250-particle drop, deposited and after settling for 0.1 s, its base cut at
+  // the plate. Measured: 0.92 of N m / rho0 as deposited (the kernel rounds the rim of a drop
+  // only four spacings in radius), and settled, where the base reaches the plate through the
+  // half spacing the liquid rests above it, 1.05 (its base 0.06 s above the plate; mirrored
+  // through the plate itself, 0.91 and 0.22 s).
   testing::DropOnPlate setup;
   setup.particles = 250;
   World w(setup.scene());
@@ -97,7 +99,23 @@ TEST(SurfaceMesh, SimulatedDropOnAPlateIsClosedWithTheFluidVolume) {
     const TriangleMesh m = reconstruct_surface(w.fluid(), o);
     EXPECT_EQ(open_edges(m), 0u) << "t = " << w.time();
     EXPECT_NEAR(enclosed_volume(m) / v0, 1.0, 0.10) << "t = " << w.time();
-    testing::run_until(w, 0.02);
+    // The base meets the plate: the liquid rests about 0.9 s above the wall's particles, and
+    // mirrored through the wall itself the mesh stopped short of it (0.22 s here, 0.4 s on
+    // rest.json's drop at 0.15 s).
+    const SurfacePlane& wall = o.walls.front();
+    double lowest = 1e30;
+    for (std::size_t v = 0; v < m.vertex_count(); ++v)
+      lowest = std::min(lowest, double((m.vertices[3 * v] - wall.point.x) * wall.normal.x +
+                                       (m.vertices[3 * v + 1] - wall.point.y) * wall.normal.y +
+                                       (m.vertices[3 * v + 2] - wall.point.z) * wall.normal.z));
+    std::printf("t = %.3f s: volume %.3f of N m / rho0, base %.3f s from the wall\n", w.time(),
+                enclosed_volume(m) / v0, lowest / o.spacing);
+    if (pass == 1) {
+      EXPECT_LT(std::fabs(lowest), 0.12 * o.spacing) << "t = " << w.time();
+    } else {  // deposited a spacing above the plate, the drop does not reach down to it yet
+      EXPECT_GT(lowest, 1.0 * o.spacing) << "t = " << w.time();
+    }
+    testing::run_until(w, 0.1);
   }
 }
 

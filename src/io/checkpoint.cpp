@@ -320,12 +320,22 @@ void write_checkpoint(const std::string& path, const Checkpoint& ck) {
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
+  // Regular files only, read to their size: a device (/dev/zero) or FIFO would be read without
+  // end, and a directory opens as an empty stream.
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw CheckpointError(path + ": cannot open checkpoint: not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CheckpointError(path + ": cannot open checkpoint: " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw CheckpointError(path + ": cannot read checkpoint: " + std::strerror(errno));
-  return parse_checkpoint(text.str(), path);
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) throw CheckpointError(path + ": cannot read checkpoint: " + ec.message());
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(size));
+  if (in.bad() || static_cast<std::uintmax_t>(in.gcount()) != size)
+    throw CheckpointError(path + ": cannot read checkpoint: read " + std::to_string(in.gcount()) +
+                          " of " + std::to_string(size) + " bytes");
+  return parse_checkpoint(text, path);
 }
 
 std::uint64_t world_fingerprint(const World& world) {

@@ -103,6 +103,14 @@ std::vector<Triangle> solid_triangles(const SolidConfig& sd) {
   return tris;
 }
 
+/// `text` for a `//` comment: a control character (a newline in a scene's name) would end the
+/// comment and make the rest POV-Ray code.
+std::string comment_text(std::string text) {
+  for (char& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+  return text;
+}
+
 std::string mesh2(const std::vector<P3>& vertices, const std::vector<P3>& normals,
                   const std::vector<std::uint32_t>& faces, const std::string& body) {
   std::string out = "mesh2 {\n  vertex_vectors { " + std::to_string(vertices.size());
@@ -201,7 +209,7 @@ std::string pov_scene(const SceneConfig& scene, const FluidParticles& f, float s
 
   std::string out;
   out.reserve(256 + n * 48);
-  out += "// Shizuku frame: scene \"" + scene.name + "\", t = " + num(time) + " s, " +
+  out += "// Shizuku frame: scene \"" + comment_text(scene.name) + "\", t = " + num(time) + " s, " +
          std::to_string(n) + " fluid particles, spacing " + num(s) +
          " m. 1 unit = 1 mm; POV z = -scene z.\n";
   out += "// Render: povray +I<this file> +W640 +H480 +Q9 +A0.3\n#version 3.7;\n";
@@ -270,7 +278,7 @@ std::string pov_scene(const SceneConfig& scene, const FluidParticles& f, float s
         faces.push_back(std::uint32_t(v.size()));
         v.push_back(pov(p));
       }
-    out += "// solid \"" + sd.name + "\"\n";
+    out += "// solid \"" + comment_text(sd.name) + "\"\n";
     out += mesh2(v, {}, faces, "  texture { Shizuku_Solid }\n");
   }
 

@@ -93,21 +93,24 @@ MemoryEstimate estimate_memory(const SceneConfig& sc) {
         box.grow(sd.point, std::sqrt(2.0) * sd.half_size);
         break;
       }
-      case SolidShape::kMesh:
+      case SolidShape::kMesh: {
+        Box mesh;  // this mesh's own box: the scene's so far would grow with every mesh
         for (const Triangle& t : sd.triangles) {
           area += triangle_area(t);
-          for (Vec3 p : {t.a, t.b, t.c}) box.grow(p);
+          for (Vec3 p : {t.a, t.b, t.c}) mesh.grow(p);
           e.boundary_particles += 3;  // corners, so a mesh of tiny triangles still counts
         }
         e.boundary_particles += 2.0 * area / (sb * sb);
-        if (!sd.triangles.empty()) {  // a tilted mesh turns about its centre: pad by its size
+        if (!mesh.empty()) {  // a tilted mesh turns about its centre: its bounding sphere
           const double ext =
-              length3(box.hi[0] - box.lo[0], box.hi[1] - box.lo[1], box.hi[2] - box.lo[2]);
-          const Vec3 c{float(0.5 * (box.lo[0] + box.hi[0])), float(0.5 * (box.lo[1] + box.hi[1])),
-                       float(0.5 * (box.lo[2] + box.hi[2]))};
+              length3(mesh.hi[0] - mesh.lo[0], mesh.hi[1] - mesh.lo[1], mesh.hi[2] - mesh.lo[2]);
+          const Vec3 c{float(0.5 * (mesh.lo[0] + mesh.hi[0])),
+                       float(0.5 * (mesh.lo[1] + mesh.hi[1])),
+                       float(0.5 * (mesh.lo[2] + mesh.hi[2]))};
           box.grow(c, 0.5 * ext);
         }
         break;
+      }
     }
   }
   if (!box.empty()) {
@@ -118,8 +121,15 @@ MemoryEstimate estimate_memory(const SceneConfig& sc) {
     for (int a = 0; a < 3; ++a) cells *= (box.hi[a] - box.lo[a] + 2 * margin) / cell + 2;
     e.grid_cells = 2 * cells;
   }
+  // A frame is built whole in memory before it is written: the arrays' copies and the file.
+  double per_frame = 0;
+  if (sc.output.vtk) per_frame = std::max(per_frame, kBytesPerParticleVtkFrame);
+  if (sc.output.mesh != MeshFormat::kNone) per_frame = std::max(per_frame, kBytesPerParticleMesh);
+  if (sc.output.pov) per_frame = std::max(per_frame, kBytesPerParticlePovFrame);
+  e.output_bytes = e.fluid_particles * per_frame;
   e.bytes = e.fluid_particles * kBytesPerFluidParticle +
-            e.boundary_particles * kBytesPerBoundaryParticle + e.grid_cells * kBytesPerGridCell;
+            e.boundary_particles * kBytesPerBoundaryParticle + e.grid_cells * kBytesPerGridCell +
+            e.output_bytes;
   return e;
 }
 

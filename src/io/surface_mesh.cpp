@@ -45,6 +45,9 @@ struct Grid {
   }
 };
 
+/// Height above a wall [spacings] below which the lowest particle counts as resting on it.
+constexpr double kRestingHeight = 1.25;
+
 Grid splat(const float* x, const float* y, const float* z, std::size_t n,
            const SurfaceMeshOptions& o) {
   const double s = o.spacing, r = o.radius * s, dx = o.cell * s;
@@ -63,14 +66,15 @@ Grid splat(const float* x, const float* y, const float* z, std::size_t n,
   g.ox = lo[0] - margin;
   g.oy = lo[1] - margin;
   g.oz = lo[2] - margin;
-  auto count = [&](int a) { return int(std::ceil((hi[a] - lo[a] + 2 * margin) / dx)) + 1; };
-  g.nx = count(0);
-  g.ny = count(1);
-  g.nz = count(2);
-  const double cells = double(g.nx) * g.ny * g.nz;
-  if (cells > 2.0e9)
+  // Counted in double first: a non-finite or huge extent must not reach the int conversion.
+  auto count = [&](int a) { return std::ceil((hi[a] - lo[a] + 2 * margin) / dx) + 1; };
+  const double cells = count(0) * count(1) * count(2);
+  if (!(cells <= 2.0e9))
     throw std::invalid_argument("surface mesh: grid of " + std::to_string(cells) +
-                                " nodes is too large");
+                                " nodes is too large (or a position is not finite)");
+  g.nx = int(count(0));
+  g.ny = int(count(1));
+  g.nz = int(count(2));
   g.value.assign(std::size_t(g.nx) * g.ny * g.nz, 0.0f);
 
   const double r2 = r * r;
@@ -98,12 +102,30 @@ Grid splat(const float* x, const float* y, const float* z, std::size_t n,
       }
     }
   };
+  // Liquid resting on a wall sits about 0.9 s above its boundary particles (0.7-1.1 s), so its
+  // own surface ends about 0.4 s above the wall. Mirrored through the wall itself, the images
+  // would leave a gap of twice that, where the field stays below the iso level and the mesh
+  // would not reach the plate. Where the lowest particle near a wall rests on it (within
+  // kRestingHeight) they are mirrored through the liquid's base instead, half a spacing below
+  // that particle, and the field is cut at the wall (below); liquid still above a wall (a drop
+  // falling onto it) is mirrored through the wall, and keeps its gap.
+  auto distance = [&](const SurfacePlane& w, std::size_t p) {
+    return (x[p] - w.point.x) * w.normal.x + (y[p] - w.point.y) * w.normal.y +
+           (z[p] - w.point.z) * w.normal.z;
+  };
+  std::vector<double> base(o.walls.size(), 0.0);
+  for (std::size_t wi = 0; wi < o.walls.size(); ++wi) {
+    double lowest = r;
+    for (std::size_t p = 0; p < n; ++p)
+      if (const double d = distance(o.walls[wi], p); d >= 0 && d < lowest) lowest = d;
+    base[wi] = lowest <= kRestingHeight * s ? std::max(0.0, lowest - 0.5 * s) : 0.0;
+  }
   for (std::size_t p = 0; p < n; ++p) {
     add(x[p], y[p], z[p]);
     // Mirror images through the walls it is near: the field sees fluid continue past the wall.
-    for (const SurfacePlane& w : o.walls) {
-      const double d = (x[p] - w.point.x) * w.normal.x + (y[p] - w.point.y) * w.normal.y +
-                       (z[p] - w.point.z) * w.normal.z;
+    for (std::size_t wi = 0; wi < o.walls.size(); ++wi) {
+      const SurfacePlane& w = o.walls[wi];
+      const double d = distance(w, p) - base[wi];
       if (d >= 0 && d < r)
         add(x[p] - 2 * d * w.normal.x, y[p] - 2 * d * w.normal.y, z[p] - 2 * d * w.normal.z);
     }
@@ -243,7 +265,10 @@ TriangleMesh reconstruct_surface(const float* x, const float* y, const float* z,
   if (n == 0) return {};
   const Grid g = splat(x, y, z, n, o);
   Contour c{g, o.iso, {}, {}};
-  c.edge_vertex.reserve(std::size_t(std::max(64.0, 60.0 * double(n))));
+  // Vertices grow with the surface, as n^(2/3) / cell^2, not with n: 60 per particle reserved
+  // 188 MB of buckets for the 0.7 M vertices of 400,000 particles.
+  c.edge_vertex.reserve(std::size_t(
+      std::max(64.0, 40.0 * std::pow(double(n), 2.0 / 3.0) / (double(o.cell) * double(o.cell)))));
   for (int k = 0; k + 1 < g.nz; ++k)
     for (int j = 0; j + 1 < g.ny; ++j)
       for (int i = 0; i + 1 < g.nx; ++i) c.cube(i, j, k);

@@ -14,6 +14,7 @@ struct MemoryEstimate {
   double fluid_particles = 0;     ///< drops sampled at the particle spacing
   double boundary_particles = 0;  ///< solid surfaces sampled at half the spacing
   double grid_cells = 0;          ///< cells of the two neighbour grids (cell h / 2)
+  double output_bytes = 0;        ///< the largest frame export's peak, built in memory [B]
   double bytes = 0;               ///< total [B]
 };
 
@@ -22,6 +23,13 @@ struct MemoryEstimate {
 /// coloured solid). World::memory_bytes() reads about 165 B at 20,000 particles, the boundary
 /// included; Resources.EstimateBoundsTheMemoryOfASteppedWorld keeps the estimate above it.
 inline constexpr double kBytesPerFluidParticle = 200;
+/// Peak bytes per fluid particle of one frame's export beyond the world, measured on rest.json
+/// at 200,000 particles (peak RSS less the world's): a ParaView frame 418 B (the arrays'
+/// copies, the appended block, the file text), a surface mesh 665 B (the colour grid, the
+/// triangles, the file), a POV-Ray frame ~100 B (its text).
+inline constexpr double kBytesPerParticleVtkFrame = 450;
+inline constexpr double kBytesPerParticleMesh = 700;
+inline constexpr double kBytesPerParticlePovFrame = 120;
 /// Bytes per boundary particle: 11 arrays and the sort buffers.
 inline constexpr double kBytesPerBoundaryParticle = 64;
 /// Bytes per grid cell: the cell start table of each of the two grids.

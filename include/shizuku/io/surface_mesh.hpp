@@ -18,11 +18,12 @@ struct SurfaceMeshOptions {
   float radius = 2.0f;  ///< smoothing radius R of the field, in spacings (default h = 2 s)
   float cell = 0.5f;    ///< grid cell, in spacings
   float iso = 0.5f;     ///< iso level of the colour field, which is 1 inside the fluid
-  /// Solid planes the fluid rests on (e.g. World::contact_plane()). Particles within the
-  /// smoothing radius of a wall are mirrored through it and the field is cut at it, so the
-  /// mesh meets the wall with a flat base instead of stopping half a spacing short of the
-  /// particles and leaving a gap (the fluid's volume reaches the wall). Empty = free surface
-  /// all round.
+  /// Solid planes the fluid rests on (e.g. World::contact_plane()). Where the lowest particle
+  /// near a wall rests on it (within 1.25 s), particles within the smoothing radius of the
+  /// liquid's base (half a spacing below that particle) are mirrored through the base and the
+  /// field is cut at the wall, so the mesh meets the wall with a flat base instead of leaving
+  /// the gap the liquid rests above it; liquid above a wall is mirrored through the wall.
+  /// Empty = free surface all round.
   std::vector<SurfacePlane> walls;
 };
 
