@@ -471,6 +471,13 @@ TEST(SceneReaderErrors, BandWiderThanTheSearchIsRefused) {
   EXPECT_NE(e.find("solids[0].wetting.band: at most 1.5 particle spacings (0.0003 m)"),
             std::string::npos)
       << e;
+  // 1.5 spacings itself, as written in decimal, is accepted.
+  EXPECT_EQ(parse(R"({"simulation": {"particle_spacing": 2e-4}, "drops": [{"radius": 1e-3}],
+          "solids": [{"shape": "box", "min": [-0.004, -0.0006, -0.004], "max": [0.004, 0, 0.004],
+                      "wetting": {"band": 3e-4}}]})")
+                .solids[0]
+                .wetting.band,
+            3e-4f);
 }
 
 TEST(SceneReaderErrors, SpacingBelowTheKernelsFloatRangeIsRefused) {
@@ -600,6 +607,14 @@ TEST(SceneReaderOverride, LateChecksAndDuplicateKeysNameTheOverride) {
   EXPECT_EQ(e,
             "scenes/x.json: simulation.duration (from --set simulation.duration=-1): must be >= 0 "
             "s, got -1");
+  // An angle a material brought, refused, names the --set that set the material.
+  e = parse_error(R"({"drops": [{"particles": 500}], "solids": [{"shape": "box",
+                      "min": [-0.004, -0.0006, -0.004], "max": [0.004, 0, 0.004]}]})",
+                  {"solids.0.wetting.material=ptfe"});
+  EXPECT_NE(e.find("solids[0].wetting.contact_angle_deg (from --set "
+                   "solids.0.wetting.material=ptfe): 110 deg is outside"),
+            std::string::npos)
+      << e;
   // A key repeated in an object given whole is refused, as in a file.
   e = parse_error(R"({"drops": [{"radius": 1e-3}]})", {R"(drops.0={"radius":1e-3,"radius":2e-3})"});
   EXPECT_EQ(e, R"(--set drops.0={"radius":1e-3,"radius":2e-3}: radius: duplicate key)");

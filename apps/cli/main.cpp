@@ -102,7 +102,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, shizuku::kMaxThreads));
   view_cmd->add_option("--particles", view.particles,
                        "Resize the first drop to N particles on a plate 3 radii wide");
-  view_cmd->add_option("--frames", view.frames, "Run N frames, then exit (headless, EGL)");
+  view_cmd->add_option("--frames", view.frames, "Run N frames, then exit (headless, EGL)")
+      ->check(CLI::Range(1, 100000000));
   view_cmd->add_option("--screenshot", view.screenshot, "Write the last frame as PNG");
   view_cmd->add_option("--record", view.record, "Write every frame as PNG into this directory");
   view_cmd->add_option("--size", view_size, "Framebuffer size WIDTHxHEIGHT (1280x720)");
@@ -114,9 +115,11 @@ int main(int argc, char** argv) {
   view_cmd->add_flag("--paused", view.paused, "Start paused");
   view_cmd->add_flag("--no-follow", view.no_follow,
                      "Keep the camera still instead of following the drop");
-  view_cmd->add_option("--sim-per-frame", view.sim_per_frame,
-                       "Simulated seconds per frame (0 = substep controller; default 1/60 "
-                       "with --frames, the controller otherwise)");
+  view_cmd
+      ->add_option("--sim-per-frame", view.sim_per_frame,
+                   "Simulated seconds per frame (0 = substep controller; default 1/60 "
+                   "with --frames, the controller otherwise)")
+      ->check(CLI::Range(0.0, 1.0));
   view_cmd->add_option("--camera", view.camera, "yaw_deg,pitch_deg,distance_m")->delimiter(',');
   view_cmd->add_option("--tilt", view.tilt, "Plate tilt x_deg,z_deg")->delimiter(',');
 #endif

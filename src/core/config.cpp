@@ -133,7 +133,7 @@ std::string validate(const SceneConfig& sc) {
     if (!(w.beta >= 0)) return key + ".wetting.beta: must be >= 0, got " + num(w.beta);
     // The nearest boundary particle is looked for within the support h = 2 s, so no band can
     // reach past h - s/2 from a particle's surface.
-    if (w.band > 1.5f * sim.particle_spacing)
+    if (w.band > 1.5f * sim.particle_spacing * (1 + 1e-6f))  // 1.5 s itself, as written, passes
       return key + ".wetting.band: at most 1.5 particle spacings (" +
              num(1.5f * sim.particle_spacing) + " m): the nearest boundary particle is looked " +
              "for within the kernel's support, 2 spacings; got " + num(w.band);

@@ -139,9 +139,16 @@ class Context {
     overrides_.emplace_back(std::move(path), std::move(set_text));
   }
 
-  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+  /// `also`: a path whose override to name when none wrote `path` (the material that brought
+  /// a refused angle).
+  [[noreturn]] void fail(const std::string& path, const std::string& what,
+                         const std::string& also = "") const {
     std::string message = origin_ + ": ";
-    if (!path.empty()) message += path + source_of(path) + ": ";
+    if (!path.empty()) {
+      std::string source = source_of(path);
+      if (source.empty() && !also.empty()) source = source_of(also);
+      message += path + source + ": ";
+    }
     throw SceneError(message + what);
   }
 
@@ -709,8 +716,13 @@ SceneConfig parse_scene(const std::string& json_text, const std::string& origin,
     // context, a value an override wrote says so.
     const std::size_t colon = problem.find(": ");
     const std::string key = colon == std::string::npos ? "" : problem.substr(0, colon);
+    // A value a material brought names the override that set the material.
+    const std::string material =
+        problem.find("(material '") == std::string::npos || key.rfind('.') == std::string::npos
+            ? ""
+            : key.substr(0, key.rfind('.')) + ".material";
     if (!key.empty() && key.find(' ') == std::string::npos)
-      ctx.fail(key, problem.substr(colon + 2));
+      ctx.fail(key, problem.substr(colon + 2), material);
     throw SceneError(origin + ": " + problem);
   }
   return scene;
