@@ -65,6 +65,19 @@ bool all_measured(const calibration::Table& table) {
   return true;
 }
 
+/// Writes a table to `path` if the library would take it (else says why: false).
+bool write_table(const std::string& path, const std::string& csv) {
+  try {
+    calibration::parse_csv(csv, path);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "shizuku: not written: %s\n", e.what());
+    return false;
+  }
+  io::write_file_atomic(path, csv);
+  std::printf("shizuku: wrote %s (rebuild to use it)\n", path.c_str());
+  return true;
+}
+
 /// Runs one calibration experiment single-threaded and returns the settled angle.
 float settled_angle(float resolution, float k_ift, const CalibrateOptions& opt, int placement = 0) {
   SceneConfig sc = calibration::experiment(resolution, k_ift, opt.beta, opt.c, placement);
@@ -366,15 +379,7 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
         (opt.young_laplace ? " --young-laplace" : "") + "`\n(" +
         (opt.duration_given ? std::to_string(opt.duration) + " s" : "0.2 s") +
         " per run); rebuild to embed it.";
-    const std::string csv = calibration::to_csv(table, comment);
-    try {
-      calibration::parse_csv(csv, opt.out);  // a table the library will take
-    } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "shizuku: not written: %s\n", e.what());
-      return 1;
-    }
-    io::write_file_atomic(opt.out, csv);
-    std::printf("shizuku: wrote %s (rebuild to use it)\n", opt.out.c_str());
+    if (!write_table(opt.out, calibration::to_csv(table, comment))) return 1;
   }
   if (!opt.check.empty())
     check_table(table, resolutions, opt.check, threads, [&run](float r, float value) {
@@ -530,15 +535,7 @@ int calibrate_command(const CalibrateOptions& opt) {
         "calibrate`\n(duration " +
         std::to_string(opt.duration) + " s, mean of " + std::to_string(np) +
         " placement(s) per point); rebuild to embed it.";
-    const std::string csv = calibration::to_csv(table, comment);
-    try {
-      calibration::parse_csv(csv, opt.out);  // a table the library will take
-    } catch (const std::invalid_argument& e) {
-      std::fprintf(stderr, "shizuku: not written: %s\n", e.what());
-      return 1;
-    }
-    io::write_file_atomic(opt.out, csv);
-    std::printf("shizuku: wrote %s (rebuild to use it)\n", opt.out.c_str());
+    if (!write_table(opt.out, calibration::to_csv(table, comment))) return 1;
   }
   // Check: the interpolated table against fresh runs.
   if (!opt.check.empty())
