@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
@@ -12,14 +11,13 @@
 #include "shizuku/io/results.hpp"
 #include "shizuku/io/scene_reader.hpp"
 #include "shizuku/world.hpp"
+#include "tools.hpp"
 
 #ifndef SHIZUKU_SCENES_DIR
 #define SHIZUKU_SCENES_DIR "scenes"
 #endif
 
 namespace shizuku::cli {
-
-namespace fs = std::filesystem;
 
 int bench_command(const BenchOptions& opt) {
   using json = nlohmann::json;
@@ -44,14 +42,12 @@ int bench_command(const BenchOptions& opt) {
       std::fprintf(stderr, "shizuku: --particles %d: %s\n", n, m.c_str());
       return kExitBadInput;
     }
-  if (!opt.json.empty()) {  // refused now, not after the whole bench
-    const fs::path parent = fs::absolute(opt.json).parent_path();
-    if (!fs::is_directory(parent) || fs::is_directory(opt.json)) {
-      std::fprintf(stderr, "shizuku: --json %s: %s\n", opt.json.c_str(),
-                   fs::is_directory(opt.json) ? "is a directory" : "its directory does not exist");
+  if (!opt.json.empty())  // refused now, not after the whole bench
+    if (const std::string why = unwritable_file(opt.json); !why.empty()) {
+      std::fprintf(stderr, "shizuku: --json %s: %s\n", opt.json.c_str(), why.c_str());
       return kExitBadInput;
     }
-  }
+
   json rows = json::array();
   std::printf("%9s %7s %7s %9s %12s %8s | %7s %7s %7s %7s %7s %7s | %6s\n", "particles", "threads",
               "steps", "steps/s", "p-steps/s", "ms/step", "nsearch", "density", "normals", "forces",

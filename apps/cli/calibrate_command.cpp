@@ -19,7 +19,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,10 +27,9 @@
 #include "shizuku/calibration.hpp"
 #include "shizuku/io/results.hpp"
 #include "shizuku/world.hpp"
+#include "tools.hpp"
 
 namespace shizuku::cli {
-
-namespace fs = std::filesystem;
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -472,14 +470,12 @@ int calibrate_command(const CalibrateOptions& opt) {
       return kExitBadInput;
     }
   }
-  if (!opt.out.empty()) {  // refused now, not after hours of runs
-    const fs::path parent = fs::absolute(opt.out).parent_path();
-    if (!fs::is_directory(parent) || fs::is_directory(opt.out)) {
-      std::fprintf(stderr, "shizuku: --out %s: %s\n", opt.out.c_str(),
-                   fs::is_directory(opt.out) ? "is a directory" : "its directory does not exist");
+  if (!opt.out.empty())  // refused now, not after the hours of runs
+    if (const std::string why = unwritable_file(opt.out); !why.empty()) {
+      std::fprintf(stderr, "shizuku: --out %s: %s\n", opt.out.c_str(), why.c_str());
       return kExitBadInput;
     }
-  }
+
   if (!opt.k_ca.empty()) return calibrate_kinetic(opt);
   if (!opt.relaxing_betas.empty() || !opt.relaxing_colours.empty()) return calibrate_relaxing(opt);
   if (opt.k_ift.size() < 2) {

@@ -69,6 +69,15 @@ void require_tool(const std::string& name, const std::string& package) {
                            "(Debian package " + package + ")");
 }
 
+std::string unwritable_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return "is a directory";
+  if (!fs::is_directory(fs::absolute(path).parent_path(), ec))
+    return "its directory does not exist";
+  return {};
+}
+
 std::string tail_line(const std::string& output, int lines) {
   std::vector<std::string> all;
   std::size_t start = 0;
