@@ -114,13 +114,19 @@ TEST_F(Cli, UsageErrorExitsTwo) {
   EXPECT_EQ(run_shizuku("frobnicate").status, 2);
   // Checked before anything starts: --frames 0 had opened the interactive viewer (status 1
   // without a display), a negative --sim-per-frame ran.
-  for (const char* args : {"view scenes/push_left.json --frames 0",
-                           "view scenes/push_left.json --frames 1 --sim-per-frame -1",
-                           "bench --threads 2000"}) {
+  for (const char* args :
+       {"view scenes/push_left.json --frames 0",
+        "view scenes/push_left.json --frames 1 --sim-per-frame -1", "bench --threads 2000"}) {
     const Result r = run_shizuku(args);
     EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
     EXPECT_NE(r.output.find("not in range"), std::string::npos) << args << "\n" << r.output;
   }
+  // A bench too large for memory is refused before it allocates (it threw bad_alloc).
+  const Result big = run_shizuku("bench --particles 2000000000");
+  EXPECT_EQ(big.status, 2) << big.output;
+  EXPECT_NE(big.output.find("more than 32-bit indices can address; ask for fewer particles"),
+            std::string::npos)
+      << big.output;
 }
 
 TEST_F(Cli, BadCalibrationValuesAreNamed) {

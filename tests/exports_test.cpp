@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -181,6 +182,37 @@ TEST(PovFraming, ShedParticlesDoNotWidenTheFrame) {
   // Both of two equal drops are framed: the camera looks between them, from farther away.
   EXPECT_NEAR(look_at_x(pair), 3.0, 1e-4);
   EXPECT_NE(camera(pair), camera(drop));
+}
+
+// The mesh look of a drop resting on a plate meets the plate, as `run`'s mesh frames do.
+TEST(PovFraming, MeshFluidMeetsThePlateItRestsOn) {
+  constexpr float s = 2.0e-4f;
+  shizuku::FluidParticles f;
+  for (int i = -4; i <= 4; ++i)  // a block resting 0.9 s above the plate y = 0
+    for (int j = 0; j < 4; ++j)
+      for (int k = -4; k <= 4; ++k)
+        f.x.push_back(float(i) * s), f.y.push_back((0.9f + float(j)) * s),
+            f.z.push_back(float(k) * s);
+  f.resize(f.x.size());
+  const shizuku::SceneConfig scene;
+  auto lowest_vertex = [&](bool walls) {  // [mm]
+    shizuku::io::PovOptions o;
+    o.fluid = shizuku::io::PovOptions::Fluid::kMesh;
+    if (walls) o.walls = {shizuku::SurfacePlane{}};
+    const std::string pov = shizuku::io::pov_scene(scene, f, s, 0.0, o);
+    std::size_t at = pov.find("vertex_vectors");
+    const std::size_t end = pov.find("}", at);
+    double lowest = 1e30;
+    while ((at = pov.find(",\n    <", at)) != std::string::npos && at < end) {
+      double x = 0, y = 0, z = 0;
+      std::sscanf(pov.c_str() + at + 6, "<%lf, %lf, %lf>", &x, &y, &z);
+      lowest = std::min(lowest, y);
+      ++at;
+    }
+    return lowest;
+  };
+  EXPECT_LT(std::fabs(lowest_vertex(true)), 0.15 * 1e3 * s);
+  EXPECT_GT(lowest_vertex(false), 0.3 * 1e3 * s);  // free all round: the rest gap and more
 }
 
 // A scene's or solid's name is written into a `//` comment: a newline in it would make the rest

@@ -39,6 +39,10 @@ int bench_command(const BenchOptions& opt) {
     if (std::string m =
             io::check_memory(resized_bench_scene(base, n), io::available_memory_bytes());
         !m.empty()) {
+      // The advice to raise the spacing is for scenes; here the knob is the particle count.
+      if (const std::size_t cut = m.find("; raise simulation.particle_spacing");
+          cut != std::string::npos)
+        m = m.substr(0, cut) + "; ask for fewer particles";
       std::fprintf(stderr, "shizuku: --particles %d: %s\n", n, m.c_str());
       return kExitBadInput;
     }

@@ -12,6 +12,7 @@
 #include "shizuku/io/pov_writer.hpp"
 #include "shizuku/io/resources.hpp"
 #include "shizuku/io/scene_reader.hpp"
+#include "shizuku/io/surface_mesh.hpp"
 #include "shizuku/world.hpp"
 #include "tools.hpp"
 
@@ -109,6 +110,7 @@ int render_command(const RenderOptions& opt) {
       while (w.time() < opt.time - 1e-12) w.step(opt.time - w.time());
       io::PovOptions po;
       po.fluid = opt.fluid == "mesh" ? io::PovOptions::Fluid::kMesh : io::PovOptions::Fluid::kBlob;
+      po.walls = io::contact_walls(w);
       if (opt.pov.empty()) {
         scratch = std::make_unique<ScratchDir>(fs::absolute(out).parent_path().string(), "scene");
         pov_file = scratch->file("scene.pov");

@@ -316,9 +316,7 @@ int run_command(const RunOptions& opt) {
     auto write_mesh_frame = [&] {
       io::SurfaceMeshOptions mo;
       mo.spacing = w.constants().spacing;
-      const auto& flags = w.fluid().flags;
-      if (std::any_of(flags.begin(), flags.end(), [](std::uint8_t f) { return f & kNearSolid; }))
-        mo.walls.push_back(w.contact_plane());
+      mo.walls = io::contact_walls(w);
       const io::TriangleMesh m = io::reconstruct_surface(w.fluid(), mo);
       char name[32];
       const bool obj = scene.output.mesh == MeshFormat::kObj;

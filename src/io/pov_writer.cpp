@@ -256,6 +256,7 @@ std::string pov_scene(const SceneConfig& scene, const FluidParticles& f, float s
     SurfaceMeshOptions mo;
     mo.spacing = spacing;
     mo.radius = o.radius;
+    mo.walls = o.walls;
     const TriangleMesh m = reconstruct_surface(f, mo);
     std::vector<P3> v(m.vertex_count()), nv(m.normals.size() / 3);
     for (std::size_t i = 0; i < v.size(); ++i)

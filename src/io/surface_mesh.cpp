@@ -279,6 +279,13 @@ TriangleMesh reconstruct_surface(const FluidParticles& f, const SurfaceMeshOptio
   return reconstruct_surface(f.x.data(), f.y.data(), f.z.data(), f.size(), o);
 }
 
+std::vector<SurfacePlane> contact_walls(const World& world) {
+  const auto& flags = world.fluid().flags;
+  if (std::any_of(flags.begin(), flags.end(), [](std::uint8_t f) { return f & kNearSolid; }))
+    return {world.contact_plane()};
+  return {};
+}
+
 double enclosed_volume(const TriangleMesh& m) {
   if (m.triangles.empty()) return 0;
   // Relative to the first vertex, so large coordinates do not cost precision.

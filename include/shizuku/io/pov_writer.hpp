@@ -10,6 +10,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "shizuku/config.hpp"
 #include "shizuku/world.hpp"
@@ -30,6 +31,9 @@ struct PovOptions {
   float frame_half_width = 0.0f;
   /// Camera elevation above the horizontal [deg] and azimuth about y [deg] (0 = looking along
   /// -z of the scene, so +x is to the right).
+  /// Mesh fluid: the walls the liquid rests on (io::contact_walls), so its base meets the
+  /// plate (SurfaceMeshOptions::walls).
+  std::vector<SurfacePlane> walls;
   float elevation_deg = 18.0f;
   float azimuth_deg = 0.0f;
 };

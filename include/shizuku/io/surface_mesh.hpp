@@ -47,6 +47,10 @@ TriangleMesh reconstruct_surface(const float* x, const float* y, const float* z,
                                  const SurfaceMeshOptions& options);
 TriangleMesh reconstruct_surface(const FluidParticles& fluid, const SurfaceMeshOptions& options);
 
+/// The walls a world's liquid rests on, for SurfaceMeshOptions::walls: its contact plane while
+/// a particle is near a solid, none otherwise.
+std::vector<SurfacePlane> contact_walls(const World& world);
+
 /// Volume enclosed by a closed, outward-oriented mesh (divergence theorem) [m^3].
 double enclosed_volume(const TriangleMesh& mesh);
 
