@@ -23,7 +23,8 @@ void Progress::update(double sim_time, std::int64_t steps, double particle_steps
     if (now - last_print_ < std::chrono::milliseconds(250)) return;
   } else {
     const int decile = total_ > 0 ? static_cast<int>(10.0 * sim_time / total_) : 10;
-    if (decile == last_decile_) return;
+    // The last decile is finish()'s line, which says how long it took.
+    if (decile == last_decile_ || decile >= 10) return;
     last_decile_ = decile;
   }
   last_print_ = now;

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "commands.hpp"
+#include "progress.hpp"
 #include "shizuku/io/pov_writer.hpp"
 #include "shizuku/io/resources.hpp"
 #include "shizuku/io/scene_reader.hpp"
@@ -107,7 +108,16 @@ int render_command(const RenderOptions& opt) {
     try {
       World& w = *world;
       w.refresh();
-      while (w.time() < opt.time - 1e-12) w.step(opt.time - w.time());
+      // Simulating first can take a while (a minute for incline.json at 0.05 s): a progress
+      // line, as `run` prints.
+      Progress progress(opt.time, !opt.quiet && opt.time > 0);
+      double particle_steps = 0;
+      while (w.time() < opt.time - 1e-12) {
+        w.step(opt.time - w.time());
+        particle_steps += double(w.fluid().size());
+        progress.update(w.time(), w.steps(), particle_steps);
+      }
+      if (opt.time > 0) progress.finish(w.time(), w.steps(), particle_steps);
       io::PovOptions po;
       po.fluid = opt.fluid == "mesh" ? io::PovOptions::Fluid::kMesh : io::PovOptions::Fluid::kBlob;
       po.walls = io::contact_walls(w);
