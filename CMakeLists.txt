@@ -184,7 +184,9 @@ if(SHIZUKU_BUILD_TESTS)
   # The fast validation cases (seconds each) run in CI too: no `validation` label.
   add_test(NAME validation_fast
            COMMAND shizuku_validation --gtest_filter=*.Fast*)
-  set_tests_properties(validation_fast PROPERTIES TIMEOUT 600 LABELS "quick;long" COST 183)
+  # A filter that matches nothing passes in gtest: "PASSED  ] 0 tests" fails the test instead.
+  set_tests_properties(validation_fast PROPERTIES TIMEOUT 600 LABELS "quick;long" COST 183
+                       FAIL_REGULAR_EXPRESSION "PASSED  \\] 0 tests")
   # The summary table of docs/validation.md (scripts/validation_summary.sh) on fixed rows.
   add_test(NAME validation_summary
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/validation_summary_test.sh

@@ -17,6 +17,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=./build/shizuku
+[ -x "$bin" ] || bash scripts/setup.sh  # a fresh clone: install and build first
 work=${WORK:-build/figures}
 size=(--width 400 --height 300)
 mkdir -p "$work" docs/images
@@ -24,7 +25,8 @@ mkdir -p "$work" docs/images
 run() {
   local scene="$1" out="$2"
   shift 2
-  [ "${REUSE_RUNS:-0}" = 1 ] && [ -f "$out/summary.json" ] && return 0
+  [ "${REUSE_RUNS:-0}" = 1 ] && grep -q '"status": "completed"' "$out/summary.json" 2>/dev/null &&
+    return 0
   $bin run "$scene" --out "$out" --set output.pov=true --set output.vtk=false "$@"
 }
 # stack OUT.png "FRAME FRAME FRAME" RUN_TOP LABEL_TOP RUN_BOTTOM LABEL_BOTTOM: three frames of

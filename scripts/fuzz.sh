@@ -7,7 +7,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${FUZZ_SECONDS:-60}"
-cxx="$(command -v clang++-14 || command -v clang++)"
+bash scripts/install_deps.sh  # clang and its runtimes (idempotent)
+cxx="$(command -v clang++-14 || command -v clang++ || true)"
+[ -n "$cxx" ] || { echo "fuzz.sh: clang++ not found (scripts/install_deps.sh installs clang-14)" >&2; exit 1; }
 cmake -S . -B build-fuzz -DSHIZUKU_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER="$cxx" > /dev/null
 cmake --build build-fuzz -j"$(nproc)"
@@ -26,8 +28,8 @@ for target in scene:scene_reader obj:obj_loader; do
       "build-fuzz/corpus/$kind" "fuzz/corpus/$kind" "fuzz/regressions/$kind" \
       > "build-fuzz/$name.log" 2>&1; then
     status=1
-    echo "fuzz_$name found a crash:"
-    grep -E "ERROR|SUMMARY|Test unit written" "build-fuzz/$name.log" | head -20
+    echo "fuzz_$name found a crash, or did not run (build-fuzz/$name.log):"
+    grep -E "ERROR|SUMMARY|Test unit written" "build-fuzz/$name.log" | head -20 || true
   fi
   grep -E "stat::number_of_executed_units|stat::peak_rss_mb|cov:" "build-fuzz/$name.log" | tail -3
 done

@@ -16,6 +16,7 @@ cd "$(dirname "$0")/.."
 mode="${1:-asan}"
 shift || true
 jobs="$(nproc)"
+bash scripts/install_deps.sh  # the build's packages, clang and its runtimes (idempotent)
 case "$mode" in
   asan)
     # -O1 -g1 (line tables, enough for file:line in every report) compiles in half the time of
@@ -35,16 +36,17 @@ case "$mode" in
     LSAN_OPTIONS="suppressions=$supp" \
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 OMP_NUM_THREADS=1 \
-      ctest -j"$jobs" -LE "$labels" --output-on-failure "$@"
+      ctest -j"$jobs" -LE "$labels" --output-on-failure --no-tests=error "$@"
     ;;
   tsan)
-    cxx="$(command -v clang++-14 || command -v clang++)"
+    cxx="$(command -v clang++-14 || command -v clang++ || true)"
+    [ -n "$cxx" ] || { echo "sanitize.sh: clang++ not found (package clang-14)" >&2; exit 1; }
     archer="$(ls /usr/lib/llvm-14/lib/libarcher.so 2>/dev/null || true)"
+    [ -n "$archer" ] || { echo "libarcher.so not found (package libomp-14-dev)" >&2; exit 1; }
     cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSHIZUKU_SANITIZE=thread \
       -DCMAKE_CXX_COMPILER="$cxx" -DSHIZUKU_NATIVE=OFF -DSHIZUKU_BUILD_BENCH=OFF > /dev/null
     cmake --build build-tsan -j"$jobs" --target shizuku_tests
     cd build-tsan
-    [ -n "$archer" ] || { echo "libarcher.so not found (package libomp-14-dev)"; exit 1; }
     TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 ignore_noninstrumented_modules=1" OMP_TOOL_LIBRARIES="$archer" \
       ARCHER_OPTIONS="verbose=1" \
       ./shizuku_tests --gtest_filter="${TSAN_FILTER:-Determinism.*}" "$@"

@@ -39,7 +39,7 @@ done
 start=$(date +%s)
 status=0
 (cd build && env "${threads[@]}" SHIZUKU_VALIDATION_REPORT="$rows" SHIZUKU_VALIDATION_DATA="$data" \
-  ctest -L validation --output-on-failure -V "$@" | tee "$root/build/validation-ctest.log" |
+  ctest -L validation --output-on-failure --no-tests=error -V "$@" | tee "$root/build/validation-ctest.log" |
   grep --line-buffered -E \
     "measured|offset|ensemble|critical tilt|  tilt|Passed|Failed|Timeout|SEGFAULT|aborted|Exception|Not Run|tests passed") ||
   status=$?
@@ -55,7 +55,7 @@ if [[ -s "$rows.incomplete" ]]; then
 fi
 # The tree that was measured: HEAD, and whether tracked files differed from it.
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
-if [[ -n "$(git status --porcelain --untracked-files=no -- src include tests data 2>/dev/null)" ]]; then
+if [[ -n "$(git status --porcelain --untracked-files=no -- src include tests data scenes CMakeLists.txt 2>/dev/null)" ]]; then
   commit+=" with uncommitted changes to the code or data"
 fi
 touch "$rows"
