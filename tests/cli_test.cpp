@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 using shizuku::testing::Result;
 
 Result run_shizuku(const std::string& args) {
-  return shizuku::testing::shell(std::string(SHIZUKU_BINARY) + " " + args);
+  return shizuku::testing::shell(shizuku::testing::quoted(SHIZUKU_BINARY) + " " + args);
 }
 
 class Cli : public ::testing::Test {

@@ -31,7 +31,7 @@ Result sh(const std::string& command) {
 }
 
 Result shizuku(const std::string& args) {
-  return sh(std::string(SHIZUKU_BINARY) + " " + args);
+  return sh(shizuku::testing::quoted(SHIZUKU_BINARY) + " " + args);
 }
 
 // A 100-particle drop on a 4 mm plate: small enough that a run and a render take seconds.
@@ -52,8 +52,10 @@ struct Png {
 
 /// Decodes `path` with VTK's PNG reader; fails the test if it does not decode.
 Png decode_png(const fs::path& path) {
-  const Result r = sh("/usr/bin/python3 " + std::string(SHIZUKU_SOURCE_DIR) +
-                      "/tests/data/png_stats.py " + path.string());
+  const Result r =
+      sh("/usr/bin/python3 " +
+         shizuku::testing::quoted(std::string(SHIZUKU_SOURCE_DIR) + "/tests/data/png_stats.py") +
+         " " + path.string());
   Png p;
   EXPECT_EQ(r.status, 0) << path << ": " << r.output;
   std::istringstream(r.output) >> p.width >> p.height >> p.components >> p.colours >> p.luma_stddev;

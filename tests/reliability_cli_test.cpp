@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "shell.hpp"
 #include "shizuku/io/checkpoint.hpp"
 
 namespace {
@@ -273,8 +274,8 @@ TEST_F(Reliability, BadRunOptionsExitTwo) {
 
 TEST_F(Reliability, ResumeRefusesSetAndAPipedSceneResumes) {
   // The scene through a pipe: read once, for the run and its checkpoint.
-  const std::string cmd = "cat " + scene_ + " | " + std::string(SHIZUKU_BINARY) + " run " +
-                          "/dev/stdin --out " + out("a") +
+  const std::string cmd = "cat " + scene_ + " | " + shizuku::testing::quoted(SHIZUKU_BINARY) +
+                          " run " + "/dev/stdin --out " + out("a") +
                           " --quiet --checkpoint-every 0.005 --set simulation.duration=0.01";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   EXPECT_EQ(run({"run", "--resume", out("a"), "--set", "simulation.duration=0.02"}, log_), 2);

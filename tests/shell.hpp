@@ -13,6 +13,14 @@ struct Result {
   std::string output;  ///< stdout and stderr together
 };
 
+/// `text` as one shell word, so a path with a space (a clone in "~/my work") stays one: in
+/// single quotes, a quote inside it as '\''.
+inline std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
 inline Result shell(const std::string& command) {
   Result r;
   std::FILE* p = ::popen((command + " 2>&1").c_str(), "r");

@@ -84,8 +84,9 @@ class ViewerHeadless : public ::testing::Test {
   ::testing::AssertionResult screenshot(const std::string& scene, const std::string& options,
                                         const std::string& name, Image* im) const {
     const fs::path shot = dir_ / name;
-    const Result r = run(std::string(SHIZUKU_BINARY) + " view " + scene + " " + options +
-                         " --screenshot " + shot.string());
+    const Result r =
+        run(shizuku::testing::quoted(SHIZUKU_BINARY) + " view " + shizuku::testing::quoted(scene) +
+            " " + options + " --screenshot " + shot.string());
     if (r.status != 0) return ::testing::AssertionFailure() << r.output;
     if (!im->load(shot.string())) return ::testing::AssertionFailure() << "no " << shot;
     return ::testing::AssertionSuccess();
@@ -100,9 +101,10 @@ TEST_F(ViewerHeadless, PushLeftFramesShowRedParticlesAndTheDropMovingLeft) {
   // 24 frames of 1/60 s: frame 11 ends at t = 0.2 s, when the push starts; frame 23 at 0.4 s.
   const fs::path rec = dir_ / "rec";
   const fs::path shot = dir_ / "last.png";
-  const Result r = run(std::string(SHIZUKU_BINARY) + " view " + kScene +
-                       " --frames 24 --no-ui --no-follow --size 640x360 --record " + rec.string() +
-                       " --screenshot " + shot.string());
+  const Result r =
+      run(shizuku::testing::quoted(SHIZUKU_BINARY) + " view " + shizuku::testing::quoted(kScene) +
+          " --frames 24 --no-ui --no-follow --size 640x360 --record " + rec.string() +
+          " --screenshot " + shot.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("frames 24"), std::string::npos) << r.output;
   for (int f = 0; f < 24; ++f) {
@@ -199,8 +201,9 @@ TEST_F(ViewerHeadless, TheCameraFollowsThePushedDrop) {
   // The frames of the test above without --no-follow: the drop that moved left by more than
   // 10 px stays where it was on the screen, the plate moving under it.
   const fs::path rec = dir_ / "rec";
-  const Result r = run(std::string(SHIZUKU_BINARY) + " view " + kScene +
-                       " --frames 24 --no-ui --size 640x360 --record " + rec.string());
+  const Result r =
+      run(shizuku::testing::quoted(SHIZUKU_BINARY) + " view " + shizuku::testing::quoted(kScene) +
+          " --frames 24 --no-ui --size 640x360 --record " + rec.string());
   ASSERT_EQ(r.status, 0) << r.output;
   Image before, after;
   ASSERT_TRUE(before.load((rec / "frame_00011.png").string()));
@@ -293,10 +296,11 @@ TEST_F(ViewerHeadless, SkippingBuriedParticlesChangesAlmostNoPixel) {
   std::size_t drawn[2] = {0, 0};
   for (int k = 0; k < 2; ++k) {
     const fs::path shot = dir_ / (k == 0 ? "culled.png" : "all.png");
-    const Result r = run(std::string(SHIZUKU_BINARY) + " view " + scene +
-                         " --particles 10000 --threads 1 --frames 150 --sim-per-frame 2e-5"
-                         " --no-ui --size 640x360 --camera 30,25,0.012 --screenshot " +
-                         shot.string() + (k == 0 ? "" : " --no-cull"));
+    const Result r =
+        run(shizuku::testing::quoted(SHIZUKU_BINARY) + " view " + shizuku::testing::quoted(scene) +
+            " --particles 10000 --threads 1 --frames 150 --sim-per-frame 2e-5"
+            " --no-ui --size 640x360 --camera 30,25,0.012 --screenshot " +
+            shot.string() + (k == 0 ? "" : " --no-cull"));
     ASSERT_EQ(r.status, 0) << r.output;
     const std::size_t at = r.output.find(" drawn)");
     ASSERT_NE(at, std::string::npos) << r.output;
@@ -322,7 +326,8 @@ TEST_F(ViewerHeadless, SkippingBuriedParticlesChangesAlmostNoPixel) {
 TEST_F(ViewerHeadless, WindowUnderXvfb) {
   const fs::path shot = dir_ / "window.png";
   const Result r = run(
-      "xvfb-run -a -s '-screen 0 800x600x24' " + std::string(SHIZUKU_BINARY) + " view " + kScene +
+      "xvfb-run -a -s '-screen 0 800x600x24' " + shizuku::testing::quoted(SHIZUKU_BINARY) +
+      " view " + shizuku::testing::quoted(kScene) +
       " --window --frames 3 --sim-per-frame 0.001 --size 320x240 --screenshot " + shot.string());
   ASSERT_EQ(r.status, 0) << r.output;
   Image im;
@@ -338,11 +343,12 @@ TEST_F(ViewerHeadless, WindowUnderXvfb) {
 TEST_F(ViewerHeadless, RecordedFramesBecomeAnMp4) {
   const fs::path rec = dir_ / "rec";
   const fs::path mp4 = dir_ / "clip.mp4";
-  Result r = run(std::string(SHIZUKU_BINARY) + " view " + kScene +
-                 " --frames 5 --sim-per-frame 0.001 --size 321x240 --record " + rec.string());
+  Result r =
+      run(shizuku::testing::quoted(SHIZUKU_BINARY) + " view " + shizuku::testing::quoted(kScene) +
+          " --frames 5 --sim-per-frame 0.001 --size 321x240 --record " + rec.string());
   ASSERT_EQ(r.status, 0) << r.output;
-  r = run(std::string(SHIZUKU_BINARY) + " video " + rec.string() + " --out " + mp4.string() +
-          " --fps 30");
+  r = run(shizuku::testing::quoted(SHIZUKU_BINARY) + " video " + rec.string() + " --out " +
+          mp4.string() + " --fps 30");
   ASSERT_EQ(r.status, 0) << r.output;
   ASSERT_TRUE(fs::exists(mp4));
   EXPECT_GT(fs::file_size(mp4), 1000u);
@@ -354,7 +360,7 @@ TEST_F(ViewerHeadless, RecordedFramesBecomeAnMp4) {
   EXPECT_EQ(std::string(head + 4, 4), "ftyp") << "an MP4 container";
   EXPECT_FALSE(fs::exists(mp4.string() + ".tmp.mp4"));
   // No frames there: bad input, nothing written.
-  r = run(std::string(SHIZUKU_BINARY) + " video " + dir_.string() + " --out " +
+  r = run(shizuku::testing::quoted(SHIZUKU_BINARY) + " video " + dir_.string() + " --out " +
           (dir_ / "none.mp4").string());
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find(dir_.string()), std::string::npos) << r.output;  // names the directory
@@ -362,13 +368,15 @@ TEST_F(ViewerHeadless, RecordedFramesBecomeAnMp4) {
 }
 
 TEST_F(ViewerHeadless, BadOptionsExitWithStatus2) {
-  Result r = run(std::string(SHIZUKU_BINARY) + " view " + kScene + " --frames 1 --mode glass");
+  Result r = run(shizuku::testing::quoted(SHIZUKU_BINARY) + " view " +
+                 shizuku::testing::quoted(kScene) + " --frames 1 --mode glass");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("--mode"), std::string::npos) << r.output;
-  r = run(std::string(SHIZUKU_BINARY) + " view " + kScene + " --frames 1 --size 12");
+  r = run(shizuku::testing::quoted(SHIZUKU_BINARY) + " view " + shizuku::testing::quoted(kScene) +
+          " --frames 1 --size 12");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("--size"), std::string::npos) << r.output;
-  r = run(std::string(SHIZUKU_BINARY) + " view " + kScene +
+  r = run(shizuku::testing::quoted(SHIZUKU_BINARY) + " view " + shizuku::testing::quoted(kScene) +
           " --frames 1 --set solids.0.wetting.k_ca=oops");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("k_ca"), std::string::npos) << r.output;
