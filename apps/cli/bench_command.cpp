@@ -36,13 +36,9 @@ int bench_command(const BenchOptions& opt) {
       return kExitBadInput;
     }
   for (int n : opt.particles)
-    if (std::string m =
-            io::check_memory(resized_bench_scene(base, n), io::available_memory_bytes());
+    if (const std::string m = io::check_memory(
+            resized_bench_scene(base, n), io::available_memory_bytes(), "ask for fewer particles");
         !m.empty()) {
-      // The advice to raise the spacing is for scenes; here the knob is the particle count.
-      if (const std::size_t cut = m.find("; raise simulation.particle_spacing");
-          cut != std::string::npos)
-        m = m.substr(0, cut) + "; ask for fewer particles";
       std::fprintf(stderr, "shizuku: --particles %d: %s\n", n, m.c_str());
       return kExitBadInput;
     }

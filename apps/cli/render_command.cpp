@@ -50,11 +50,8 @@ int render_command(const RenderOptions& opt) {
   settings.antialias = opt.antialias;
   settings.label = opt.label;
   settings.show_ift = opt.ift;
-  if (opt.width < 8 || opt.height < 8 || opt.width > 16384 || opt.height > 16384)
-    return bad("--width/--height " + std::to_string(opt.width) + "x" + std::to_string(opt.height) +
-               ": expected 8 to 16384 pixels a side");
-  if (opt.quality < 0 || opt.quality > 11)
-    return bad("--quality " + std::to_string(opt.quality) + ": expected 0 to 11");
+  if (const std::string problem = pov_render_problem(settings); !problem.empty())
+    return bad(problem);
   if (opt.fluid != "blob" && opt.fluid != "mesh")
     return bad("--fluid " + opt.fluid + ": expected blob or mesh");
   const fs::path out(opt.out);

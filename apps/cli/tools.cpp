@@ -129,11 +129,19 @@ std::string pov_string(const std::string& s) {
 
 }  // namespace
 
+std::string pov_render_problem(const PovRender& st) {
+  if (st.width < 8 || st.height < 8 || st.width > 16384 || st.height > 16384)
+    return "--width/--height " + std::to_string(st.width) + "x" + std::to_string(st.height) +
+           ": expected 8 to 16384 pixels a side";
+  if (st.quality < 0 || st.quality > 11)
+    return "--quality " + std::to_string(st.quality) + ": expected 0 to 11";
+  return {};
+}
+
 void render_pov(const std::string& pov_file, const std::string& png, const PovRender& st) {
   require_tool("povray", "povray");
-  if (st.width < 8 || st.height < 8 || st.width > 16384 || st.height > 16384)
-    throw std::invalid_argument("image size " + std::to_string(st.width) + "x" +
-                                std::to_string(st.height) + ": expected 8 to 16384 pixels a side");
+  if (const std::string problem = pov_render_problem(st); !problem.empty())
+    throw std::invalid_argument(problem);
   const fs::path out = fs::absolute(png);
   ScratchDir scratch(out.parent_path().string(), "render");
   std::error_code ec;

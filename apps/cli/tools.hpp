@@ -50,6 +50,10 @@ struct PovRender {
   bool show_ift = false;   ///< mark the interfacial-tension particles (Shizuku_Show_Ift)
 };
 
+/// Why POV-Ray would refuse `settings` ("--width/--height 3x480: expected 8 to 16384 pixels a
+/// side", "--quality 99: expected 0 to 11"), or "": for checking before the work starts.
+std::string pov_render_problem(const PovRender& settings);
+
 /// Renders the POV-Ray scene `pov_file` into `png` with the real povray. POV-Ray's file I/O
 /// security only lets it read and write its working directory, so the scene is copied into a
 /// scratch directory beside `png`, rendered there and the picture renamed into place. Throws

@@ -38,13 +38,14 @@ int video_command(const VideoOptions& opt) {
       return bad(opt.frames + ": no .png frames and no fluid_*.pov frames (run with " +
                  "--set output.pov=true)");
   }
-  if (!povs.empty()) {  // the POV-Ray settings, checked as `render` checks them
-    if (opt.width < 8 || opt.height < 8 || opt.width > 16384 || opt.height > 16384)
-      return bad("--width/--height " + std::to_string(opt.width) + "x" +
-                 std::to_string(opt.height) + ": expected 8 to 16384 pixels a side");
-    if (opt.quality < 0 || opt.quality > 11)
-      return bad("--quality " + std::to_string(opt.quality) + ": expected 0 to 11");
-  }
+  PovRender st;  // for .pov frames, checked before anything is rendered
+  st.width = opt.width;
+  st.height = opt.height;
+  st.quality = opt.quality;
+  st.antialias = opt.antialias;
+  st.show_ift = opt.ift;
+  if (const std::string problem = pov_render_problem(st); !povs.empty() && !problem.empty())
+    return bad(problem);
   const fs::path out(opt.out);
   if (!out.parent_path().empty() && !fs::is_directory(out.parent_path()))
     return bad("--out " + opt.out + ": directory " + out.parent_path().string() +
@@ -65,12 +66,6 @@ int video_command(const VideoOptions& opt) {
         if (ec) fs::copy_file(pngs[i], scratch.file(name), ec);
         if (ec) throw std::runtime_error("cannot read " + pngs[i].string() + ": " + ec.message());
       } else {
-        PovRender st;
-        st.width = opt.width;
-        st.height = opt.height;
-        st.quality = opt.quality;
-        st.antialias = opt.antialias;
-        st.show_ift = opt.ift;
         render_pov(povs[i], scratch.file(name), st);
         if (!opt.quiet) std::fprintf(stderr, "\rshizuku: rendered frame %zu/%zu", i + 1, count);
       }

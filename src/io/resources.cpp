@@ -145,14 +145,16 @@ std::uint64_t available_memory_bytes() {
   return 0;
 }
 
-std::string check_memory(const SceneConfig& sc, std::uint64_t available) {
+std::string check_memory(const SceneConfig& sc, std::uint64_t available,
+                         const std::string& given_advice) {
   const MemoryEstimate e = estimate_memory(sc);
   const std::string detail = " (" + number(e.fluid_particles) + " fluid + " +
                              number(e.boundary_particles) + " boundary particles, " +
                              number(e.grid_cells) + " grid cells)";
-  const std::string advice = "; raise simulation.particle_spacing (now " +
-                             number(sc.simulation.particle_spacing) +
-                             " m) or make the drops and solids smaller";
+  const std::string advice = !given_advice.empty() ? "; " + given_advice
+                                                   : "; raise simulation.particle_spacing (now " +
+                                                         number(sc.simulation.particle_spacing) +
+                                                         " m) or make the drops and solids smaller";
   // Hard limits of the core's types: 32-bit particle ids and grid indices.
   constexpr double kMaxIndex = 4.0e9;
   if (e.fluid_particles > kMaxIndex || e.boundary_particles > kMaxIndex ||

@@ -29,11 +29,11 @@ struct PovOptions {
   /// disc's radius): spray and a trail of particles left behind are drawn but do not widen
   /// the frame.
   float frame_half_width = 0.0f;
-  /// Camera elevation above the horizontal [deg] and azimuth about y [deg] (0 = looking along
-  /// -z of the scene, so +x is to the right).
   /// Mesh fluid: the walls the liquid rests on (io::contact_walls), so its base meets the
   /// plate (SurfaceMeshOptions::walls).
   std::vector<SurfacePlane> walls;
+  /// Camera elevation above the horizontal [deg] and azimuth about y [deg] (0 = looking along
+  /// -z of the scene, so +x is to the right).
   float elevation_deg = 18.0f;
   float azimuth_deg = 0.0f;
 };

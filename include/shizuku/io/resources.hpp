@@ -43,8 +43,10 @@ std::uint64_t available_memory_bytes();
 
 /// Empty when the scene fits in `available` bytes (0 = unknown: only the hard limits apply),
 /// else one line: "this scene needs 41 GB of memory (...); 24 GB are available; raise
-/// simulation.particle_spacing (now 0.0002 m)".
-std::string check_memory(const SceneConfig& scene, std::uint64_t available);
+/// simulation.particle_spacing (now 0.0002 m)". `advice`, where given, replaces that last part
+/// (the bench's knob is its particle count).
+std::string check_memory(const SceneConfig& scene, std::uint64_t available,
+                         const std::string& advice = "");
 
 /// "41 GB", "350 MB", "12 kB".
 std::string human_bytes(double bytes);
