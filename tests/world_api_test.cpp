@@ -53,8 +53,7 @@ TEST(WorldApi, ValuesWhoseConstantsOverflowAreRefusedByName) {
   EXPECT_NE(message(sc).find("overflows 32-bit floats"), std::string::npos) << message(sc);
   sc = setup.scene();
   sc.fluid.density = 1e-30f;
-  EXPECT_NE(message(sc).find("fluid.density, simulation.particle_spacing: the particle mass"),
-            std::string::npos)
+  EXPECT_NE(message(sc).find("fluid.density: the particle mass it gives"), std::string::npos)
       << message(sc);
   EXPECT_EQ(message(setup.scene()), "");
 }

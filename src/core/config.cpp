@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -87,6 +88,9 @@ std::string validate(const SceneConfig& sc) {
   if (!(sim.cfl > 0 && sim.cfl <= 1))
     return "simulation.cfl: must be in (0, 1], got " + num(sim.cfl);
   if (!finite(sim.gravity)) return "simulation.gravity: must be finite";
+  // Finite components can still overflow the magnitude the time step is built from.
+  if (!std::isfinite(length(sim.gravity)))
+    return "simulation.gravity: its magnitude overflows 32-bit floats";
   if (sim.threads < 0 || sim.threads > kMaxThreads)
     return "simulation.threads: expected 0 (all hardware threads) to " +
            std::to_string(kMaxThreads) + ", got " + std::to_string(sim.threads);
@@ -101,6 +105,10 @@ std::string validate(const SceneConfig& sc) {
 
   const auto& fl = sc.fluid;
   if (!(fl.density > 0)) return "fluid.density: must be > 0 kg/m^3, got " + num(fl.density);
+  if (const float mass = fl.density * std::pow(sim.particle_spacing, 3.0f);
+      !(mass >= std::numeric_limits<float>::min()) || !std::isfinite(mass))
+    return "fluid.density: the particle mass it gives, rho0 s^3 at simulation.particle_spacing " +
+           num(sim.particle_spacing) + " m, is outside 32-bit floats; got " + num(fl.density);
   if (!(fl.surface_tension >= 0))
     return "fluid.surface_tension: must be >= 0 N/m, got " + num(fl.surface_tension);
   if (!(fl.viscosity >= 0)) return "fluid.viscosity: must be >= 0 Pa s, got " + num(fl.viscosity);

@@ -19,7 +19,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -40,12 +39,6 @@
 namespace shizuku {
 
 namespace {
-
-std::string num_g(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
 
 using Clock = std::chrono::steady_clock;
 
@@ -288,11 +281,6 @@ World::Impl::Impl(const SceneConfig& sc) : scene(sc) {
   k.h = 2.0f * s;
   k.rho0 = sc.fluid.density;
   k.mass = k.rho0 * s * s * s;
-  if (!(k.mass >= std::numeric_limits<float>::min()) || !std::isfinite(k.mass))
-    throw std::invalid_argument(
-        "fluid.density, simulation.particle_spacing: the particle mass rho0 s^3 they give (" +
-        num_g(double(k.rho0) * double(s) * double(s) * double(s)) +
-        " kg) is outside 32-bit floats");
   k.boundary_spacing = kBoundarySpacing * s;
   kernel = CubicKernel(k.h);
   threads = sim.threads;
@@ -407,16 +395,12 @@ World::Impl::Impl(const SceneConfig& sc) : scene(sc) {
           ? sc.fluid.sound_speed
           : std::max({10.0f * v_cap, 10.0f * v_grav, std::sqrt(laplace / (k.rho0 * 0.005f)), 0.5f});
   k.stiffness = k.rho0 * k.sound_speed * k.sound_speed / 7.0f;
-  // Finite values can still give an infinite gravity, sound speed or stiffness (gravity 1e30
-  // m/s^2), which would end the run at its first step as if it had gone unstable.
-  if (!std::isfinite(g))
-    throw std::invalid_argument("simulation.gravity: its magnitude overflows 32-bit floats");
+  // Values validate() passes can still give an infinite sound speed or stiffness (gravity near
+  // float's limit), which would end the run at its first step as if it had gone unstable.
   if (!std::isfinite(k.sound_speed) || !std::isfinite(k.stiffness))
     throw std::invalid_argument(
         "simulation.gravity, fluid.density, fluid.surface_tension, fluid.sound_speed: the sound "
-        "speed they give (" +
-        num_g(k.sound_speed) + " m/s) or its stiffness rho0 c_s^2 / 7 (" + num_g(k.stiffness) +
-        " Pa) overflows 32-bit floats");
+        "speed they give, or its stiffness rho0 c_s^2 / 7, overflows 32-bit floats");
   k.cohesion_pressure = scene.fluid.cohesion * akinci2013::cohesive_pressure(gamma, s);
   k.adhesion_pressure =
       adhesion_balance_pressure(kernel, s, k.boundary_spacing, k.rho0, k.mass, gamma);
