@@ -197,6 +197,12 @@ if(SHIZUKU_BUILD_TESTS)
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/validation_sort_test.sh
                    ${CMAKE_SOURCE_DIR}/scripts/validation_sort.sh)
   set_tests_properties(validation_sort PROPERTIES LABELS quick TIMEOUT 60)
+  # Every name tests/long_tests.cmake labels is in the suite (CTest ignores unknown names).
+  add_test(NAME long_tests_names
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/long_tests_names_test.sh
+                   ${CMAKE_SOURCE_DIR}/tests/long_tests.cmake ${CMAKE_CTEST_COMMAND}
+                   ${CMAKE_BINARY_DIR})
+  set_tests_properties(long_tests_names PROPERTIES LABELS quick TIMEOUT 60)
   # Labels and costs of the long runs, applied after the discovered tests are defined.
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
                ${CMAKE_CURRENT_SOURCE_DIR}/tests/long_tests.cmake)

@@ -16,8 +16,8 @@ endfunction()
 # (2026-12-16; validation_fast, 183 s, is labelled in CMakeLists.txt): label `long`
 # (scripts/sanitize.sh leaves them out under ASan, where they cost 4-5x as much) and that COST,
 # so `ctest -j` starts them first instead of ending on one of them while the other core idles.
-# CTest ignores a name that is not in the suite: after editing, check with `ctest -N -L long`
-# (18 tests).
+# CTest ignores a name that is not in the suite; the test `long_tests_names` fails on one
+# (`ctest -N -L long` lists 18 tests).
 set(shizuku_long_tests
   KineticContactAngle.PinsADropUnderAGentlePushThatSlidesWithoutIt 115
   Abe2009.ContactAngleGrowsWithKift 80
