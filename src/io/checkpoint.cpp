@@ -21,11 +21,27 @@ constexpr char kMagic[8] = {'S', 'H', 'Z', 'K', 'C', 'K', 'P', 'T'};
 constexpr std::uint32_t kEndianMarker = 0x01020304u;
 constexpr std::size_t kHeaderBytes = 32;
 
+// The number of fields of an aggregate: the most initialisers T{...} takes. (A size check alone
+// misses a field that fits in padding: a bool or a ninth float before WettingConfig's string.)
+struct AnyField {
+  template <class U>
+  operator U() const;  // NOLINT(google-explicit-constructor): converts to any field's type
+};
+template <class T, class... Fields>
+constexpr std::size_t field_count() {
+  if constexpr (requires { T{Fields{}..., AnyField{}}; })
+    return field_count<T, Fields..., AnyField>();
+  else
+    return sizeof...(Fields);
+}
+
 // The serialiser below writes these structs field by field; a new field must be added there.
-static_assert(sizeof(DropConfig) == 36, "DropConfig changed: update checkpoint.cpp");
-static_assert(sizeof(WettingConfig) == 40 + sizeof(std::string),
+static_assert(field_count<DropConfig>() == 5 && sizeof(DropConfig) == 36,
+              "DropConfig changed: update checkpoint.cpp");
+static_assert(field_count<WettingConfig>() == 10 &&
+                  sizeof(WettingConfig) == 40 + sizeof(std::string),
               "WettingConfig changed: update checkpoint.cpp");
-static_assert(sizeof(Vec3) == 12);
+static_assert(sizeof(Vec3) == 12);  // not an aggregate (constructors): three floats, no padding
 
 constexpr std::array<std::uint32_t, 256> make_crc_table() {
   std::array<std::uint32_t, 256> t{};
