@@ -1138,5 +1138,26 @@ TEST(ContactAngleTable, PublishedMaterialsResolveOrAreRefusedByName) {
   EXPECT_LT(lo, 60.0f);
 }
 
+TEST(ContactAngleTable, PresetsResolveInTheWindowsCalibrationMdGives) {
+  // calibration.md's materials table says where each cohesive preset resolves; these pin those
+  // windows to the shipped tables, so a remeasured row that moves one fails here, not in a
+  // user's scene. Glass's 30 deg needs the 1200-particle row's films (19.9 deg at k_ift -0.5), from
+  // R/s 6.1; waxed paint's 25 deg of hysteresis outgrows k_ca above R/s 5.5; PTFE's 110 deg needs
+  // R/s 5.13 (5.15 here, clear of rounding) and its 26 deg of hysteresis ends above 5.3.
+  auto resolves = [](const char* material, float resolution) {
+    WettingConfig w;
+    w.material = material;
+    return calibration::resolve_degrees(w, FluidConfig{}, resolution, "w").empty();
+  };
+  for (const float r : {4.924f, 6.0f}) EXPECT_FALSE(resolves("glass", r)) << r;
+  for (const float r : {6.2f, 6.6f, 9.85f, 12.0f}) EXPECT_TRUE(resolves("glass", r)) << r;
+  for (const float r : {3.3f, 4.924f, 5.5f}) EXPECT_TRUE(resolves("car_paint_wax", r)) << r;
+  for (const float r : {5.6f, 6.6f, 9.85f}) EXPECT_FALSE(resolves("car_paint_wax", r)) << r;
+  for (const float r : {4.924f, 5.1f, 5.4f, 6.6f}) EXPECT_FALSE(resolves("ptfe", r)) << r;
+  for (const float r : {5.15f, 5.2f, 5.3f}) EXPECT_TRUE(resolves("ptfe", r)) << r;
+  for (const char* m : {"clean_glass", "superhydrophobic", "lotus_leaf"})
+    for (const float r : {3.3f, 4.924f, 6.6f, 9.85f}) EXPECT_FALSE(resolves(m, r)) << m << r;
+}
+
 }  // namespace
 }  // namespace shizuku
