@@ -34,7 +34,7 @@ set(shizuku_long_tests
   ViewerHeadless.SkippingBuriedParticlesChangesAlmostNoPixel 24
   KineticContactAngle.SplitsTheAnglesOfAPushedTwoMillimetreDrop 17
   RelaxingLiquid.FootAt75DegHasTheYoungLaplaceShapeAt1200Particles 20
-  RelaxingLiquid.LowAngleHasNoHistoryAt1200Particles 37
+  RelaxingLiquid.LowAngleHasNoHistoryAt1200Particles 150
   FreeDrop.RelaxingLiquidRoundsTheMergedDropUp 15)
 shizuku_apply_costs(shizuku_long_tests LABELS long)
 

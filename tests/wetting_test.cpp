@@ -330,6 +330,14 @@ TEST(ContactAngleTable, InterpolatesBetweenResolutionsInLogSpace) {
   const auto [lo, hi] = calibration::angle_range(t, 4);
   EXPECT_NEAR(lo, 70.0f, 1e-4f);
   EXPECT_NEAR(hi, 130.0f, 1e-4f);
+  // A drop within 1 % of a table resolution (a calibration drop's own R/s is off its nominal
+  // one by ~1e-5) takes that row alone, exactly; 2 % off, it interpolates again.
+  for (float r : {7.93f, 7.9999f, 8.07f}) {
+    EXPECT_EQ(calibration::value_for(t, 110, r), calibration::value_for(t, 110, 8)) << r;
+    EXPECT_EQ(calibration::angle_range(t, r), calibration::angle_range(t, 8)) << r;
+  }
+  EXPECT_EQ(calibration::value_for(t, 90, 2.019f), calibration::value_for(t, 90, 2));
+  EXPECT_GT(calibration::value_for(t, 110, 7.84f), calibration::value_for(t, 110, 8) + 1e-3f);
   // Round trip through the CSV form.
   const calibration::Table u = calibration::parse_csv(calibration::to_csv(t, "round trip"));
   ASSERT_EQ(u.points.size(), t.points.size());
@@ -772,20 +780,27 @@ TEST(RelaxingLiquid, LowAngleHasNoHistoryAt1200Particles) {
   // deposited over-spread (a 25 deg cap) and under-spread (a 70 deg cap), 0.15 s. Without the
   // wetted layer's cut of the curvature term the over-spread drop stopped at a receding end
   // 6.3 deg below the other (40.2 / 46.5 deg), and 17.1 deg below at 4003 particles: a
-  // hysteresis that grew with resolution (docs/models.md, "Low angles"). With it: 46.6 / 42.9
-  // deg here and 43.4 / 45.2 at 4003 particles (2026-12-22), the spread of single runs.
+  // hysteresis that grew with resolution (docs/models.md, "Low angles"). With it, single drops
+  // are chaotic: colour 1.47655 and 1.47648 (the colour table's interpolation by a weight of
+  // 2.5e-4, then its row alone) settled at 46.6 / 42.9 and 50.2 / 49.2 deg. So each cap is the
+  // mean of four placements: 46.3 / 44.9 deg (2026-12-24; 50.2, 45.3, 42.6, 47.2 and 49.2,
+  // 43.9, 43.7, 42.8).
   std::array<float, 2> settled{};
   const float caps[2] = {25.0f, 70.0f};
   for (int i = 0; i < 2; ++i) {
-    SceneConfig sc = calibration::relaxing_experiment(6.6f, 0.0f, caps[i]);
-    sc.solids[0].wetting.contact_angle_deg = 45;
-    sc.simulation.duration = 0.15f;
-    World w(sc);
-    testing::run_until(w, sc.simulation.duration);
-    settled[std::size_t(i)] = w.measure().young_laplace_angle;
-    std::printf("colour %.3f, from a %.0f deg cap: %.1f deg\n",
-                double(w.scene().solids[0].wetting.colour), double(caps[i]),
-                double(settled[std::size_t(i)]));
+    std::vector<float> angles;
+    for (int placement = 0; placement < 4; ++placement) {
+      SceneConfig sc = calibration::relaxing_experiment(6.6f, 0.0f, caps[i], 0.0f, placement);
+      sc.solids[0].wetting.contact_angle_deg = 45;
+      sc.simulation.duration = 0.15f;
+      World w(sc);
+      testing::run_until(w, sc.simulation.duration);
+      angles.push_back(w.measure().young_laplace_angle);
+    }
+    const auto [mean, sd] = calibration::mean_and_sd(angles);
+    settled[std::size_t(i)] = mean;
+    std::printf("from a %.0f deg cap: %.1f deg (sd %.1f, four placements)\n", double(caps[i]),
+                double(mean), double(sd));
   }
   EXPECT_GT(settled[0] - settled[1], -3.0f) << "the over-spread drop stops short: a history";
   EXPECT_NEAR(settled[0], settled[1], 5.0f);

@@ -85,7 +85,8 @@ const char* fit_name(AngleFit fit);
 Table parse_csv(const std::string& text, const std::string& source = "calibration table");
 std::string to_csv(const Table& table, const std::string& comment);
 
-/// Angles reachable at `resolution`: each table resolution's range, interpolated in log(R/s).
+/// Angles reachable at `resolution`: each table resolution's range, interpolated in log(R/s)
+/// as value_for does.
 std::pair<float, float> angle_range(const Table& table, float resolution);
 /// Angles a liquid's calibration reaches at `resolution`: the cohesive k_ift table's range, or
 /// relaxing_angle_range.
@@ -94,7 +95,8 @@ std::pair<float, float> liquid_angle_range(LiquidModel liquid, float resolution)
 /// The constant (k_ift or beta) that gives `angle_deg` for a drop of `resolution` R/s: the
 /// angle curve of each table resolution is inverted (piecewise linear, made monotone: a running
 /// maximum along growing k_ift or falling beta), then interpolated linearly in log(resolution);
-/// resolutions outside the table use the nearest one. Angles outside angle_range are clamped
+/// resolutions outside the table use the nearest one, and one within 1 % of a table resolution
+/// uses that one alone (as retention() does). Angles outside angle_range are clamped
 /// (validate() refuses them first).
 float value_for(const Table& table, float angle_deg, float resolution);
 

@@ -47,13 +47,25 @@ const char* parameter_name(Parameter p) {
   return p == Parameter::kBeta ? "beta" : p == Parameter::kColour ? "colour" : "k_ift";
 }
 
-/// The two table resolutions around r and the weight of the upper one (log interpolation).
+/// Whether a drop of R/s `r` is the measured resolution `at`: within 1 % in log(R/s). A
+/// drop of a calibrated particle count reads off its nominal R/s by up to 5e-4 (scene_resolution
+/// gives 4.9237 for 4.924, 9.8499 for 9.85); such a drop takes that measurement alone, not a
+/// sliver of the neighbouring one, so that remeasuring one resolution leaves the drops of the
+/// others as they were.
+bool same_resolution(float r, float at) {
+  return std::fabs(std::log(r / at)) < 0.01f;
+}
+
+/// The two table resolutions around r and the weight of the upper one (log interpolation); a
+/// table resolution alone where r is that one (same_resolution).
 struct Bracket {
   float lo, hi, w;
 };
 Bracket bracket(const Table& t, float r) {
   const std::vector<float> rs = t.resolutions();
   if (rs.empty()) throw std::logic_error("calibration table is empty");
+  for (float at : rs)
+    if (same_resolution(r, at)) return {at, at, 0};
   if (r <= rs.front()) return {rs.front(), rs.front(), 0};
   if (r >= rs.back()) return {rs.back(), rs.back(), 0};
   for (std::size_t i = 1; i < rs.size(); ++i)
@@ -332,10 +344,8 @@ float hysteresis_holding(float static_deg, float most) {
 RetentionBracket retention_bracket(float resolution) {
   const auto& c = kRetentionCurves;
   const std::size_t n = std::size(c);
-  // A drop within 1 % of a measured resolution is that one (scene_resolution() of the
-  // 500-particle experiment gives 4.9237, not 4.924).
   for (const RetentionAt& at : c)
-    if (std::fabs(std::log(resolution / at.resolution)) < 0.01f) return {&at.curve, &at.curve, 0};
+    if (same_resolution(resolution, at.resolution)) return {&at.curve, &at.curve, 0};
   if (!(resolution > c[0].resolution)) return {&c[0].curve, &c[0].curve, 0};
   for (std::size_t i = 1; i < n; ++i)
     if (resolution <= c[i].resolution) {
@@ -482,13 +492,13 @@ float max_hysteresis_deg(float static_deg, float resolution) {
 
 namespace {
 
-/// One angle's relaxing curves at `resolution`: one within 1 % of it alone (scene_resolution()
-/// of the 500-particle experiment gives 4.9237), else the two about it linearly in log(R/s), the
+/// One angle's relaxing curves at `resolution`: one that is it alone (same_resolution), else
+/// the two about it linearly in log(R/s), the
 /// nearest outside them; the retention at k_ca and the smaller k_ca_max of the curves weighed.
 std::pair<float, float> relaxing_at(const AngleNode& a, float k_ca, float resolution) {
   const RetentionAtAngle* c = a.first;
   for (std::size_t i = 0; i < a.count; ++i)
-    if (std::fabs(std::log(resolution / c[i].resolution)) < 0.01f)
+    if (same_resolution(resolution, c[i].resolution))
       return {c[i].curve.at(k_ca), c[i].curve.k_ca_max};
   if (float r; blend_inside(a, k_ca, resolution, &r)) return {r, k_ca_max_at(a, resolution)};
   const RetentionCurve& nearest = (resolution > c[0].resolution ? c[a.count - 1] : c[0]).curve;
