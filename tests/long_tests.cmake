@@ -74,7 +74,7 @@ set(shizuku_validation_costs
   SlidingValidation.KineticModelOnTheRelaxingLiquid 146
   KineticHysteresisValidation.FlatPushOfTheInclineSweepsDrop 130
   SlidingValidation.KineticModelRaisesAdvancingMinusRecedingAtEverySpeed 121
-  WettingValidation.SameAngleAtTwoResolutions1200Particles 120
+  WettingValidation.SameAngleAtTwoResolutions1200Particles 320
   SlidingValidation.OnsetOfALargerDropWithMoreHysteresis 112
   WettingValidation.SettledAngleDoesNotDependOnTheDeposit 97
   WettingValidation.SameAngleAtTwoResolutions150Particles 63

@@ -133,12 +133,16 @@ void same_angle_rows(float resolution, int placements) {
 // less. At 150 particles single drops scatter by sd 3-7 deg, so the mean of twenty (standard
 // error ~1.3 deg, against a table row of twenty means) makes the 5 deg tolerance a test of the
 // calibration rather than of luck: with ten on each side the 75 deg row read 77.8 and 80.85 in
-// two runs that differed only in thread count. Two tests, so that ctest runs them side by side.
+// two runs that differed only in thread count. At 1200 particles single drops scatter by sd
+// 3-4 deg near 90 (35 placements at k_ift 0.08-0.15: sd 3.4-3.7), and a mean of three against a
+// table point of four (sd 7.7 at k_ift 0.1) left their difference a standard error of ~4 deg;
+// eight, against the table's 35 placements there, leave ~1.4 deg. Two tests, so that ctest runs
+// them side by side.
 TEST(WettingValidation, SameAngleAtTwoResolutions150Particles) {
   same_angle_rows(3.3f, 20);
 }
 TEST(WettingValidation, SameAngleAtTwoResolutions1200Particles) {
-  same_angle_rows(6.6f, 3);
+  same_angle_rows(6.6f, 8);
 }
 
 // Is the particle liquid a liquid? Two cases that need no wetting model to interpret:
