@@ -136,8 +136,8 @@ void same_angle_rows(float resolution, int placements) {
 // two runs that differed only in thread count. At 1200 particles single drops scatter by sd
 // 3-4 deg near 90 (35 placements at k_ift 0.08-0.15: sd 3.4-3.7), and a mean of three against a
 // table point of four (sd 7.7 at k_ift 0.1) left their difference a standard error of ~4 deg;
-// eight, against the table's 35 placements there, leave ~1.4 deg. Two tests, so that ctest runs
-// them side by side.
+// eight, against the table's 35 placements there (sd 4-5 per drop), leave ~2 deg: 74.9 and
+// 88.9 deg for 75 and 90 (2026-12-24). Two tests, so that ctest runs them side by side.
 TEST(WettingValidation, SameAngleAtTwoResolutions150Particles) {
   same_angle_rows(3.3f, 20);
 }
