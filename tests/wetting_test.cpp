@@ -330,8 +330,8 @@ TEST(ContactAngleTable, InterpolatesBetweenResolutionsInLogSpace) {
   const auto [lo, hi] = calibration::angle_range(t, 4);
   EXPECT_NEAR(lo, 70.0f, 1e-4f);
   EXPECT_NEAR(hi, 130.0f, 1e-4f);
-  // A drop within 1 % of a table resolution (a calibration drop's own R/s is off its nominal
-  // one by ~1e-5) takes that row alone, exactly; 2 % off, it interpolates again.
+  // A drop within 1 % of a table resolution (a drop of a calibrated particle count reads off
+  // its nominal R/s by up to 5e-4) takes that row alone, exactly; 2 % off, it interpolates.
   for (float r : {7.93f, 7.9999f, 8.07f}) {
     EXPECT_EQ(calibration::value_for(t, 110, r), calibration::value_for(t, 110, 8)) << r;
     EXPECT_EQ(calibration::angle_range(t, r), calibration::angle_range(t, 8)) << r;
