@@ -46,6 +46,7 @@ shizuku_apply_costs(shizuku_long_tests LABELS long)
 # (alone on 2 threads it took 302 s). The two ensembles, which also compare at the same speed
 # since then: their seconds beside each other and the flat push in the
 # `-R 'PushLeftEnsemble|FlatPush'` run of 2026-12-22 on a 50 mm plate.
+# The two kinetic sweeps, four placements a tilt since 2026-12-24: 4x their single sweeps.
 # FlatPushOfTheInclineSweepsDrop (2026-12-22, later): 130 s in `-R FlatPush` (one thread, as
 # under -j2; 69 s on 2 threads). Check with `ctest -N -L validation` (33 tests).
 set(shizuku_validation_costs
@@ -71,9 +72,9 @@ set(shizuku_validation_costs
   SlidingValidation.OnsetOfTheCalibrationCase 154
   SlidingValidation.OnsetBelow90Deg 152
   SlidingValidation.OnsetBetweenTheAnglesItsCurvesWereMeasuredAt 147
-  SlidingValidation.KineticModelOnTheRelaxingLiquid 146
+  SlidingValidation.KineticModelOnTheRelaxingLiquid 584
   KineticHysteresisValidation.FlatPushOfTheInclineSweepsDrop 130
-  SlidingValidation.KineticModelRaisesAdvancingMinusRecedingAtEverySpeed 121
+  SlidingValidation.KineticModelRaisesAdvancingMinusRecedingAtEverySpeed 484
   WettingValidation.SameAngleAtTwoResolutions1200Particles 320
   SlidingValidation.OnsetOfALargerDropWithMoreHysteresis 112
   WettingValidation.SettledAngleDoesNotDependOnTheDeposit 97

@@ -271,75 +271,122 @@ TEST(SlidingValidation, OnsetOnPtfeByItsPublishedAngles) {
   onset_case(0, 0, "ptfe", kRadius, "sliding_ptfe.dat", 5.3f);
 }
 
+/// How many placements each tilt of a kinetic sweep is the mean of. A single sliding drop's
+/// advancing - receding moves by several degrees with where it stands on the plate's boundary
+/// lattice and with its constants in the last digits (single sweeps of the relaxing liquid
+/// passed 5, 7 and 13 of their 13 same-tilt rows on changes of 1e-5 in beta), as a single onset
+/// does; the sweep is a mean as the onset rows are.
+constexpr int kSweepPlacements = kOnsetPlacements;
+
+/// The runs of one k_ca at one tilt, one per placement, and the means of those that slid.
+struct SweepPoint {
+  std::vector<TiltRun> runs;
+  int slid = 0;
+  double speed = 0, hysteresis = 0;  ///< means over the sliding runs: [m/s], adv - rec [deg]
+  double k_ca = 0;
+  float tilt = 0;
+};
+
+SweepPoint sweep_point(float theta, float hysteresis_deg, LiquidModel liquid, float tilt) {
+  SweepPoint pt;
+  pt.tilt = tilt;
+  for (int p = 0; p < kSweepPlacements; ++p) {
+    const TiltRun r = tilt_run(
+        incline_scene(theta, hysteresis_deg, kRadius, calibration::kInclineResolution, liquid, p),
+        tilt);
+    pt.k_ca = r.k_ca;
+    pt.runs.push_back(r);
+    if (!r.slid) continue;
+    ++pt.slid;
+    pt.speed += r.speed;
+    pt.hysteresis += r.adv - r.rec;
+  }
+  if (pt.slid > 0) {
+    pt.speed /= pt.slid;
+    pt.hysteresis /= pt.slid;
+  }
+  return pt;
+}
+
 /// The kinetic model's sweep: the 2 mm drop of `liquid` at static angle `theta`, for k_ca 0 and
 /// the k_ca of each of two hysteresis values, at seven tilts (15-45 deg; the drop without the
-/// term also at 5 and 10 deg, slower): the sliding drop's advancing - receding against its
-/// speed, written to `data_name` for the plot. Two comparisons, one-sided rows of at least 5 deg:
-///  - at the same tilt, every sliding drop with k_ca > 0 against the drop without the term (the
-///    case naming both speeds), and more k_ca slows the drop;
-///  - at the same speed: every sliding drop with k_ca > 0 whose speed lies within those of the
+/// term also at 5 and 10 deg, slower), each at kSweepPlacements placements: the sliding drops'
+/// mean advancing - receding against their mean speed, written to `data_name` for the plot.
+/// Two comparisons, one-sided rows of at least 5 deg:
+///  - at the same tilt, the mean over the placements that slid with k_ca > 0 against the mean
+///    without the term (the case naming both mean speeds), and more k_ca slows the drop;
+///  - at the same speed: each sliding drop with k_ca > 0 whose speed lies within those of the
 ///    drops without the term, against the least-squares line of their advancing - receding over
-///    speed at that speed. The same tilt sets a slow kinetic drop beside a fast free one, and a
-///    faster drop has more dynamic hysteresis of its own; at the same speed only the term differs.
+///    speed (every placement a point) at that speed; a row per k_ca and tilt, the mean over its
+///    placements. The same tilt sets a slow kinetic drop beside a fast free one, and a faster
+///    drop has more dynamic hysteresis of its own; at the same speed only the term differs.
 void kinetic_sweep(LiquidModel liquid, float theta, const float (&hysteresis)[2],
                    const std::string& tag, const std::string& data_name) {
   const std::vector<float> tilts{15, 20, 25, 30, 35, 40, 45};
   const float h3[] = {0, hysteresis[0], hysteresis[1]};
   const std::size_t nt = tilts.size();
-  std::vector<TiltRun> runs;
+  std::vector<SweepPoint> points;  // nt per k_ca, in the order of h3
   for (float h : h3)
-    for (float t : tilts)
-      runs.push_back(
-          tilt_run(incline_scene(theta, h, kRadius, calibration::kInclineResolution, liquid), t));
+    for (float t : tilts) points.push_back(sweep_point(theta, h, liquid, t));
   // The drop without the term at gentler tilts too, so that its speeds reach down towards the
   // kinetic drops' (each of those is held to a crawl at 15-20 deg).
-  std::vector<TiltRun> free_runs;
-  for (float t : {5.0f, 10.0f})
-    free_runs.push_back(
-        tilt_run(incline_scene(theta, 0, kRadius, calibration::kInclineResolution, liquid), t));
-  free_runs.insert(free_runs.end(), runs.begin(), runs.begin() + std::ptrdiff_t(nt));
+  std::vector<SweepPoint> free_points;
+  for (float t : {5.0f, 10.0f}) free_points.push_back(sweep_point(theta, 0, liquid, t));
+  free_points.insert(free_points.end(), points.begin(), points.begin() + std::ptrdiff_t(nt));
   const std::string path = validation::data_path(data_name);
   if (!path.empty()) {
     std::ofstream out(path);
     for (std::size_t hi = 0; hi < 3; ++hi) {
-      out << "# k_ca " << runs[nt * hi].k_ca << " (hysteresis " << h3[hi]
-          << " deg): tilt_deg speed_mm_s adv_minus_rec_deg slid\n";
-      const std::span<const TiltRun> block =
-          hi == 0 ? std::span<const TiltRun>(free_runs)
-                  : std::span<const TiltRun>(runs).subspan(nt * hi, nt);
-      for (const TiltRun& r : block)
-        out << r.tilt << " " << 1e3 * r.speed << " " << r.adv - r.rec << " " << r.slid << "\n";
+      out << "# k_ca " << points[nt * hi].k_ca << " (hysteresis " << h3[hi]
+          << " deg): tilt_deg speed_mm_s adv_minus_rec_deg slid (means over the "
+          << kSweepPlacements
+          << " placements that slid, or over all if none did; slid: how many did)\n";
+      const std::span<const SweepPoint> block =
+          hi == 0 ? std::span<const SweepPoint>(free_points)
+                  : std::span<const SweepPoint>(points).subspan(nt * hi, nt);
+      for (const SweepPoint& pt : block) {
+        double speed = pt.speed, hyst = pt.hysteresis;
+        if (pt.slid == 0) {  // a held drop: its mean creep and angles, drawn open
+          for (const TiltRun& r : pt.runs) {
+            speed += r.speed / double(pt.runs.size());
+            hyst += (r.adv - r.rec) / double(pt.runs.size());
+          }
+        }
+        out << pt.tilt << " " << 1e3 * speed << " " << hyst << " " << pt.slid << "\n";
+      }
       out << "\n\n";
     }
   }
   int compared = 0;
   for (std::size_t ti = 0; ti < nt; ++ti) {
-    const TiltRun& none = runs[ti];
-    ASSERT_TRUE(none.slid) << "k_ca = 0 slides at " << tilts[ti];
+    const SweepPoint& none = points[ti];
+    ASSERT_EQ(none.slid, kSweepPlacements) << "k_ca = 0 slides at " << tilts[ti];
     for (std::size_t hi = 1; hi < 3; ++hi) {
-      const TiltRun& r = runs[nt * hi + ti];
-      if (!r.slid) continue;
+      const SweepPoint& pt = points[nt * hi + ti];
+      if (pt.slid == 0) continue;
       ++compared;
-      char name[160];
+      char name[200];
       std::snprintf(name, sizeof name,
-                    "%sR 2.0 mm, %.0f deg, k_ca %.2f (%.0f deg), tilt %.0f deg: %.1f vs %.1f mm/s",
-                    tag.c_str(), double(theta), r.k_ca, double(h3[hi]), double(r.tilt),
-                    1e3 * r.speed, 1e3 * none.speed);
+                    "%sR 2.0 mm, %.0f deg, k_ca %.2f (%.0f deg), tilt %.0f deg: %.1f vs %.1f mm/s, "
+                    "mean of %d that slid of %d vs %d",
+                    tag.c_str(), double(theta), pt.k_ca, double(h3[hi]), double(pt.tilt),
+                    1e3 * pt.speed, 1e3 * none.speed, pt.slid, kSweepPlacements, none.slid);
       validation::record({"kinetic sweep", name, "adv - rec, with - without",
-                          (r.adv - r.rec) - (none.adv - none.rec), 5.0, 0.0, false, "°", true});
-      EXPECT_LT(r.speed, none.speed) << "k_ca " << r.k_ca << " at " << r.tilt;
+                          pt.hysteresis - none.hysteresis, 5.0, 0.0, false, "°", true});
+      EXPECT_LT(pt.speed, none.speed) << "k_ca " << pt.k_ca << " at " << pt.tilt;
     }
   }
   EXPECT_GE(compared, 6) << "too few of the kinetic drops slid to compare";
 
-  // At the same speed: the line through the free drops' advancing - receding over speed, used
-  // only within their speeds (no extrapolation).
+  // At the same speed: the line through the free drops' advancing - receding over speed (each
+  // sliding placement a point), used only within their speeds (no extrapolation).
   std::vector<double> v, d;
-  for (const TiltRun& r : free_runs)
-    if (r.slid) {
-      v.push_back(r.speed);
-      d.push_back(r.adv - r.rec);
-    }
+  for (const SweepPoint& pt : free_points)
+    for (const TiltRun& r : pt.runs)
+      if (r.slid) {
+        v.push_back(r.speed);
+        d.push_back(r.adv - r.rec);
+      }
   ASSERT_GE(v.size(), 3u) << "too few drops without the term slid to fit a line";
   const double n = double(v.size());
   double sv = 0, sd = 0, svv = 0, svd = 0;
@@ -353,27 +400,39 @@ void kinetic_sweep(LiquidModel liquid, float theta, const float (&hysteresis)[2]
   const double intercept = (sd - slope * sv) / n;
   const double v_min = *std::min_element(v.begin(), v.end());
   const double v_max = *std::max_element(v.begin(), v.end());
+  double rms = 0;  // the free drops' scatter about their line
+  for (std::size_t i = 0; i < v.size(); ++i)
+    rms += std::pow(d[i] - (intercept + slope * v[i]), 2) / n;
+  rms = std::sqrt(rms);
   std::printf(
-      "  without the term: adv - rec = %.2f + %.4f deg per mm/s, %zu drops, %.1f-%.1f mm/s\n",
-      intercept, slope / 1e3, v.size(), 1e3 * v_min, 1e3 * v_max);
+      "  without the term: adv - rec = %.2f + %.4f deg per mm/s, %zu drops, %.1f-%.1f mm/s, "
+      "rms %.2f deg about the line\n",
+      intercept, slope / 1e3, v.size(), 1e3 * v_min, 1e3 * v_max, rms);
   if (!path.empty())  // for the plot: the line, over the speeds it is used at
     std::ofstream(path, std::ios::app) << "# free line " << intercept << " " << slope / 1e3 << " "
                                        << 1e3 * v_min << " " << 1e3 * v_max << "\n";
   int at_speed = 0;
-  for (std::size_t i = nt; i < runs.size(); ++i) {
-    const TiltRun& r = runs[i];
-    if (!r.slid || r.speed < v_min || r.speed > v_max) continue;
+  for (std::size_t i = nt; i < points.size(); ++i) {
+    const SweepPoint& pt = points[i];
+    int within = 0;
+    double excess = 0, speed = 0;
+    for (const TiltRun& r : pt.runs) {
+      if (!r.slid || r.speed < v_min || r.speed > v_max) continue;
+      ++within;
+      excess += (r.adv - r.rec) - (intercept + slope * r.speed);
+      speed += r.speed;
+    }
+    if (within == 0) continue;
     ++at_speed;
     const double hyst = h3[i / nt];
-    char name[200];
+    char name[240];
     std::snprintf(name, sizeof name,
-                  "%sR 2.0 mm, %.0f deg, k_ca %.2f (%.0f deg), tilt %.0f deg, %.1f mm/s, against "
-                  "the line through %zu drops without (%.0f-%.0f mm/s)",
-                  tag.c_str(), double(theta), r.k_ca, hyst, double(r.tilt), 1e3 * r.speed, v.size(),
-                  1e3 * v_min, 1e3 * v_max);
+                  "%sR 2.0 mm, %.0f deg, k_ca %.2f (%.0f deg), tilt %.0f deg, %.1f mm/s, mean of "
+                  "%d of %d, against the line through %zu drops without (%.0f-%.0f mm/s)",
+                  tag.c_str(), double(theta), pt.k_ca, hyst, double(pt.tilt), 1e3 * speed / within,
+                  within, kSweepPlacements, v.size(), 1e3 * v_min, 1e3 * v_max);
     validation::record({"kinetic sweep, same speed", name, "adv - rec, with - without",
-                        (r.adv - r.rec) - (intercept + slope * r.speed), 5.0, 0.0, false, "°",
-                        true});
+                        excess / within, 5.0, 0.0, false, "°", true});
   }
   EXPECT_GE(at_speed, 1) << "no kinetic drop slid as fast as the slowest drop without the term ("
                          << 1e3 * v_min << " mm/s)";
