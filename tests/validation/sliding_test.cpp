@@ -273,9 +273,9 @@ TEST(SlidingValidation, OnsetOnPtfeByItsPublishedAngles) {
 
 /// How many placements each tilt of a kinetic sweep is the mean of. A single sliding drop's
 /// advancing - receding moves by several degrees with where it stands on the plate's boundary
-/// lattice and with its constants in the last digits (single sweeps of the relaxing liquid
-/// passed 5, 7 and 13 of their 13 same-tilt rows on changes of 1e-5 in beta), as a single onset
-/// does; the sweep is a mean as the onset rows are.
+/// lattice and with its constants in the last digits (four single sweeps of the relaxing liquid
+/// passed 5, 7, 8 and 5 of their 13 same-tilt rows, two of them on beta 1e-5 apart), as a single
+/// onset does; the sweep is a mean as the onset rows are.
 constexpr int kSweepPlacements = kOnsetPlacements;
 
 /// The runs of one k_ca at one tilt, one per placement, and the means of those that slid.
