@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Installs, builds and runs the long validation tests (CTest label `validation`; with -j2, 70
-# min on the 2-core AMD EPYC host of 2026-12-22, a minute or two more since, about 2.3x that on
-# a slower one, docs/calibration.md#validation): the
+# Installs, builds and runs the long validation tests (CTest label `validation`; with -j2, 88
+# min at 684befb and 111 min at 6c9de30, whose kinetic sweeps take four placements a tilt, on
+# the 2-core AMD EPYC hosts of 2026-12-24, about 2.3x that on a slower one,
+# docs/calibration.md#validation): the
 # kinetic contact-angle ensembles of pushed drops, the wetting-physics cases (angles at two resolutions, shapes
 # against Young-Laplace, puddle height, for the cohesive and the relaxing liquid) and the
 # incline cases (sliding onset against Furmidge, the kinetic model's advancing - receding
