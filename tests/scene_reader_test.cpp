@@ -410,6 +410,19 @@ TEST(SceneReaderErrors, DropByRadiusOrParticlesNotBoth) {
             "scenes/x.json: drops[0]: give radius or particles, not both");
 }
 
+TEST(SceneReaderErrors, BadDropIsNamedBeforeAnAngleNeedsItsResolution) {
+  // An angle in degrees maps to constants at the drop's resolution R/s; a bad radius must be
+  // reported as such, not as an angle outside the range calibrated at R/s 0.
+  const std::string solid =
+      R"("solids": [{"shape": "box", "min": [-1e-2, -1e-3, -1e-2], "max": [1e-2, 0, 1e-2],)"
+      R"( "wetting": {"material": "ptfe"}}])";
+  EXPECT_EQ(parse_error("{" + solid + R"(, "drops": [{"radius": -1e-3}]})"),
+            "scenes/x.json: drops[0].radius: must be > 0 m (or give particles), got -0.001");
+  const std::string e = parse_error("{" + solid + R"(, "drops": [{"radius": 1e-6}]})");
+  EXPECT_NE(e.find("drops[0].radius: 1e-06 m is smaller than particle_spacing"), std::string::npos)
+      << e;
+}
+
 TEST(SceneReaderErrors, ShapeGeometryKeys) {
   std::string e = parse_error(with_drop(R"("solids": [{"shape": "box", "max": [1, 0, 1]}])"));
   EXPECT_EQ(e, R"(scenes/x.json: solids[0].min: required for shape "box")");

@@ -147,11 +147,6 @@ std::string validate(const SceneConfig& sc) {
              "for within the kernel's support, 2 spacings; got " + num(w.band);
     if (!(w.colour >= 0 && w.colour <= 3))
       return key + ".wetting.colour: expected 0 (the solid as air) to 3, got " + num(w.colour);
-    WettingConfig resolved = w;  // the angles in degrees must map to constants
-    if (std::string msg = calibration::resolve_degrees(
-            resolved, sc.fluid, calibration::scene_resolution(sc), key + ".wetting");
-        !msg.empty())
-      return msg;
   }
 
   if (sc.drops.empty()) return "drops: at least one drop is needed";
@@ -176,6 +171,18 @@ std::string validate(const SceneConfig& sc) {
     if (!(f.end >= f.start)) return key + ".end: must be >= start";
   }
   if (!(sc.output.every > 0)) return "output.every: must be > 0 s, got " + num(sc.output.every);
+
+  // Last: the angles in degrees must map to constants at the drops' resolution, which needs
+  // the drops checked first (a negative radius would otherwise read as R/s 0 and be reported
+  // as an angle outside the calibrated range).
+  for (std::size_t i = 0; i < sc.solids.size(); ++i) {
+    WettingConfig resolved = sc.solids[i].wetting;
+    if (std::string msg =
+            calibration::resolve_degrees(resolved, sc.fluid, calibration::scene_resolution(sc),
+                                         "solids[" + std::to_string(i) + "].wetting");
+        !msg.empty())
+      return msg;
+  }
   return {};
 }
 
