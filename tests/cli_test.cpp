@@ -149,7 +149,7 @@ TEST_F(Cli, BadCalibrationValuesAreNamed) {
        "--angle: the incline experiment: wetting.contact_angle_deg: 150 deg is outside the "
        "calibrated range"},
       {"calibrate --k-ca 0.2 --resolutions 3.3,4.924",
-       "--resolutions: --k-ca takes one R/s, got 2"},
+       "--resolutions / --spacing: --k-ca takes one R/s, got 2"},
       {"calibrate --k-ca 0.2 --resolutions 50", "--resolutions: R/s must be from 2 to 40, got 50"},
       {"calibrate --resolutions 3.3 --placements 0", "--placements: must be from 1 to 64, got 0"},
       {"calibrate --relaxing-betas 0.5,0.9 --placements 0",
@@ -242,6 +242,37 @@ TEST_F(Cli, CalibrateByTheYoungLaplaceFit) {
   };
   EXPECT_GT(last_angle(yl), last_angle(cap) + 0.5) << yl << cap;
   EXPECT_LT(last_angle(yl), last_angle(cap) + 10) << yl << cap;
+}
+
+// --spacing S names the experiment's resolution by its particle spacing (the issue's
+// `calibrate --spacing S`): R/s = 1 mm / S, so 0.3 mm is the 150-particle row, R/s 3.333.
+TEST_F(Cli, CalibrateTakesSpacingsForResolutions) {
+  const fs::path csv = dir_ / "spacing.csv";
+  const Result r = run_shizuku(
+      "calibrate --spacing 3e-4 --k-ift 0.25,0.5 --duration 0.1 "
+      "--threads 2 --out " +
+      csv.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("spacing 0.0003 m is R/s 3.333 for the 1 mm drop"), std::string::npos)
+      << r.output;
+  std::ifstream in(csv);
+  const std::string table{std::istreambuf_iterator<char>(in), {}};
+  EXPECT_NE(table.find("\n3.333"), std::string::npos) << table;  // the R/s column
+
+  const std::pair<const char*, const char*> bad[] = {
+      {"calibrate --spacing 1e-2",
+       "--spacing: the 1 mm drop's R/s = radius / S must be from 2 to 40 (S from 2.5e-05 to "
+       "0.0005 m), got S = 0.01 m"},
+      {"calibrate --spacing -2e-4", "--spacing: the 1 mm drop's R/s"},
+      {"calibrate --k-ca 0.2 --spacing 2e-5", "--spacing: the 2 mm drop's R/s"},
+      {"calibrate --k-ca 0.2 --spacing 4e-4,2e-4", "--k-ca takes one R/s, got 2"},
+      {"calibrate --spacing 2e-4 --resolutions 5", "--resolutions excludes --spacing"},
+  };
+  for (const auto& [args, message] : bad) {
+    const Result b = run_shizuku(args);
+    EXPECT_EQ(b.status, 2) << args << "\n" << b.output;
+    EXPECT_NE(b.output.find(message), std::string::npos) << args << "\n" << b.output;
+  }
 }
 
 // The relaxing liquid's two tables continue each other, so the library takes them only by one

@@ -131,7 +131,7 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
   const LiquidModel liquid =
       opt.liquid == "relaxing" ? LiquidModel::kRelaxing : LiquidModel::kCohesive;
   if (opt.resolutions_given && opt.resolutions.size() != 1) {
-    std::fprintf(stderr, "shizuku: --resolutions: --k-ca takes one R/s, got %zu\n",
+    std::fprintf(stderr, "shizuku: --resolutions / --spacing: --k-ca takes one R/s, got %zu\n",
                  opt.resolutions.size());
     return kExitBadInput;
   }
@@ -389,7 +389,27 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
 
 }  // namespace
 
-int calibrate_command(const CalibrateOptions& opt) {
+int calibrate_command(const CalibrateOptions& options) {
+  CalibrateOptions opt = options;
+  if (!opt.spacings.empty()) {  // --spacing S: R/s of the experiment's drop
+    const bool incline = !opt.k_ca.empty();
+    const float radius = incline ? calibration::kInclineRadius : calibration::kExperimentRadius;
+    opt.resolutions.clear();
+    for (float s : opt.spacings) {
+      const float r = radius / s;
+      if (!(s > 0) || !(r >= 2.0f && r <= 40.0f)) {
+        std::fprintf(stderr,
+                     "shizuku: --spacing: the %g mm drop's R/s = radius / S must be from 2 to 40 "
+                     "(S from %g to %g m), got S = %g m\n",
+                     double(radius) * 1e3, double(radius) / 40.0, double(radius) / 2.0, double(s));
+        return kExitBadInput;
+      }
+      opt.resolutions.push_back(r);
+      std::printf("shizuku calibrate: spacing %g m is R/s %.4g for the %g mm drop\n", double(s),
+                  double(r), double(radius) * 1e3);
+      std::fflush(stdout);  // before the progress bar on stderr
+    }
+  }
   const int modes = int(!opt.k_ca.empty()) + int(!opt.relaxing_betas.empty()) +
                     int(!opt.relaxing_colours.empty());
   if (modes > 1) {

@@ -30,6 +30,9 @@ int bench_command(const BenchOptions& options);
 
 struct CalibrateOptions {
   std::vector<float> resolutions{3.3f, 4.924f};  ///< drop radius / particle spacing
+  /// --spacing: particle spacings [m] instead of resolutions, R/s = the experiment's drop
+  /// radius / S (calibration::kExperimentRadius; kInclineRadius with --k-ca).
+  std::vector<float> spacings;
   std::vector<float> k_ift{-0.3f, 0.0f, 0.25f, 0.5f, 0.75f, 1.0f};
   std::vector<float> check;  ///< target angles to verify against the new table
   float beta = 0.9f, c = 15.0f;

@@ -52,8 +52,15 @@ int main(int argc, char** argv) {
       "Regenerate a calibration: angle against k_ift per resolution (default), against beta "
       "for the relaxing liquid (--relaxing-betas; below that table, against the solid's colour: "
       "--relaxing-colours), or the sliding onset per k_ca (--k-ca)");
-  cal_cmd->add_option("--resolutions", cal.resolutions, "Drop radius / spacing values")
-      ->delimiter(',');
+  auto* resolutions_opt =
+      cal_cmd->add_option("--resolutions", cal.resolutions, "Drop radius / spacing values")
+          ->delimiter(',');
+  cal_cmd
+      ->add_option("--spacing", cal.spacings,
+                   "Particle spacings [m] instead of --resolutions: R/s = the experiment's drop "
+                   "radius / S (1 mm; 2 mm with --k-ca)")
+      ->delimiter(',')
+      ->excludes(resolutions_opt);
   cal_cmd->add_option("--k-ift", cal.k_ift, "k_ift values [gamma s]")->delimiter(',');
   cal_cmd->add_option("--check", cal.check, "Target angles to verify with the new table [deg]")
       ->delimiter(',');
@@ -191,7 +198,8 @@ int main(int argc, char** argv) {
     if (*bench_cmd) return bench_command(bench);
     if (*cal_cmd) {
       cal.duration_given = cal_cmd->count("--duration") > 0;
-      cal.resolutions_given = cal_cmd->count("--resolutions") > 0;
+      cal.resolutions_given =
+          cal_cmd->count("--resolutions") > 0 || cal_cmd->count("--spacing") > 0;
       cal.liquid_given = cal_cmd->count("--liquid") > 0;
       cal.angle_given = cal_cmd->count("--angle") > 0;
       for (const char* o : {"--k-ift", "--beta", "--c"})

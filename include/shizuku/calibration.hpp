@@ -102,6 +102,10 @@ float value_for(const Table& table, float angle_deg, float resolution);
 
 /// R/s of the sliding experiment's drop unless given: 500 particles.
 inline constexpr float kInclineResolution = 4.924f;
+/// The drops' radii [m]: the angle tables' experiment (and relaxing_experiment) and the sliding
+/// experiment's. `shizuku calibrate --spacing S` asks for R/s = radius / S.
+inline constexpr float kExperimentRadius = 1.0e-3f;
+inline constexpr float kInclineRadius = 2.0e-3f;
 
 /// Hysteresis -> Sato et al. k_ca, by the sliding onset. Furmidge's relation says what a
 /// hysteresis holds on an incline: m g sin(alpha_c) = gamma w (cos th_R - cos th_A). The
@@ -244,7 +248,7 @@ float scene_resolution(const SceneConfig& scene);
 /// that runs from -3 radii to 30 radii along +x, the downhill direction; of the cohesive liquid or,
 /// with `liquid` kRelaxing, of relaxing_liquid(). `placement` > 0 moves the drop across the
 /// plate's boundary lattice (placement_offset; 0, the centre, is where kRetention was measured).
-SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radius = 2.0e-3f,
+SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radius = kInclineRadius,
                                LiquidModel liquid = LiquidModel::kCohesive,
                                float resolution = kInclineResolution, int placement = 0);
 /// The drop a liquid's sliding onset is measured on (kRetention: the cohesive one): the incline

@@ -755,7 +755,7 @@ std::pair<float, float> mean_and_sd(const std::vector<float>& angles) {
 }
 
 SceneConfig experiment(float resolution, float k_ift, float beta, float c, int placement) {
-  constexpr float kRadius = 1.0e-3f;
+  constexpr float kRadius = kExperimentRadius;
   const float s = kRadius / resolution;
   SceneConfig sc;
   sc.name = "contact-angle-calibration";

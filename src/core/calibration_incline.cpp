@@ -33,7 +33,7 @@ SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radi
 SceneConfig incline_experiment_with_k_ca(float k_ca, LiquidModel liquid, float resolution,
                                          float angle_deg, int placement) {
   SceneConfig sc = incline_experiment(angle_deg > 0 ? angle_deg : kinetic_angle(liquid), -1.0f,
-                                      2.0e-3f, liquid, resolution, placement);
+                                      kInclineRadius, liquid, resolution, placement);
   WettingConfig& w = sc.solids[0].wetting;
   const std::string error = resolve_degrees(w, sc.fluid, scene_resolution(sc), "wetting");
   if (!error.empty()) throw std::invalid_argument("the incline experiment: " + error);
