@@ -240,6 +240,39 @@ TEST(SceneReader, WettingAnglesAreRecorded) {
   EXPECT_FLOAT_EQ(w.beta, 0.5f);
 }
 
+TEST(SceneReader, RawConstantsThatAnglesReplaceAreNoted) {
+  // `--set ...contact_angle_deg=95` on a scene written with k_ift: the angle sets k_ift (and c
+  // and beta), and the run says the scene's own are not used instead of dropping them silently.
+  auto notes_of = [](const std::string& wetting, const std::string& fluid = "") {
+    return calibration::wetting_notes(parse(with_drop(
+        R"("solids": [{"shape": "box", "min": [-1e-2, -1e-3, -1e-2], "max": [1e-2, 0, 1e-2],)"
+        R"( "name": "plate", "wetting": )" +
+        wetting + "}]" + (fluid.empty() ? "" : ", " + fluid))));
+  };
+
+  auto parsed = parse(one_solid(R"("wetting": {"k_ift": 0.5, "k_ca": 0.1, "band": 1e-4})"));
+  EXPECT_EQ(parsed.solids[0].wetting.raw_keys_given, (std::vector<std::string>{"k_ift", "k_ca"}));
+  EXPECT_TRUE(calibration::wetting_notes(parsed).empty()) << "constants alone: nothing replaced";
+
+  std::vector<std::string> n = notes_of(R"({"k_ift": 0.5, "k_ca": 0.1, "contact_angle_deg": 80})");
+  ASSERT_EQ(n.size(), 1u);
+  EXPECT_EQ(n[0],
+            "solids[0] (plate): the angles in degrees set k_ift in place of the values the scene "
+            "gives (summary.json's \"wetting\" has the ones used)");  // k_ca: no hysteresis
+  n = notes_of(R"({"k_ift": 0.5, "c": 3, "k_ca": 0.1, "contact_angle_deg": 90,)"
+               R"( "hysteresis_deg": 10})");
+  ASSERT_EQ(n.size(), 1u);
+  EXPECT_NE(n[0].find("set k_ift, c, k_ca in place"), std::string::npos) << n[0];
+  n = notes_of(R"({"beta": 0.5, "material": "ptfe"})", R"("fluid": {"liquid": "relaxing"})");
+  ASSERT_EQ(n.size(), 1u);
+  EXPECT_NE(n[0].find("material 'ptfe' set beta in place"), std::string::npos) << n[0];
+  // the relaxing liquid's angles set beta and colour, not c
+  EXPECT_TRUE(
+      notes_of(R"({"c": 3, "contact_angle_deg": 120})", R"("fluid": {"liquid": "relaxing"})")
+          .empty());
+  EXPECT_TRUE(notes_of(R"({"band": 1e-4, "contact_angle_deg": 80})").empty());
+}
+
 TEST(SceneReader, HysteresisAndMaterialsResolveToConstants) {
   // Advancing/receding are read as static = their mean, hysteresis = their difference, and
   // resolved to k_ift (angle table) and k_ca (Furmidge rim friction, calibration.hpp).

@@ -52,6 +52,10 @@ struct WettingConfig {
   float hysteresis_deg = -1.0f;
   /// Name of the material preset the angles came from, if any.
   std::string material;
+  /// The raw constants the scene gave (of k_ift, c, beta, colour, k_ca), as the reader found
+  /// them: where angles in degrees are given too, those they set replace them, and
+  /// calibration::wetting_notes says so.
+  std::vector<std::string> raw_keys_given;
 };
 
 enum class SolidShape { kPlane, kBox, kMesh };
@@ -112,7 +116,7 @@ enum class LiquidModel {
   kCohesive,
   /// Half the cohesion with the central curvature term (cohesion 0.5, curvature 0.19), and a
   /// wall that balances adhesion on every particle at rest height, whatever its density: drops
-  /// relax to one angle, set by beta (its own table, about 101-157 deg; below, by
+  /// relax to one angle, set by beta (its own table, about 102-175 deg; below, by
   /// the solid's colour).
   kRelaxing,
 };

@@ -635,7 +635,9 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
            " deg for drops of R/s = " + fixed1(resolution, "%.3g") +
            (relaxing ? " of the relaxing liquid" : "") +
            (w.material.empty() ? "" : " (material '" + w.material + "')") +
-           (relaxing ? " (or give beta and colour)" : " (or give k_ift and beta)") + other;
+           (relaxing ? " (or give beta and colour instead of an angle)"
+                     : " (or give k_ift and beta instead of an angle)") +
+           other;
   }
   if (relaxing) {
     const RelaxingWetting rw = relaxing_wetting_for(w.contact_angle_deg, resolution);
@@ -689,6 +691,27 @@ double scene_bond_number(const SceneConfig& sc) {
 
 std::vector<std::string> wetting_notes(const SceneConfig& sc) {
   std::vector<std::string> notes;
+  // Angles in degrees set the constants they map to; the same constants given raw are replaced
+  // (a --set contact_angle_deg on a scene written with k_ift, say), which should not be silent.
+  const bool relaxing = sc.fluid.liquid == LiquidModel::kRelaxing;
+  for (std::size_t i = 0; i < sc.solids.size(); ++i) {
+    const WettingConfig& w = sc.solids[i].wetting;
+    if (w.model != WettingModel::kAbe || (w.contact_angle_deg < 0 && w.material.empty())) continue;
+    std::string replaced;
+    for (const std::string& key : w.raw_keys_given) {
+      const bool set_by_angle = key == "k_ift" || key == "beta" || (key == "c" && !relaxing) ||
+                                (key == "colour" && relaxing) ||
+                                (key == "k_ca" && w.hysteresis_deg >= 0);
+      if (set_by_angle) replaced += (replaced.empty() ? "" : ", ") + key;
+    }
+    if (replaced.empty()) continue;
+    notes.push_back("solids[" + std::to_string(i) + "] (" + sc.solids[i].name + "): " +
+                    (w.material.empty() ? std::string("the angles in degrees")
+                                        : "material '" + w.material + "'") +
+                    " set " + replaced +
+                    " in place of the values the scene gives (summary.json's \"wetting\" has "
+                    "the ones used)");
+  }
   if (sc.fluid.liquid == LiquidModel::kCohesive) {
     // The paper's liquid has a yield stress: its drops of Bond number 0.5 and more miss the angle
     // asked by tens of degrees (docs/validation.md, the young-laplace and material rows).

@@ -38,8 +38,9 @@ constexpr std::size_t field_count() {
 // The serialiser below writes these structs field by field; a new field must be added there.
 static_assert(field_count<DropConfig>() == 5 && sizeof(DropConfig) == 36,
               "DropConfig changed: update checkpoint.cpp");
-static_assert(field_count<WettingConfig>() == 10 &&
-                  sizeof(WettingConfig) == 40 + sizeof(std::string),
+static_assert(field_count<WettingConfig>() == 11 &&
+                  sizeof(WettingConfig) ==
+                      40 + sizeof(std::string) + sizeof(std::vector<std::string>),
               "WettingConfig changed: update checkpoint.cpp");
 static_assert(sizeof(Vec3) == 12);  // not an aggregate (constructors): three floats, no padding
 
@@ -169,6 +170,8 @@ void put(Writer& w, const WettingConfig& c) {
        {c.k_ift, c.c, c.k_ca, c.band, c.beta, c.colour, c.contact_angle_deg, c.hysteresis_deg})
     w.pod(v);
   w.str(c.material);
+  w.pod(static_cast<std::uint32_t>(c.raw_keys_given.size()));
+  for (const std::string& key : c.raw_keys_given) w.str(key);
 }
 WettingConfig get_wetting(Reader& r) {
   WettingConfig c;
@@ -179,6 +182,9 @@ WettingConfig get_wetting(Reader& r) {
                    &c.hysteresis_deg})
     *v = r.pod<float>("wetting");
   c.material = r.str("wetting.material");
+  const auto keys = r.pod<std::uint32_t>("wetting.raw_keys_given");
+  if (keys > 5) r.fail("wetting.raw_keys_given: more keys than there are raw constants");
+  for (std::uint32_t k = 0; k < keys; ++k) c.raw_keys_given.push_back(r.str("wetting.raw_key"));
   return c;
 }
 

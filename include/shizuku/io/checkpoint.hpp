@@ -25,8 +25,8 @@
 
 namespace shizuku::io {
 
-// 2: wetting.colour; 3: metrics.csv's young_laplace_angle column
-inline constexpr std::uint32_t kCheckpointVersion = 3;
+// 2: wetting.colour; 3: metrics.csv's young_laplace_angle column; 4: wetting.raw_keys_given
+inline constexpr std::uint32_t kCheckpointVersion = 4;
 
 /// A checkpoint that cannot be used. what() is one line naming the file and the problem.
 class CheckpointError : public std::runtime_error {
