@@ -149,6 +149,33 @@ TEST_F(Reliability, InjectedNanStopsWithStatusThreeAndTheLastGoodState) {
   for (float v : ck.state.vy) EXPECT_TRUE(std::isfinite(v));
 }
 
+// A drop with no solid under it falls out of the domain: the run says at the start why it will
+// stop, and its progress line does not end in "done" when it stops unstable.
+TEST_F(Reliability, ASceneWithoutASolidIsNotedAndItsStopIsNotDone) {
+  const std::string scene = out("no_solid.json");
+  std::ofstream(scene) << R"({"drops": [{"particles": 60}], "simulation": {"duration": 0.05}})";
+  EXPECT_EQ(run({"run", scene, "--out", out("a")}, log_), 3) << log();
+  const std::string text = log();
+  const std::string note =
+      "the scene has no solid: under gravity its drops fall until they leave the domain";
+  EXPECT_NE(text.find("shizuku: note: " + note), std::string::npos) << text;
+  EXPECT_NE(text.find("left the domain"), std::string::npos) << text;
+  EXPECT_NE(text.find("stopped after"), std::string::npos) << text;
+  EXPECT_EQ(text.find("done in"), std::string::npos) << text;
+  const json s = summary_of(out("a"));
+  EXPECT_EQ(s["status"], "unstable");
+  ASSERT_EQ(s["notes"].size(), 1u) << s["notes"];
+  EXPECT_NE(s["notes"][0].get<std::string>().find(note), std::string::npos);
+  // Without gravity it is a free drop, and nothing is noted.
+  EXPECT_EQ(run({"run", scene, "--out", out("b"), "--set", "simulation.gravity=[0,0,0]", "--set",
+                 "simulation.duration=0.002"},
+                log_),
+            0)
+      << log();
+  EXPECT_TRUE(summary_of(out("b"))["notes"].empty());
+  EXPECT_NE(log().find("done in"), std::string::npos) << log();
+}
+
 TEST_F(Reliability, ShrinkDtRetriesTheStepAndCompletes) {
   const int rc = run({"run", scene_, "--out", out("a"), "--quiet", "--inject-nan-at-step", "40",
                       "--on-instability=shrink-dt"},

@@ -28,14 +28,16 @@ void Progress::update(double sim_time, std::int64_t steps, double particle_steps
     last_decile_ = decile;
   }
   last_print_ = now;
-  print(sim_time, steps, particle_steps, false);
+  print(sim_time, steps, particle_steps, nullptr);
 }
 
-void Progress::finish(double sim_time, std::int64_t steps, double particle_steps) {
-  if (enabled_) print(sim_time, steps, particle_steps, true);
+void Progress::finish(double sim_time, std::int64_t steps, double particle_steps,
+                      const char* ending) {
+  if (enabled_) print(sim_time, steps, particle_steps, ending);
 }
 
-void Progress::print(double sim_time, std::int64_t steps, double particle_steps, bool final) {
+void Progress::print(double sim_time, std::int64_t steps, double particle_steps,
+                     const char* ending) {
   const double wall = std::chrono::duration<double>(Clock::now() - start_).count();
   const double frac = total_ > 0 ? std::clamp(sim_time / total_, 0.0, 1.0) : 1.0;
   const double rate = wall > 0 ? particle_steps / wall : 0;
@@ -43,8 +45,8 @@ void Progress::print(double sim_time, std::int64_t steps, double particle_steps,
   std::fprintf(stderr, "%s[%3.0f%%] t = %.4f / %.4f s  %lld steps  %.2f M particle-steps/s  ",
                tty_ ? "\r" : "", 100 * frac, sim_time, total_, static_cast<long long>(steps),
                rate * 1e-6);
-  if (final)
-    std::fprintf(stderr, "done in %.1f s\n", wall);
+  if (ending)
+    std::fprintf(stderr, "%s %.1f s\n", ending, wall);
   else
     std::fprintf(stderr, "%.0f s left%s", left, tty_ ? "   " : "\n");
   std::fflush(stderr);

@@ -300,8 +300,14 @@ int run_command(const RunOptions& opt) {
                  scene.name.c_str(), w.fluid().size(), w.boundary().size(),
                  double(w.constants().spacing), double(w.constants().sound_speed), w.next_dt(),
                  w.threads(), resuming ? ", resumed" : "");
-    for (const std::string& note : calibration::wetting_notes(w.scene()))
-      std::fprintf(stderr, "shizuku: note: %s\n", note.c_str());
+    // The caveats of this scene, printed here and kept in summary.json.
+    std::vector<std::string> notes = calibration::wetting_notes(w.scene());
+    if (w.scene().solids.empty() && length(w.scene().simulation.gravity) > 0 && !loop.allow_outflow)
+      notes.emplace_back(
+          "the scene has no solid: under gravity its drops fall until they leave the domain, "
+          "which stops the run as unstable (add a solid, set simulation.gravity to [0, 0, 0] "
+          "for a free drop, or run with --allow-outflow)");
+    for (const std::string& note : notes) std::fprintf(stderr, "shizuku: note: %s\n", note.c_str());
     if (resuming)
       std::fprintf(stderr, "shizuku: resuming at step %lld, t = %.6g s from %s\n",
                    static_cast<long long>(w.steps()), w.time(), checkpoint_path.c_str());
@@ -434,7 +440,7 @@ int run_command(const RunOptions& opt) {
         targets.push_back(t);
       }
       summary["wetting"] = targets;
-      summary["notes"] = calibration::wetting_notes(w.scene());  // as printed at the start
+      summary["notes"] = notes;  // as printed at the start
       io::write_file_atomic((out / "summary.json").string(), summary.dump(2) + "\n");
     };
 
@@ -478,7 +484,7 @@ int run_command(const RunOptions& opt) {
                        r.message().c_str(), w.time(), loop.dt_cap);
           continue;
         }
-        progress.finish(w.time(), w.steps(), session_particle_steps);
+        progress.finish(w.time(), w.steps(), session_particle_steps, "stopped after");
         save_checkpoint(last_good);
         csv->finish();
         write_summary("unstable", {{"instability",
@@ -523,7 +529,7 @@ int run_command(const RunOptions& opt) {
       if (w.fluid().size() == 0) throw std::runtime_error("every particle left the domain");
       if (g_signal != 0) {
         const int sig = g_signal;
-        progress.finish(w.time(), w.steps(), session_particle_steps);
+        progress.finish(w.time(), w.steps(), session_particle_steps, "interrupted after");
         save_checkpoint(last_good);
         csv->finish();
         write_summary("interrupted", {{"signal", sig == SIGINT ? "SIGINT" : "SIGTERM"}});
