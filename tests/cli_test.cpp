@@ -186,9 +186,16 @@ TEST_F(Cli, GoodRunWritesTheResultFiles) {
                   "\"vtk\": true }, ") +
       kPlate + ", \"drops\": [ { \"particles\": 60, \"center\": [0, 0.0007, 0] } ] }");
   const fs::path out = dir_ / "out";
-  // A stale summary from an earlier run must not survive.
-  fs::create_directories(out);
+  // A stale summary, frames and plots from an earlier run must not survive; the user's own
+  // files beside them must.
+  fs::create_directories(out / "frames");
+  fs::create_directories(out / "plots");
   std::ofstream(out / "summary.json") << "{\"stale\": true}";
+  for (const char* stale : {"frames/fluid_000009.vtu", "frames/fluid_000009.pov",
+                            "frames/fluid_0000012.ply", "plots/angles.png", "plots/shape.png"})
+    std::ofstream(out / stale) << "stale";
+  for (const char* own : {"frames/my_render.png", "frames/fluid_notes.txt", "plots/mine.png"})
+    std::ofstream(out / own) << "the user's";
   const Result r = run_shizuku("run " + scene + " --out " + out.string() +
                                " --quiet --set simulation.duration=0.006");
   ASSERT_EQ(r.status, 0) << r.output;
@@ -215,6 +222,11 @@ TEST_F(Cli, GoodRunWritesTheResultFiles) {
   EXPECT_TRUE(fs::exists(out / "frames" / "fluid.pvd"));
   EXPECT_TRUE(fs::exists(out / "frames" / "fluid_000003.vtu"));
   EXPECT_FALSE(fs::exists(out / "frames" / "fluid_000004.vtu"));
+  for (const char* stale : {"frames/fluid_000009.vtu", "frames/fluid_000009.pov",
+                            "frames/fluid_0000012.ply", "plots/angles.png", "plots/shape.png"})
+    EXPECT_FALSE(fs::exists(out / stale)) << stale;
+  for (const char* own : {"frames/my_render.png", "frames/fluid_notes.txt", "plots/mine.png"})
+    EXPECT_TRUE(fs::exists(out / own)) << own;
 }
 
 // --young-laplace: the table holds the Young–Laplace fit's angles and says so. On the

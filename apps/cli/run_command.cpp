@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "commands.hpp"
 #include "progress.hpp"
@@ -173,6 +174,29 @@ void remove_temporaries(const fs::path& dir) {
       if (e.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(e.path(), ec);
 }
 
+/// An earlier run's results in `dir`, which must not survive to look like this one's: its
+/// frames (frames/fluid.pvd, boundary.vtu, fluid_NNNNNN.vtu/.pov/.obj/.ply) and the plots
+/// `shizuku plot` made of it (plots/angles.png, shape.png). Other files there are the user's
+/// and are left alone.
+void remove_earlier_frames_and_plots(const fs::path& dir) {
+  std::error_code ec;
+  auto is_frame = [](const std::string& name) {
+    if (name == "fluid.pvd" || name == "boundary.vtu") return true;
+    const std::size_t dot = name.rfind('.');  // fluid_NNNNNN.ext, six digits or more
+    if (!name.starts_with("fluid_") || dot == std::string::npos || dot < 12) return false;
+    if (!std::all_of(name.begin() + 6, name.begin() + std::ptrdiff_t(dot),
+                     [](char c) { return c >= '0' && c <= '9'; }))
+      return false;
+    const std::string ext = name.substr(dot);
+    return ext == ".vtu" || ext == ".pov" || ext == ".obj" || ext == ".ply";
+  };
+  std::vector<fs::path> frames;
+  for (const auto& e : fs::directory_iterator(dir / "frames", ec))
+    if (e.is_regular_file(ec) && is_frame(e.path().filename().string())) frames.push_back(e.path());
+  for (const fs::path& f : frames) fs::remove(f, ec);
+  for (const char* plot : {"angles.png", "shape.png"}) fs::remove(dir / "plots" / plot, ec);
+}
+
 constexpr int kMaxHalvings = 20;  // shrink-dt: dt / 2^20 ~ 1e-6 dt, then give up
 constexpr int kRelaxSteps = 16;   // shrink-dt: good steps before the cap is doubled
 
@@ -274,7 +298,7 @@ int run_command(const RunOptions& opt) {
   fs::remove(out / "metrics.csv", ec);
   remove_temporaries(out);
   if (!resuming) {
-    fs::remove_all(out / "frames", ec);
+    remove_earlier_frames_and_plots(out);
     fs::remove(checkpoint_path, ec);
   }
 
