@@ -278,7 +278,8 @@ TEST_F(Cli, CalibrateTakesSpacingsForResolutions) {
       {"calibrate --spacing -2e-4", "--spacing: the 1 mm drop's R/s"},
       {"calibrate --k-ca 0.2 --spacing 2e-5", "--spacing: the 2 mm drop's R/s"},
       {"calibrate --k-ca 0.2 --spacing 4e-4,2e-4", "--k-ca takes one R/s, got 2"},
-      {"calibrate --spacing 2e-4 --resolutions 5", "--resolutions excludes --spacing"},
+      {"calibrate --spacing 2e-4 --resolutions 5",
+       "shizuku: --resolutions excludes --spacing (see --help)"},
   };
   for (const auto& [args, message] : bad) {
     const Result b = run_shizuku(args);

@@ -288,8 +288,8 @@ TEST_F(Reliability, BadRunOptionsExitTwo) {
   EXPECT_EQ(run({"run", scene_, "--out", out("a"), "--threads", "2147483647"}, log_), 2);
   EXPECT_EQ(run({"run", scene_, "--out", out("a"), "--threads", "-5"}, log_), 2);
   EXPECT_EQ(run({"run", scene_, "--out", out("a"), "--set", "simulation.threads=5000"}, log_), 2);
-  EXPECT_NE(log().find("simulation.threads (from --set simulation.threads=5000): expected 0 "
-                       "(all hardware threads) to 1024"),
+  EXPECT_NE(log().find("simulation.threads (from --set simulation.threads=5000): expected a "
+                       "whole number from 0 (all hardware threads) to 1024, got number 5000"),
             std::string::npos)
       << log();
   // A device is no scene file: refused, not read forever.

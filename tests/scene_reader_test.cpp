@@ -426,9 +426,6 @@ TEST(SceneReaderErrors, NumbersMustBeFiniteFloatsAndIntegersWhole) {
   EXPECT_EQ(e,
             "scenes/x.json: drops[0].particles: expected a whole number from 0 to 2147483647, "
             "got number 150.5");
-  e = parse_error(with_drop(R"("simulation": {"threads": -1})"));
-  EXPECT_NE(e.find("simulation.threads: expected a whole number from 0 to"), std::string::npos)
-      << e;
   e = parse_error(R"({"drops": [{"particles": 1e12}]})");
   EXPECT_NE(e.find("drops[0].particles: expected a whole number"), std::string::npos) << e;
 }
@@ -453,6 +450,27 @@ TEST(SceneReaderErrors, BadDropIsNamedBeforeAnAngleNeedsItsResolution) {
             "scenes/x.json: drops[0].radius: must be > 0 m (or give particles), got -0.001");
   const std::string e = parse_error("{" + solid + R"(, "drops": [{"radius": 1e-6}]})");
   EXPECT_NE(e.find("drops[0].radius: 1e-06 m is smaller than particle_spacing"), std::string::npos)
+      << e;
+}
+
+TEST(SceneReaderErrors, RangeErrorsGiveTheValueGiven) {
+  EXPECT_EQ(parse_error(
+                with_drop(R"("solids": [{"shape": "box", "min": [0, 0, 0], "max": [-1, 1, 1]}])")),
+            "scenes/x.json: solids[0].max: must be >= min on every axis, got min [0, 0, 0], "
+            "max [-1, 1, 1]");
+  EXPECT_EQ(parse_error(
+                with_drop(R"("forces": [{"acceleration": [1, 0, 0], "start": 0.5, "end": 0.2}])")),
+            "scenes/x.json: forces[0].end: must be >= start (0.5 s), got 0.2");
+  const std::string threads =
+      "simulation.threads: expected a whole number from 0 (all hardware threads) to 1024, got ";
+  EXPECT_EQ(parse_error(with_drop(R"("simulation": {"threads": -1})")),
+            "scenes/x.json: " + threads + "number -1");
+  EXPECT_EQ(parse_error(with_drop(R"("simulation": {"threads": 2000})")),
+            "scenes/x.json: " + threads + "number 2000");
+  const std::string e = parse_error(one_solid(
+      R"("wetting": {"contact_angle_deg": 90, "advancing_deg": 190, "receding_deg": 20})"));
+  EXPECT_NE(e.find("advancing_deg: expected an angle from 0 to 180 degrees, got number 190"),
+            std::string::npos)
       << e;
 }
 

@@ -184,6 +184,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, shizuku::kMaxThreads));
   soak_cmd->add_option("--seed", soak.seed, "Random seed of the drop positions");
 
+  // Usage errors read as every other error does: one line, "shizuku: " first.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "shizuku: " + std::string(e.what()) + " (see --help)\n";
+  });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -55,9 +55,9 @@ int render_command(const RenderOptions& opt) {
   if (opt.fluid != "blob" && opt.fluid != "mesh")
     return bad("--fluid " + opt.fluid + ": expected blob or mesh");
   const fs::path out(opt.out);
-  if (!out.parent_path().empty() && !fs::is_directory(out.parent_path()))
-    return bad("--out " + opt.out + ": directory " + out.parent_path().string() +
-               " does not exist");
+  if (const std::string why = unwritable_file(opt.out);
+      !why.empty() && why != "is a directory")  // a directory is named below
+    return bad("--out " + opt.out + ": " + why);
   std::error_code ec;
   const fs::file_status out_status = fs::status(out, ec);
   if (fs::exists(out_status) && !fs::is_regular_file(out_status))

@@ -73,8 +73,10 @@ std::string unwritable_file(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (fs::is_directory(path, ec)) return "is a directory";
-  if (!fs::is_directory(fs::absolute(path).parent_path(), ec))
-    return "its directory does not exist";
+  const fs::path dir = fs::absolute(path).parent_path();
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    return "its directory " + dir.string() + " is a file, not a directory";
+  if (!fs::is_directory(dir, ec)) return "its directory does not exist";
   return {};
 }
 

@@ -19,8 +19,9 @@ ToolRun run_tool(const std::vector<std::string>& argv, const std::string& cwd = 
 /// (Debian package PACKAGE)" when the program is missing.
 void require_tool(const std::string& name, const std::string& package);
 
-/// Why a file cannot be written at `path` ("is a directory", "its directory does not exist"),
-/// or "" where it can be tried: checked before long work, not after it.
+/// Why a file cannot be written at `path` ("is a directory", "its directory does not exist",
+/// "its directory D is a file, not a directory"), or "" where it can be tried: checked before
+/// long work, not after it.
 std::string unwritable_file(const std::string& path);
 
 /// Last lines of a tool's output, joined into one line for an error message.

@@ -52,6 +52,12 @@ std::string num(float v) {
   return s.str();
 }
 
+std::string vec(Vec3 v) {
+  std::ostringstream s;
+  s << '[' << v.x << ", " << v.y << ", " << v.z << ']';
+  return s.str();
+}
+
 }  // namespace
 
 SceneConfig resized_bench_scene(const SceneConfig& base, int particles) {
@@ -126,7 +132,8 @@ std::string validate(const SceneConfig& sc) {
     const std::string key = "solids[" + std::to_string(i) + "]";
     if (s.shape == SolidShape::kBox &&
         !(s.max.x >= s.min.x && s.max.y >= s.min.y && s.max.z >= s.min.z))
-      return key + ".max: must be >= min on every axis";
+      return key + ".max: must be >= min on every axis, got min " + vec(s.min) + ", max " +
+             vec(s.max);
     if (s.shape == SolidShape::kPlane) {
       if (!(length(s.normal) > 0)) return key + ".normal: must be a non-zero vector";
       if (!(s.half_size > 0)) return key + ".half_size: must be > 0 m, got " + num(s.half_size);
@@ -168,7 +175,8 @@ std::string validate(const SceneConfig& sc) {
     const auto& f = sc.forces[i];
     const std::string key = "forces[" + std::to_string(i) + "]";
     if (!finite(f.acceleration)) return key + ".acceleration: must be finite";
-    if (!(f.end >= f.start)) return key + ".end: must be >= start";
+    if (!(f.end >= f.start))
+      return key + ".end: must be >= start (" + num(f.start) + " s), got " + num(f.end);
   }
   if (!(sc.output.every > 0)) return "output.every: must be > 0 s, got " + num(sc.output.every);
 

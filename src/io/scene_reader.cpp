@@ -395,14 +395,15 @@ float to_float(const Node& n) {
   return static_cast<float>(d);
 }
 
-/// A count (particles, threads): whole and within int; 150.0 is accepted as 150.
-int to_count(const Node& n) {
+/// A count (particles, threads): whole and from 0 to `max`; 150.0 is accepted as 150. `zero`
+/// says what 0 means, where it means something.
+int to_count(const Node& n, int max = std::numeric_limits<int>::max(), const char* zero = "") {
   const std::string expected =
-      "expected a whole number from 0 to " + std::to_string(std::numeric_limits<int>::max());
+      std::string("expected a whole number from 0") + zero + " to " + std::to_string(max);
   if (!n.j.is_number()) n.fail(expected + ", got " + describe(n.j));
   // Every int is exact in a double, and a value too large for double is out of range anyway.
   const double d = n.j.get<double>();
-  if (d != std::floor(d) || d < 0 || d > std::numeric_limits<int>::max()) {
+  if (d != std::floor(d) || d < 0 || d > max) {
     n.fail(expected + ", got " + describe(n.j));
   }
   return static_cast<int>(d);
@@ -458,8 +459,9 @@ void get(const Node& n, std::string_view key, std::string& out) {
 void get(const Node& n, std::string_view key, Vec3& out) {
   if (n.find(key)) out = to_vec3(n.child(key));
 }
-void get_count(const Node& n, std::string_view key, int& out) {
-  if (n.find(key)) out = to_count(n.child(key));
+void get_count(const Node& n, std::string_view key, int& out,
+               int max = std::numeric_limits<int>::max(), const char* zero = "") {
+  if (n.find(key)) out = to_count(n.child(key), max, zero);
 }
 void get_or_auto(const Node& n, std::string_view key, float& out) {
   if (n.find(key)) out = to_float_or_auto(n.child(key));
@@ -501,7 +503,7 @@ SimulationConfig read_simulation(const Node& n) {
   get_or_auto(n, "time_step", s.time_step);
   get(n, "cfl", s.cfl);
   get(n, "gravity", s.gravity);
-  get_count(n, "threads", s.threads);
+  get_count(n, "threads", s.threads, kMaxThreads, " (all hardware threads)");
   get(n, "settle_time", s.settle_time);
   get_or_auto(n, "settle_damping", s.settle_damping);
   return s;
@@ -563,8 +565,10 @@ WettingConfig read_wetting(const Node& n) {
     const Node rec = n.child("receding_deg");
     const float advancing = to_float(adv);
     const float receding = to_float(rec);
-    if (advancing < 0 || advancing > 180) adv.fail("expected an angle from 0 to 180 degrees");
-    if (receding < 0 || receding > 180) rec.fail("expected an angle from 0 to 180 degrees");
+    if (advancing < 0 || advancing > 180)
+      adv.fail("expected an angle from 0 to 180 degrees, got " + describe(adv.j));
+    if (receding < 0 || receding > 180)
+      rec.fail("expected an angle from 0 to 180 degrees, got " + describe(rec.j));
     if (advancing < receding) {
       adv.fail("must be >= receding_deg (" + describe(adv.j) + " < " + describe(rec.j) + ")");
     }
