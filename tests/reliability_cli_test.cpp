@@ -176,6 +176,22 @@ TEST_F(Reliability, ASceneWithoutASolidIsNotedAndItsStopIsNotDone) {
   EXPECT_NE(log().find("done in"), std::string::npos) << log();
 }
 
+// A soak too short to see a warm allocator reports its rate (the steps after the last row are
+// a row too) and null, not -1 or 0, for what it could not measure.
+TEST_F(Reliability, AShortSoakReportsItsRateAndNullForWhatItDidNotSee) {
+  const std::string scene = std::string(SHIZUKU_SOURCE_DIR) + "/scenes/rain.json";
+  ASSERT_EQ(
+      run({"soak", scene, "--out", out("soak"), "--wall-seconds", "1", "--threads", "1"}, log_), 0)
+      << log();
+  const json s = summary_of(out("soak"));
+  EXPECT_GT(s["steps"].get<double>(), 0);
+  EXPECT_GT(s["particle_steps_per_second_first"].get<double>(), 0) << s;
+  EXPECT_GT(s["particle_steps_per_cpu_second_last"].get<double>(), 0) << s;
+  EXPECT_TRUE(s["rss_mb_after_warmup"].is_null()) << s;  // two rows in 1 s: no warm-up row
+  EXPECT_TRUE(s["rss_mb_min"].is_null()) << s;
+  EXPECT_EQ(s["health"], "ok");
+}
+
 TEST_F(Reliability, ShrinkDtRetriesTheStepAndCompletes) {
   const int rc = run({"run", scene_, "--out", out("a"), "--quiet", "--inject-nan-at-step", "40",
                       "--on-instability=shrink-dt"},

@@ -173,23 +173,27 @@ int soak_command(const SoakOptions& o) {
     std::fprintf(stderr, "shizuku soak: failed: %s\n", e.what());
     return kExitFailure;
   }
-  const json summary = {{"scene", scene.name},
-                        {"wall_seconds", wall()},
-                        {"sim_time", w.time()},
-                        {"steps", w.steps()},
-                        {"drops", drops},
-                        {"drops_skipped", skipped},
-                        {"particles_emitted", emitted},
-                        {"particles_removed", emitted - static_cast<long long>(w.fluid().size())},
-                        {"particles_at_end", w.fluid().size()},
-                        {"rss_mb_after_warmup", rss_first},
-                        {"rss_mb_min", rss_min < 1e30 ? rss_min : -1},
-                        {"rss_mb_max", rss_max},
-                        {"particle_steps_per_second_first", rate_first},
-                        {"particle_steps_per_second_last", rate_last},
-                        {"particle_steps_per_cpu_second_first", cpu_rate_first},
-                        {"particle_steps_per_cpu_second_last", cpu_rate_last},
-                        {"health", "ok"}};
+  if (window_steps > 0) report(wall());  // the steps since the last row: a short soak has a rate
+  // What a soak too short to measure did not see is null, not a number that reads as one.
+  auto measured = [](double v, bool seen) { return seen ? json(v) : json(); };
+  const json summary = {
+      {"scene", scene.name},
+      {"wall_seconds", wall()},
+      {"sim_time", w.time()},
+      {"steps", w.steps()},
+      {"drops", drops},
+      {"drops_skipped", skipped},
+      {"particles_emitted", emitted},
+      {"particles_removed", emitted - static_cast<long long>(w.fluid().size())},
+      {"particles_at_end", w.fluid().size()},
+      {"rss_mb_after_warmup", measured(rss_first, rss_first >= 0)},
+      {"rss_mb_min", measured(rss_min, rss_first >= 0)},
+      {"rss_mb_max", measured(rss_max, rss_first >= 0)},
+      {"particle_steps_per_second_first", measured(rate_first, rate_first >= 0)},
+      {"particle_steps_per_second_last", measured(rate_last, rate_first >= 0)},
+      {"particle_steps_per_cpu_second_first", measured(cpu_rate_first, rate_first >= 0)},
+      {"particle_steps_per_cpu_second_last", measured(cpu_rate_last, rate_first >= 0)},
+      {"health", "ok"}};
   io::write_file_atomic((fs::path(o.out) / "summary.json").string(), summary.dump(2) + "\n");
   std::fprintf(stderr, "shizuku soak: done; %s\n", summary.dump().c_str());
   return kExitOk;
