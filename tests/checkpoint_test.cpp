@@ -53,6 +53,7 @@ void edit(World& w) {
   w.set_user_acceleration({0, 0, 0.3f});
   WettingConfig wet = w.scene().solids[0].wetting;
   wet.k_ca = 1.0f;
+  wet.raw_given = {{"k_ift", 0.25f}, {"c", 3.0f}};  // what the scene gave, for the run's notes
   w.set_wetting(0, wet);
 }
 
@@ -86,6 +87,10 @@ TEST(Checkpoint, ResumedWorldIsBitwiseIdenticalToUninterrupted) {
   expect_same_fluid(straight, resumed);
   EXPECT_EQ(resumed.scene().simulation.gravity.x, 0.5f);
   EXPECT_EQ(resumed.scene().solids[0].wetting.k_ca, 1.0f);
+  const auto& raw = resumed.scene().solids[0].wetting.raw_given;
+  ASSERT_EQ(raw.size(), 2u);
+  EXPECT_EQ(raw[1].key, "c");
+  EXPECT_EQ(raw[1].value, 3.0f);
   EXPECT_EQ(resumed.scene().drops.size(), 2u);
 }
 

@@ -242,34 +242,58 @@ TEST(SceneReader, WettingAnglesAreRecorded) {
 
 TEST(SceneReader, RawConstantsThatAnglesReplaceAreNoted) {
   // `--set ...contact_angle_deg=95` on a scene written with k_ift: the angle sets k_ift (and c
-  // and beta), and the run says the scene's own are not used instead of dropping them silently.
-  auto notes_of = [](const std::string& wetting, const std::string& fluid = "") {
-    return calibration::wetting_notes(parse(with_drop(
+  // and beta), and the run says which of the values given it replaced, instead of dropping them
+  // silently. The notes read the scene as the run has it: its angles resolved to constants.
+  auto resolved = [](const std::string& wetting, const std::string& more = "") {
+    SceneConfig sc = parse(with_drop(
         R"("solids": [{"shape": "box", "min": [-1e-2, -1e-3, -1e-2], "max": [1e-2, 0, 1e-2],)"
         R"( "name": "plate", "wetting": )" +
-        wetting + "}]" + (fluid.empty() ? "" : ", " + fluid))));
+        wetting + "}]" + (more.empty() ? "" : ", " + more)));
+    for (SolidConfig& solid : sc.solids)
+      EXPECT_EQ(calibration::resolve_degrees(solid.wetting, sc.fluid,
+                                             calibration::scene_resolution(sc), "w"),
+                "");
+    return sc;
   };
+  auto notes_of = [&](const std::string& wetting, const std::string& more = "") {
+    return calibration::wetting_notes(resolved(wetting, more));
+  };
+  const SceneConfig given = resolved(R"({"k_ift": 0.5, "k_ca": 0.1, "band": 1e-4})");
+  const auto& raw = given.solids[0].wetting.raw_given;
+  ASSERT_EQ(raw.size(), 2u);
+  EXPECT_EQ(raw[0].key, "k_ift");
+  EXPECT_EQ(raw[0].value, 0.5f);
+  EXPECT_EQ(raw[1].key, "k_ca");
+  EXPECT_EQ(raw[1].value, 0.1f);
+  EXPECT_TRUE(calibration::wetting_notes(given).empty()) << "constants alone: nothing replaced";
 
-  auto parsed = parse(one_solid(R"("wetting": {"k_ift": 0.5, "k_ca": 0.1, "band": 1e-4})"));
-  EXPECT_EQ(parsed.solids[0].wetting.raw_keys_given, (std::vector<std::string>{"k_ift", "k_ca"}));
-  EXPECT_TRUE(calibration::wetting_notes(parsed).empty()) << "constants alone: nothing replaced";
-
-  std::vector<std::string> n = notes_of(R"({"k_ift": 0.5, "k_ca": 0.1, "contact_angle_deg": 80})");
+  // k_ift replaced; c and beta given as the table's own (15, 0.9) are not named; k_ca is kept
+  // (no hysteresis asked)
+  std::vector<std::string> n =
+      notes_of(R"({"k_ift": 0.5, "c": 15, "beta": 0.9, "k_ca": 0.1, "contact_angle_deg": 80})");
   ASSERT_EQ(n.size(), 1u);
-  EXPECT_EQ(n[0],
-            "solids[0] (plate): the angles in degrees set k_ift in place of the values the scene "
-            "gives (summary.json's \"wetting\" has the ones used)");  // k_ca: no hysteresis
-  n = notes_of(R"({"k_ift": 0.5, "c": 3, "k_ca": 0.1, "contact_angle_deg": 90,)"
-               R"( "hysteresis_deg": 10})");
-  ASSERT_EQ(n.size(), 1u);
-  EXPECT_NE(n[0].find("set k_ift, c, k_ca in place"), std::string::npos) << n[0];
-  n = notes_of(R"({"beta": 0.5, "material": "ptfe"})", R"("fluid": {"liquid": "relaxing"})");
-  ASSERT_EQ(n.size(), 1u);
-  EXPECT_NE(n[0].find("material 'ptfe' set beta in place"), std::string::npos) << n[0];
-  // the relaxing liquid's angles set beta and colour, not c
+  EXPECT_TRUE(n[0].starts_with("solids[0] (plate): the angles in degrees set k_ift 0.5 -> "))
+      << n[0];
   EXPECT_TRUE(
-      notes_of(R"({"c": 3, "contact_angle_deg": 120})", R"("fluid": {"liquid": "relaxing"})")
-          .empty());
+      n[0].ends_with(", in place of the values given (summary.json's \"wetting\" has "
+                     "the ones used)"))
+      << n[0];
+  EXPECT_EQ(n[0].find("beta"), std::string::npos) << n[0];
+  EXPECT_EQ(n[0].find("k_ca"), std::string::npos) << n[0];
+  n = notes_of(R"({"c": 3, "k_ca": 0.1, "contact_angle_deg": 90, "hysteresis_deg": 10})");
+  ASSERT_EQ(n.size(), 1u);
+  EXPECT_NE(n[0].find("set c 3 -> 15, k_ca 0.1 -> "), std::string::npos) << n[0];
+  // a material brings its hysteresis, so it sets k_ca too
+  n = notes_of(R"({"k_ca": 0.3, "material": "car_paint_wax"})");
+  ASSERT_EQ(n.size(), 1u);
+  EXPECT_NE(n[0].find("material 'car_paint_wax' set k_ca 0.3 -> "), std::string::npos) << n[0];
+  // the relaxing liquid's angles set beta (and below its table the colour), on either model
+  // that has adhesion, and not c
+  const std::string relaxing = R"("fluid": {"liquid": "relaxing"})";
+  n = notes_of(R"({"model": "akinci", "beta": 0.3, "c": 3, "contact_angle_deg": 120})", relaxing);
+  ASSERT_EQ(n.size(), 1u);
+  EXPECT_NE(n[0].find("set beta 0.3 -> "), std::string::npos) << n[0];
+  EXPECT_EQ(n[0].find(" c "), std::string::npos) << n[0];
   EXPECT_TRUE(notes_of(R"({"band": 1e-4, "contact_angle_deg": 80})").empty());
 }
 

@@ -360,8 +360,10 @@ inline constexpr double kCohesiveNoteBond = 0.5;
 /// on the cohesive liquid, an angle in degrees (contact_angle_deg or a material) for a drop of
 /// Bond number kCohesiveNoteBond or more (its yield stress: such drops settle tens of degrees
 /// off); on a liquid with a curvature term, a colour above kColourNoteColour on a drop of
-/// Bond number kColourNoteBond or more (it settles steeper), naming the solid and its colour.
-/// Empty for every other scene.
+/// Bond number kColourNoteBond or more (it settles steeper), naming the solid and its colour;
+/// and, on a resolved scene (World::scene(), whose angles in degrees have set their constants),
+/// each raw constant the scene gave (WettingConfig::raw_given) that the angles replaced, with
+/// both values. Empty for every other scene.
 std::vector<std::string> wetting_notes(const SceneConfig& scene);
 
 }  // namespace shizuku::calibration

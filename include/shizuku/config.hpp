@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "shizuku/vec3.hpp"
@@ -52,11 +53,19 @@ struct WettingConfig {
   float hysteresis_deg = -1.0f;
   /// Name of the material preset the angles came from, if any.
   std::string material;
-  /// The raw constants the scene gave (of k_ift, c, beta, colour, k_ca), as the reader found
-  /// them: where angles in degrees are given too, those they set replace them, and
-  /// calibration::wetting_notes says so.
-  std::vector<std::string> raw_keys_given;
+  /// The raw constants (kRawWettingKeys) the scene gave, with the values it gave: where angles in
+  /// degrees set one of them to another value, calibration::wetting_notes says so.
+  struct Given {
+    std::string key;
+    float value = 0;
+  };
+  std::vector<Given> raw_given;
 };
+
+/// The wetting constants a scene may give raw, all of which angles in degrees may set.
+inline constexpr const char* kRawWettingKeys[] = {"k_ift", "c", "beta", "colour", "k_ca"};
+/// The value of one of kRawWettingKeys in `w`; NaN for another key.
+float raw_wetting_value(const WettingConfig& w, std::string_view key);
 
 enum class SolidShape { kPlane, kBox, kMesh };
 

@@ -691,26 +691,27 @@ double scene_bond_number(const SceneConfig& sc) {
 
 std::vector<std::string> wetting_notes(const SceneConfig& sc) {
   std::vector<std::string> notes;
-  // Angles in degrees set the constants they map to; the same constants given raw are replaced
-  // (a --set contact_angle_deg on a scene written with k_ift, say), which should not be silent.
-  const bool relaxing = sc.fluid.liquid == LiquidModel::kRelaxing;
+  // Angles in degrees set the constants they map to; a constant the scene gave another value
+  // (a --set contact_angle_deg on a scene written with k_ift, say) is replaced, and that should
+  // not be silent. On a resolved scene (World::scene()) the constants are the ones used.
   for (std::size_t i = 0; i < sc.solids.size(); ++i) {
     const WettingConfig& w = sc.solids[i].wetting;
-    if (w.model != WettingModel::kAbe || (w.contact_angle_deg < 0 && w.material.empty())) continue;
     std::string replaced;
-    for (const std::string& key : w.raw_keys_given) {
-      const bool set_by_angle = key == "k_ift" || key == "beta" || (key == "c" && !relaxing) ||
-                                (key == "colour" && relaxing) ||
-                                (key == "k_ca" && w.hysteresis_deg >= 0);
-      if (set_by_angle) replaced += (replaced.empty() ? "" : ", ") + key;
+    for (const WettingConfig::Given& g : w.raw_given) {
+      const float used = raw_wetting_value(w, g.key);
+      if (used == g.value) continue;
+      char change[96];
+      std::snprintf(change, sizeof change, "%s %.4g -> %.4g", g.key.c_str(), double(g.value),
+                    double(used));
+      replaced += (replaced.empty() ? "" : ", ") + std::string(change);
     }
     if (replaced.empty()) continue;
     notes.push_back("solids[" + std::to_string(i) + "] (" + sc.solids[i].name + "): " +
                     (w.material.empty() ? std::string("the angles in degrees")
                                         : "material '" + w.material + "'") +
                     " set " + replaced +
-                    " in place of the values the scene gives (summary.json's \"wetting\" has "
-                    "the ones used)");
+                    ", in place of the values given (summary.json's \"wetting\" has the ones "
+                    "used)");
   }
   if (sc.fluid.liquid == LiquidModel::kCohesive) {
     // The paper's liquid has a yield stress: its drops of Bond number 0.5 and more miss the angle

@@ -60,6 +60,15 @@ std::string vec(Vec3 v) {
 
 }  // namespace
 
+float raw_wetting_value(const WettingConfig& w, std::string_view key) {
+  if (key == "k_ift") return w.k_ift;
+  if (key == "c") return w.c;
+  if (key == "beta") return w.beta;
+  if (key == "colour") return w.colour;
+  if (key == "k_ca") return w.k_ca;
+  return std::numeric_limits<float>::quiet_NaN();
+}
+
 SceneConfig resized_bench_scene(const SceneConfig& base, int particles) {
   SceneConfig sc = base;
   const float s = sc.simulation.particle_spacing;
@@ -98,7 +107,7 @@ std::string validate(const SceneConfig& sc) {
   if (!std::isfinite(length(sim.gravity)))
     return "simulation.gravity: its magnitude overflows 32-bit floats";
   if (sim.threads < 0 || sim.threads > kMaxThreads)
-    return "simulation.threads: expected 0 (all hardware threads) to " +
+    return "simulation.threads: expected a whole number from 0 (all hardware threads) to " +
            std::to_string(kMaxThreads) + ", got " + std::to_string(sim.threads);
   if (!(sim.settle_time >= 0) || !std::isfinite(sim.settle_time))
     return "simulation.settle_time: must be >= 0 s, got " + num(sim.settle_time);

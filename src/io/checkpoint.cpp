@@ -40,7 +40,7 @@ static_assert(field_count<DropConfig>() == 5 && sizeof(DropConfig) == 36,
               "DropConfig changed: update checkpoint.cpp");
 static_assert(field_count<WettingConfig>() == 11 &&
                   sizeof(WettingConfig) ==
-                      40 + sizeof(std::string) + sizeof(std::vector<std::string>),
+                      40 + sizeof(std::string) + sizeof(std::vector<WettingConfig::Given>),
               "WettingConfig changed: update checkpoint.cpp");
 static_assert(sizeof(Vec3) == 12);  // not an aggregate (constructors): three floats, no padding
 
@@ -170,8 +170,11 @@ void put(Writer& w, const WettingConfig& c) {
        {c.k_ift, c.c, c.k_ca, c.band, c.beta, c.colour, c.contact_angle_deg, c.hysteresis_deg})
     w.pod(v);
   w.str(c.material);
-  w.pod(static_cast<std::uint32_t>(c.raw_keys_given.size()));
-  for (const std::string& key : c.raw_keys_given) w.str(key);
+  w.pod(static_cast<std::uint32_t>(c.raw_given.size()));
+  for (const WettingConfig::Given& g : c.raw_given) {
+    w.str(g.key);
+    w.pod(g.value);
+  }
 }
 WettingConfig get_wetting(Reader& r) {
   WettingConfig c;
@@ -182,9 +185,15 @@ WettingConfig get_wetting(Reader& r) {
                    &c.hysteresis_deg})
     *v = r.pod<float>("wetting");
   c.material = r.str("wetting.material");
-  const auto keys = r.pod<std::uint32_t>("wetting.raw_keys_given");
-  if (keys > 5) r.fail("wetting.raw_keys_given: more keys than there are raw constants");
-  for (std::uint32_t k = 0; k < keys; ++k) c.raw_keys_given.push_back(r.str("wetting.raw_key"));
+  const auto keys = r.pod<std::uint32_t>("wetting.raw_given");
+  if (keys > std::size(kRawWettingKeys))
+    r.fail("wetting.raw_given: more constants than a scene can give");
+  for (std::uint32_t k = 0; k < keys; ++k) {
+    WettingConfig::Given g;
+    g.key = r.str("wetting.raw_given");
+    g.value = r.pod<float>("wetting.raw_given");
+    c.raw_given.push_back(std::move(g));
+  }
   return c;
 }
 

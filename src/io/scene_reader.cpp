@@ -542,8 +542,8 @@ WettingConfig read_wetting(const Node& n) {
   get(n, "beta", w.beta);
   get(n, "colour", w.colour);
   get(n, "material", w.material);
-  for (const char* key : {"k_ift", "c", "beta", "colour", "k_ca"})
-    if (n.find(key)) w.raw_keys_given.emplace_back(key);
+  for (const char* key : kRawWettingKeys)
+    if (n.find(key)) w.raw_given.push_back({key, raw_wetting_value(w, key)});
   get_angle(n, "contact_angle_deg", w.contact_angle_deg, 0, 180);
   get_angle(n, "hysteresis_deg", w.hysteresis_deg, 0, 180);
 

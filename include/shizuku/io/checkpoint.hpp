@@ -25,7 +25,7 @@
 
 namespace shizuku::io {
 
-// 2: wetting.colour; 3: metrics.csv's young_laplace_angle column; 4: wetting.raw_keys_given
+// 2: wetting.colour; 3: metrics.csv's young_laplace_angle column; 4: wetting.raw_given
 inline constexpr std::uint32_t kCheckpointVersion = 4;
 
 /// A checkpoint that cannot be used. what() is one line naming the file and the problem.
