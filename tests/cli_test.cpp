@@ -279,7 +279,8 @@ TEST_F(Cli, CalibrateTakesSpacingsForResolutions) {
       {"calibrate --k-ca 0.2 --spacing 2e-5", "--spacing: the 2 mm drop's R/s"},
       {"calibrate --k-ca 0.2 --spacing 4e-4,2e-4", "--k-ca takes one R/s, got 2"},
       {"calibrate --spacing 2e-4 --resolutions 5",
-       "shizuku: --resolutions excludes --spacing (see --help)"},
+       "shizuku: --resolutions excludes --spacing (see shizuku calibrate --help)"},
+      {"calibrate --spacing 2.5e-5 --duration 0", "--duration: must be > 0 s"},  // 40 accepted
   };
   for (const auto& [args, message] : bad) {
     const Result b = run_shizuku(args);

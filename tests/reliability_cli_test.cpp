@@ -157,7 +157,8 @@ TEST_F(Reliability, ASceneWithoutASolidIsNotedAndItsStopIsNotDone) {
   EXPECT_EQ(run({"run", scene, "--out", out("a")}, log_), 3) << log();
   const std::string text = log();
   const std::string note =
-      "the scene has no solid: under gravity its drops fall until they leave the domain";
+      "the scene has no solid: under gravity its drops fall, and a run long enough for them to "
+      "leave the domain stops there as unstable";
   EXPECT_NE(text.find("shizuku: note: " + note), std::string::npos) << text;
   EXPECT_NE(text.find("left the domain"), std::string::npos) << text;
   EXPECT_NE(text.find("stopped after"), std::string::npos) << text;

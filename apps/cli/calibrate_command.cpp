@@ -396,18 +396,16 @@ int calibrate_command(const CalibrateOptions& options) {
     const float radius = incline ? calibration::kInclineRadius : calibration::kExperimentRadius;
     opt.resolutions.clear();
     for (float s : opt.spacings) {
+      // 1 mm / 2.5e-5 m is 40 only up to float rounding: the bounds named are accepted
       const float r = radius / s;
-      if (!(s > 0) || !(r >= 2.0f && r <= 40.0f)) {
+      if (!(s > 0) || !(r >= 2.0f * (1 - 1e-6f) && r <= 40.0f * (1 + 1e-6f))) {
         std::fprintf(stderr,
                      "shizuku: --spacing: the %g mm drop's R/s = radius / S must be from 2 to 40 "
                      "(S from %g to %g m), got S = %g m\n",
                      double(radius) * 1e3, double(radius) / 40.0, double(radius) / 2.0, double(s));
         return kExitBadInput;
       }
-      opt.resolutions.push_back(r);
-      std::printf("shizuku calibrate: spacing %g m is R/s %.4g for the %g mm drop\n", double(s),
-                  double(r), double(radius) * 1e3);
-      std::fflush(stdout);  // before the progress bar on stderr
+      opt.resolutions.push_back(std::clamp(r, 2.0f, 40.0f));
     }
   }
   const int modes = int(!opt.k_ca.empty()) + int(!opt.relaxing_betas.empty()) +
@@ -496,6 +494,12 @@ int calibrate_command(const CalibrateOptions& options) {
       return kExitBadInput;
     }
 
+  for (std::size_t i = 0; i < opt.spacings.size(); ++i)
+    std::printf("spacing %g m is R/s %.4g for the %g mm drop\n", double(opt.spacings[i]),
+                double(opt.resolutions[i]),
+                1e3 * double(opt.k_ca.empty() ? calibration::kExperimentRadius
+                                              : calibration::kInclineRadius));
+  std::fflush(stdout);  // before the progress bar on stderr
   if (!opt.k_ca.empty()) return calibrate_kinetic(opt);
   if (!opt.relaxing_betas.empty() || !opt.relaxing_colours.empty()) return calibrate_relaxing(opt);
   if (opt.k_ift.size() < 2) {

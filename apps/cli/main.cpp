@@ -185,8 +185,10 @@ int main(int argc, char** argv) {
   soak_cmd->add_option("--seed", soak.seed, "Random seed of the drop positions");
 
   // Usage errors read as every other error does: one line, "shizuku: " first.
-  app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return "shizuku: " + std::string(e.what()) + " (see --help)\n";
+  app.failure_message([](const CLI::App* a, const CLI::Error& e) {
+    const auto used = a->get_subcommands();  // the subcommand given, whose --help explains it
+    return "shizuku: " + std::string(e.what()) + " (see shizuku " +
+           (used.empty() ? std::string() : used.front()->get_name() + " ") + "--help)\n";
   });
   try {
     app.parse(argc, argv);

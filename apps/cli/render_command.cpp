@@ -55,13 +55,12 @@ int render_command(const RenderOptions& opt) {
   if (opt.fluid != "blob" && opt.fluid != "mesh")
     return bad("--fluid " + opt.fluid + ": expected blob or mesh");
   const fs::path out(opt.out);
-  if (const std::string why = unwritable_file(opt.out);
-      !why.empty() && why != "is a directory")  // a directory is named below
-    return bad("--out " + opt.out + ": " + why);
   std::error_code ec;
   const fs::file_status out_status = fs::status(out, ec);
   if (fs::exists(out_status) && !fs::is_regular_file(out_status))
     return bad("--out " + opt.out + ": exists and is not a file; expected the PNG to write");
+  if (const std::string why = unwritable_file(opt.out); !why.empty())
+    return bad("--out " + opt.out + ": " + why);
   for (const std::string& other : {opt.input, opt.pov})
     if (!other.empty() && fs::exists(out_status) && fs::equivalent(out, other, ec))
       return bad("--out " + opt.out + ": is the input " + other + "; name another PNG");

@@ -328,9 +328,9 @@ int run_command(const RunOptions& opt) {
     std::vector<std::string> notes = calibration::wetting_notes(w.scene());
     if (w.scene().solids.empty() && length(w.scene().simulation.gravity) > 0 && !loop.allow_outflow)
       notes.emplace_back(
-          "the scene has no solid: under gravity its drops fall until they leave the domain, "
-          "which stops the run as unstable (add a solid, set simulation.gravity to [0, 0, 0] "
-          "for a free drop, or run with --allow-outflow)");
+          "the scene has no solid: under gravity its drops fall, and a run long enough for them "
+          "to leave the domain stops there as unstable (add a solid, or set "
+          "simulation.gravity to [0, 0, 0] for a free drop)");
     for (const std::string& note : notes) std::fprintf(stderr, "shizuku: note: %s\n", note.c_str());
     if (resuming)
       std::fprintf(stderr, "shizuku: resuming at step %lld, t = %.6g s from %s\n",

@@ -47,12 +47,11 @@ int video_command(const VideoOptions& opt) {
   if (const std::string problem = pov_render_problem(st); !povs.empty() && !problem.empty())
     return bad(problem);
   const fs::path out(opt.out);
-  if (const std::string why = unwritable_file(opt.out);
-      !why.empty() && why != "is a directory")  // a directory is named below
-    return bad("--out " + opt.out + ": " + why);
   std::error_code ec;
   if (fs::exists(out, ec) && !fs::is_regular_file(out, ec))
     return bad("--out " + opt.out + ": exists and is not a file; expected the MP4 to write");
+  if (const std::string why = unwritable_file(opt.out); !why.empty())
+    return bad("--out " + opt.out + ": " + why);
   fs::remove(out, ec);  // no stale video survives a failed encoding
   try {
     require_tool("ffmpeg", "ffmpeg");
