@@ -442,6 +442,14 @@ TEST(SceneReaderErrors, BadEnumStrings) {
 }
 
 TEST(SceneReaderErrors, NumbersMustBeFiniteFloatsAndIntegersWhole) {
+  // Too small for a float: it would read as 0, which keys such as viscosity take silently.
+  EXPECT_EQ(parse_error(with_drop(R"("fluid": {"viscosity": 1e-45})")),
+            "scenes/x.json: fluid.viscosity: expected 0 or a number within 32-bit float range "
+            "(magnitude about 1.2e-38 or more), got number 1e-45");
+  EXPECT_EQ(
+      parse(with_drop(R"("fluid": {"viscosity": 0}, "simulation": {"gravity": [0, -0.0, 1e-30]})"))
+          .fluid.viscosity,
+      0.0f);  // 0 itself, -0 and small normal floats are fine
   std::string e = parse_error(with_drop(R"("simulation": {"duration": 1e300})"));
   EXPECT_NE(e.find("simulation.duration: expected a finite number within 32-bit float range"),
             std::string::npos)

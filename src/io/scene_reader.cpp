@@ -392,6 +392,12 @@ float to_float(const Node& n) {
   if (!std::isfinite(static_cast<float>(d))) {
     n.fail("expected a finite number within 32-bit float range, got " + describe(n.j));
   }
+  // ... and one too small for float would turn into 0 there, which some keys take silently.
+  if (d != 0 && std::abs(d) < double(std::numeric_limits<float>::min())) {
+    n.fail(
+        "expected 0 or a number within 32-bit float range (magnitude about 1.2e-38 or more), got " +
+        describe(n.j));
+  }
   return static_cast<float>(d);
 }
 
