@@ -544,8 +544,18 @@ TEST(SceneReaderErrors, NegativeAnglesAreRefusedNotDropped) {
             "scenes/x.json: solids[0].wetting.contact_angle_deg: expected an angle from 0 to 180 "
             "degrees, got number -90");
   e = parse_error(one_solid(R"("wetting": {"contact_angle_deg": 90, "hysteresis_deg": -10})"));
-  EXPECT_NE(e.find("solids[0].wetting.hysteresis_deg: expected an angle from 0 to 180 degrees, "
+  EXPECT_NE(e.find("solids[0].wetting.hysteresis_deg: expected an angle from 0 to 90 degrees, "
                    "got number -10"),
+            std::string::npos)
+      << e;
+  // more hysteresis than 90 deg is refused by the reader, named as the user wrote it
+  e = parse_error(one_solid(R"("wetting": {"contact_angle_deg": 90, "hysteresis_deg": 120})"));
+  EXPECT_NE(e.find("hysteresis_deg: expected an angle from 0 to 90 degrees, got number 120"),
+            std::string::npos)
+      << e;
+  e = parse_error(one_solid(R"("wetting": {"advancing_deg": 170, "receding_deg": 20})"));
+  EXPECT_NE(e.find("solids[0].wetting.advancing_deg: at most 90 degrees above receding_deg (the "
+                   "hysteresis asked), got number 170 against number 20"),
             std::string::npos)
       << e;
   e = parse_error(one_solid(R"("wetting": {"contact_angle_deg": 181})"));

@@ -551,7 +551,8 @@ WettingConfig read_wetting(const Node& n) {
   for (const char* key : kRawWettingKeys)
     if (n.find(key)) w.raw_given.push_back({key, raw_wetting_value(w, key)});
   get_angle(n, "contact_angle_deg", w.contact_angle_deg, 0, 180);
-  get_angle(n, "hysteresis_deg", w.hysteresis_deg, 0, 180);
+  // 90 at most, as calibration::resolve_degrees takes it (no kinetic term holds near that)
+  get_angle(n, "hysteresis_deg", w.hysteresis_deg, 0, 90);
 
   // Advancing/receding is another way to state (angle, hysteresis). The config keeps only the
   // latter pair, so inconsistent or partial input has to be caught here: afterwards a negative
@@ -577,6 +578,10 @@ WettingConfig read_wetting(const Node& n) {
       rec.fail("expected an angle from 0 to 180 degrees, got " + describe(rec.j));
     if (advancing < receding) {
       adv.fail("must be >= receding_deg (" + describe(adv.j) + " < " + describe(rec.j) + ")");
+    }
+    if (advancing - receding > 90) {
+      adv.fail("at most 90 degrees above receding_deg (the hysteresis asked), got " +
+               describe(adv.j) + " against " + describe(rec.j));
     }
     if (!n.find("contact_angle_deg")) w.contact_angle_deg = 0.5f * (advancing + receding);
     w.hysteresis_deg = advancing - receding;
