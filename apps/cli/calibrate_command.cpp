@@ -391,9 +391,10 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
 
 int calibrate_command(const CalibrateOptions& options) {
   CalibrateOptions opt = options;
-  if (!opt.spacings.empty()) {  // --spacing S: R/s of the experiment's drop
-    const bool incline = !opt.k_ca.empty();
-    const float radius = incline ? calibration::kInclineRadius : calibration::kExperimentRadius;
+  // --spacing S names R/s = radius / S of the experiment's drop: the incline's with --k-ca
+  const float radius =
+      opt.k_ca.empty() ? calibration::kExperimentRadius : calibration::kInclineRadius;
+  if (!opt.spacings.empty()) {
     opt.resolutions.clear();
     for (float s : opt.spacings) {
       // 1 mm / 2.5e-5 m is 40 only up to float rounding: the bounds named are accepted
@@ -496,9 +497,7 @@ int calibrate_command(const CalibrateOptions& options) {
 
   for (std::size_t i = 0; i < opt.spacings.size(); ++i)
     std::printf("spacing %g m is R/s %.4g for the %g mm drop\n", double(opt.spacings[i]),
-                double(opt.resolutions[i]),
-                1e3 * double(opt.k_ca.empty() ? calibration::kExperimentRadius
-                                              : calibration::kInclineRadius));
+                double(opt.resolutions[i]), 1e3 * double(radius));
   std::fflush(stdout);  // before the progress bar on stderr
   if (!opt.k_ca.empty()) return calibrate_kinetic(opt);
   if (!opt.relaxing_betas.empty() || !opt.relaxing_colours.empty()) return calibrate_relaxing(opt);
