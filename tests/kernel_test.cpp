@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "shizuku/vec3.hpp"
 #include "surface_tension/akinci2013.hpp"
@@ -81,6 +82,30 @@ TEST(Akinci2013, CohesionMomentsMatchQuadrature) {
   // Repulsive core, attractive shell, peak attraction at q = 1/2.
   EXPECT_LT(akinci2013::cohesion_kernel_h3(0.1f), 0.0f);
   EXPECT_NEAR(akinci2013::cohesion_kernel_h3(0.5f), akinci2013::kCohesionPeak, 1e-6f);
+}
+
+TEST(Akinci2013, LongerCohesionKeepsItsTensionAndLowersItsInternalPressure) {
+  // A pair force F(r) in a medium of number density 1/s^3 has the Kirkwood-Buff tension
+  // (pi / 8) Int r^4 F dr / s^6 and the virial pressure (2 pi / 3) Int r^3 F dr / s^6. With
+  // support a s and cohesion_range_factor(a) the tension is gamma at every a, and the pressure
+  // is cohesive_pressure(gamma, s, a). Units: gamma = s = 1, F in gamma s.
+  const double pi = std::numbers::pi;
+  for (float a : {2.0f, 2.5f, 3.0f, 4.0f}) {
+    double tension = 0, pressure = 0;
+    const int n = 200000;
+    for (int i = 0; i < n; ++i) {
+      const double r = a * (i + 0.5) / n, dr = double(a) / n;
+      const double f = akinci2013::cohesion_range_factor(a) *
+                       akinci2013::cohesion_force(static_cast<float>(r / a));
+      tension += pi / 8 * r * r * r * r * f * dr;
+      pressure += 2 * pi / 3 * r * r * r * f * dr;
+    }
+    EXPECT_NEAR(tension, 1.0, 1e-4) << "range " << a;
+    EXPECT_NEAR(pressure, akinci2013::cohesive_pressure(1.0f, 1.0f, a), 1e-4) << "range " << a;
+  }
+  EXPECT_FLOAT_EQ(akinci2013::cohesion_range_factor(2), 1.0f);
+  EXPECT_NEAR(akinci2013::cohesive_pressure(1, 1, 3), akinci2013::cohesive_pressure(1, 1) * 2 / 3,
+              1e-6);
 }
 
 TEST(Akinci2013, AdhesionKernelIsFiniteNearItsEdges) {

@@ -127,6 +127,24 @@ TEST(FreeDrop, RelaxingLiquidRoundsAHemisphereIntoASphere) {
   EXPECT_LT(std::sqrt(2 * w.kinetic_energy() / w.total_mass()), 0.01) << "rms speed [m/s]";
 }
 
+TEST(FreeDrop, LongerCohesionRoundsAHemisphereIntoASphere) {
+  // The default liquid's pair cohesion, at the same Kirkwood-Buff tension, reaching 3 s instead
+  // of the kernel's 2 s (fluid.cohesion_range): the free 1 mm hemisphere that the 2 s cohesion
+  // freezes at 2.2 overshoots to 0.6 within 5 ms and is round (0.93-0.94) from 20 ms on.
+  FluidConfig longer;
+  longer.cohesion_range = 3;
+  World w(free_hemisphere(longer)), two(free_hemisphere(FluidConfig{}));
+  auto aspect = [](const World& x) { return hemisphere_aspect(x.fluid()); };
+  EXPECT_NEAR(aspect(w), 3.3, 0.1);
+  testing::run_until(w, 0.005);
+  EXPECT_LT(aspect(w), 1.0) << "overshoots within a few ms";
+  testing::run_until(w, 0.05);
+  EXPECT_NEAR(aspect(w), 1.0, 0.1) << "and is round";
+  EXPECT_LT(std::sqrt(2 * w.kinetic_energy() / w.total_mass()), 0.01) << "rms speed [m/s]";
+  testing::run_until(two, 0.05);
+  EXPECT_GT(aspect(two), 2.0) << "where the 2 s cohesion holds the hemisphere";
+}
+
 TEST(FreeDrop, CurvatureTermConservesAngularMomentum) {
   // The curvature term in its central form (docs/models.md): the relaxing hemisphere's angular
   // momentum about its centroid, relative to sum |r| |v|, stays at round-off (5e-7 over

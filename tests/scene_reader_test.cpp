@@ -183,6 +183,17 @@ TEST(SceneReader, FluidSection) {
   EXPECT_FLOAT_EQ(FluidConfig{}.cohesion, 1.0f) << "the default";
   const std::string e = parse_error(with_drop(R"("fluid": {"cohesion": -1})"));
   EXPECT_NE(e.find("fluid.cohesion: must be in [0, 10], got -1"), std::string::npos) << e;
+  EXPECT_FLOAT_EQ(s.fluid.cohesion_range, 2.0f) << "the default, the kernel's h";
+  EXPECT_FLOAT_EQ(parse(with_drop(R"("fluid": {"cohesion_range": 3})")).fluid.cohesion_range, 3);
+  for (const char* bad : {"1.5", "4.5"}) {
+    const std::string r =
+        parse_error(with_drop(std::string(R"("fluid": {"cohesion_range": )") + bad + "}"));
+    EXPECT_NE(
+        r.find(std::string("fluid.cohesion_range: must be in [2, 4] particle spacings, got ") +
+               bad),
+        std::string::npos)
+        << r;
+  }
   EXPECT_FLOAT_EQ(s.fluid.surface_tension, 0.07f);
   EXPECT_FLOAT_EQ(s.fluid.viscosity, 0.002f);
   EXPECT_FLOAT_EQ(s.fluid.artificial_viscosity, 0.1f);

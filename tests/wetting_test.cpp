@@ -650,6 +650,18 @@ TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
   EXPECT_NE(e.find("the k_ift table is measured at fluid.cohesion 1 and fluid.curvature 0"),
             std::string::npos)
       << e;
+  // Both tables are measured with the cohesion reaching the kernel's h = 2 s.
+  FluidConfig longer;
+  longer.cohesion_range = 3;
+  e = error(c, longer);
+  EXPECT_NE(e.find("the angle tables are measured with fluid.cohesion_range 2, got 3 (give k_ift "
+                   "and beta)"),
+            std::string::npos)
+      << e;
+  other = fluid;
+  other.cohesion_range = 2.5f;
+  e = error(w, other);
+  EXPECT_NE(e.find("fluid.cohesion_range 2, got 2.5 (or give beta)"), std::string::npos) << e;
   WettingConfig none = w;
   none.model = WettingModel::kNone;
   EXPECT_NE(error(none, fluid).find("none model"), std::string::npos);

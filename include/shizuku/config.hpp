@@ -145,12 +145,22 @@ struct FluidConfig {
   /// cohesion's Kirkwood-Buff tension; the cohesion alone gives the liquid a yield stress
   /// (docs/calibration.md). The relaxing liquid uses 0.5 with curvature 0.19.
   float cohesion = 1.0f;
+  /// Support of the Akinci 2013 cohesion in particle spacings [-], 2 (the SPH kernel's h) to
+  /// kMaxCohesionRange, at the same tension (the force scaled by (2 / range)^5). At 3 the free
+  /// hemisphere that the default liquid freezes rounds into a sphere; the angle tables are
+  /// measured at 2, so angles in degrees need 2 (docs/models.md).
+  float cohesion_range = 2.0f;
   /// Weight of the Akinci 2013 curvature term relative to gamma s [-], projected on the pair
   /// direction (central). Off by default (docs/models.md).
   float curvature = 0.0f;
   /// XSPH velocity averaging epsilon [-] (Monaghan 1989), applied as a viscosity; 0 = off.
   float xsph = 0.0f;
 };
+
+/// The kernel's support in spacings (h = 2 s), where the cohesion reaches by default, and the
+/// farthest fluid.cohesion_range (the neighbour grid's cells are one spacing: four cells).
+inline constexpr float kKernelSupportInSpacings = 2.0f;
+inline constexpr float kMaxCohesionRange = 4.0f;
 
 /// Cohesion and curvature weights of the relaxing liquid, which its beta table is measured at.
 /// With half the cohesion, the curvature weight sets the tension a puddle feels: 0.19 carries

@@ -579,6 +579,10 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
   if (w.hysteresis_deg > 90)
     return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg; expected 0 to 90";
   const bool relaxing = fluid.liquid == LiquidModel::kRelaxing;
+  if (fluid.cohesion_range != kKernelSupportInSpacings)
+    return key + ".contact_angle_deg: the angle tables are measured with fluid.cohesion_range " +
+           num(kKernelSupportInSpacings) + ", got " + num(fluid.cohesion_range) +
+           (relaxing ? " (or give beta)" : " (give k_ift and beta)");
   if (relaxing) {  // beta sets the angle of both models; the Abe force is off (k_ift 0)
     if (w.model == WettingModel::kNone)
       return key + ".contact_angle_deg: the none model has no adhesion to set an angle with";

@@ -133,6 +133,9 @@ std::string validate(const SceneConfig& sc) {
     return "fluid.sound_speed: must be \"auto\" or > 0 m/s, got " + num(fl.sound_speed);
   if (!(fl.cohesion >= 0 && fl.cohesion <= 10))
     return "fluid.cohesion: must be in [0, 10], got " + num(fl.cohesion);
+  if (!(fl.cohesion_range >= kKernelSupportInSpacings && fl.cohesion_range <= kMaxCohesionRange))
+    return "fluid.cohesion_range: must be in [" + num(kKernelSupportInSpacings) + ", " +
+           num(kMaxCohesionRange) + "] particle spacings, got " + num(fl.cohesion_range);
   if (!(fl.curvature >= 0)) return "fluid.curvature: must be >= 0, got " + num(fl.curvature);
   if (!(fl.xsph >= 0 && fl.xsph <= 1)) return "fluid.xsph: must be in [0, 1], got " + num(fl.xsph);
 

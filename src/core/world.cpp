@@ -255,6 +255,7 @@ struct World::Impl {
   void phase_density();
   void phase_normals();
   void phase_forces(float dt);
+  void add_long_range_cohesion();
   void phase_kinetic(float dt);
   /// Sum of unit(x_j - x_i) over i's fluid neighbours: the direction of the Abe force on i
   /// (valid from phase_density until the positions change).
@@ -401,7 +402,8 @@ World::Impl::Impl(const SceneConfig& sc) : scene(sc) {
     throw std::invalid_argument(
         "simulation.gravity, fluid.density, fluid.surface_tension, fluid.sound_speed: the sound "
         "speed they give, or its stiffness rho0 c_s^2 / 7, overflows 32-bit floats");
-  k.cohesion_pressure = scene.fluid.cohesion * akinci2013::cohesive_pressure(gamma, s);
+  k.cohesion_pressure =
+      scene.fluid.cohesion * akinci2013::cohesive_pressure(gamma, s, scene.fluid.cohesion_range);
   k.adhesion_pressure =
       adhesion_balance_pressure(kernel, s, k.boundary_spacing, k.rho0, k.mass, gamma);
   k.capillary_dt = gamma > 0
@@ -728,7 +730,10 @@ void World::Impl::phase_forces(float dt) {
   const float gs_over_m = gamma * s * inv_m;  // a force of gamma s as an acceleration
   const float inv_s3 = 1.0f / (s * s * s);
   const float curv = gs_over_m * scene.fluid.curvature;
-  const float coh_scale = gs_over_m * scene.fluid.cohesion;  // the cohesion pair force per gamma s
+  // The cohesion pair force per gamma s, in the pair loop below where it reaches h; a longer
+  // one is added by add_long_range_cohesion.
+  const bool long_cohesion = scene.fluid.cohesion_range != kKernelSupportInSpacings;
+  const float coh_scale = long_cohesion ? 0.0f : gs_over_m * scene.fluid.cohesion;
   // XSPH (Monaghan 1989) as a velocity-averaging viscosity, a_i += (eps/dt) sum_j V_ij
   // (v_j - v_i) W_ij: it damps particle-scale relative motion and leaves bulk flow alone.
   const float xsph = dt > 0 ? scene.fluid.xsph / dt : 0.0f;
@@ -885,6 +890,45 @@ void World::Impl::phase_forces(float dt) {
       f.ay[i] = body.y + ay + fy * inv_m;
       f.az[i] = body.z + az + fz * inv_m;
     }
+  }
+  if (long_cohesion) add_long_range_cohesion();
+}
+
+// The Akinci 2013 cohesion with a support of a s beyond the kernel's h = 2 s
+// (fluid.cohesion_range): the same pair force in q = r / (a s), scaled by (2 / a)^5 so that gamma
+// stays its Kirkwood-Buff tension. The fluid grid's cells are one spacing, so ceil(a) cells on
+// each side hold every neighbour; each particle sums its own in the grid's fixed order.
+void World::Impl::add_long_range_cohesion() {
+  const auto n = static_cast<std::int64_t>(f.size());
+  const float range = scene.fluid.cohesion_range, s = k.spacing, rho0 = k.rho0;
+  const float hc = range * s, hc2 = hc * hc, inv_hc = 1.0f / hc;
+  const float scale = scene.fluid.surface_tension * s / k.mass * scene.fluid.cohesion *
+                      akinci2013::cohesion_range_factor(range);
+  const int reach = static_cast<int>(std::ceil(hc / fluid_grid.cell_size() - 1e-4f));
+#pragma omp parallel for schedule(static) num_threads(thread_count())
+  for (std::int64_t ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    const float *px = f.x.data(), *py = f.y.data(), *pz = f.z.data(), *rho = f.density.data();
+    const float xi = px[i], yi = py[i], zi = pz[i], rhoi = rho[i];
+    float ax = 0, ay = 0, az = 0;
+    fluid_grid.for_each_range_within(xi, yi, zi, reach, [&](uint32_t j0, uint32_t j1) {
+#pragma omp simd reduction(+ : ax, ay, az)
+      for (uint32_t j = j0; j < j1; ++j) {
+        const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+        const float r2 = dx * dx + dy * dy + dz * dz;
+        const bool within = r2 < hc2 && j != i;
+        const float r = within ? std::sqrt(r2) : hc;  // outside: any r > 0, weighted by zero
+        const float kij = 2.0f * rho0 / (rhoi + rho[j]);
+        const float coh =
+            within ? -kij * scale * akinci2013::cohesion_force_in(r * inv_hc) / r : 0.0f;
+        ax += coh * dx;
+        ay += coh * dy;
+        az += coh * dz;
+      }
+    });
+    f.ax[i] += ax;
+    f.ay[i] += ay;
+    f.az[i] += az;
   }
 }
 

@@ -517,7 +517,7 @@ SimulationConfig read_simulation(const Node& n) {
 
 FluidConfig read_fluid(const Node& n) {
   check_keys(n, {"liquid", "density", "surface_tension", "viscosity", "artificial_viscosity",
-                 "sound_speed", "cohesion", "curvature", "xsph"});
+                 "sound_speed", "cohesion", "cohesion_range", "curvature", "xsph"});
   FluidConfig f;
   get_enum(n, "liquid", f.liquid,
            {{"cohesive", LiquidModel::kCohesive}, {"relaxing", LiquidModel::kRelaxing}});
@@ -528,6 +528,7 @@ FluidConfig read_fluid(const Node& n) {
   get(n, "artificial_viscosity", f.artificial_viscosity);
   get_or_auto(n, "sound_speed", f.sound_speed);
   get(n, "cohesion", f.cohesion);
+  get(n, "cohesion_range", f.cohesion_range);
   get(n, "curvature", f.curvature);
   get(n, "xsph", f.xsph);
   return f;

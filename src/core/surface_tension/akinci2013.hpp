@@ -18,6 +18,9 @@
 //    surface tension sigma = (pi n^2 / 8) kappa Int r^4 C(r) dr  (Kirkwood-Buff, g(r) = 1), so
 //      kappa C(r) = gamma s c(q) / (4 pi I_q),  c = h^3 C,  I_q = Int_0^1 q^4 c(q) dq
 //    for h = 2 s; the pair force is  F_coh_ij = - gamma s c(q) / (4 pi I_q) x_ij / |x_ij|.
+//    The cohesion may reach further than the SPH kernel (fluid.cohesion_range, a s with a > 2;
+//    docs/models.md): with q = r / (a s) the same tension needs (2 / a)^5 of that force, and
+//    its internal pressure is 2 / a of the h = 2 s one.
 //  - curvature: F_curv_ij = - gamma s (n_i - n_j)  (m_i replaced by the length s).
 //  - adhesion: F_adh_ib = - beta S gamma s (Psi_b / (rho0 s^3)) (c_max / a_max) a(q) x_ib/|x_ib|
 //    with S = kAdhesionScale chosen so that beta = 1 is where complete wetting begins
@@ -61,13 +64,22 @@ inline float cohesion_force_in(float q) {
   return (k * scale) * (q > 0.5f ? t3q3 : 2.0f * t3q3 - 1.0f / 64.0f);
 }
 
+/// The factor on cohesion_force(r / (a s)) that keeps gamma the Kirkwood-Buff tension of a
+/// cohesion of support a s: sigma ~ a^5 Int q^4 F dq, so (2 / a)^5 (1 for the kernel's h = 2 s).
+inline float cohesion_range_factor(float range_in_spacings) {
+  const float k = 2.0f / range_in_spacings;
+  return k * k * k * k * k;
+}
+
 /// I_3 = Int_0^1 q^3 c(q) dq, for the virial (internal) pressure of the cohesion.
 inline constexpr float kCohesionMoment3 = 0.011723467f;
 
 /// Internal pressure [Pa] of the cohesion in a uniform bulk of spacing s (virial theorem,
-/// g(r) = 1): P = (2 pi n^2 / 3) Int r^3 F(r) dr = (8/3) (I_3 / I_q) gamma / s for h = 2 s.
-inline float cohesive_pressure(float gamma, float spacing) {
-  return (8.0f / 3.0f) * (kCohesionMoment3 / kCohesionMoment) * gamma / spacing;
+/// g(r) = 1): P = (2 pi n^2 / 3) Int r^3 F(r) dr = (8/3) (I_3 / I_q) gamma / s for h = 2 s, and
+/// 2 / a of that for a support of a s at the same tension.
+inline float cohesive_pressure(float gamma, float spacing, float range_in_spacings = 2.0f) {
+  return (8.0f / 3.0f) * (kCohesionMoment3 / kCohesionMoment) * gamma / spacing *
+         (2.0f / range_in_spacings);
 }
 
 /// a(q) = A(r) h^3 = 0.007 (-4 q^2 + 6 q - 2)^(1/4) for 1/2 < q <= 1.
