@@ -213,6 +213,9 @@ TEST_F(Cli, GoodRunWritesTheResultFiles) {
   EXPECT_TRUE(s["notes"].empty()) << "the default liquid and plate have nothing to note";
   EXPECT_NEAR(s["sim_time"].get<double>(), 0.006, 1e-6);  // --set took effect
   EXPECT_FALSE(s.contains("stale"));
+  const auto& k = s["constants"];
+  EXPECT_NEAR(k["cohesion_radius"].get<double>(), 2 * k["spacing"].get<double>(), 1e-9)
+      << "the cohesion reaches the kernel's h by default";
   // metrics.csv: header + frames at 0, 0.002, 0.004, 0.006.
   std::ifstream csv(out / "metrics.csv");
   std::string line;

@@ -430,6 +430,7 @@ int run_command(const RunOptions& opt) {
           {"constants",
            {{"spacing", k.spacing},
             {"support_radius", k.h},
+            {"cohesion_radius", w.scene().fluid.cohesion_range * k.spacing},
             {"particle_mass", k.mass},
             {"sound_speed", k.sound_speed},
             {"cohesion_pressure", k.cohesion_pressure},
