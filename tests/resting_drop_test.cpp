@@ -130,7 +130,7 @@ TEST(FreeDrop, RelaxingLiquidRoundsAHemisphereIntoASphere) {
 TEST(FreeDrop, LongerCohesionRoundsAHemisphereIntoASphere) {
   // The default liquid's pair cohesion, at the same Kirkwood-Buff tension, reaching 3 s instead
   // of the kernel's 2 s (fluid.cohesion_range): the free 1 mm hemisphere that the 2 s cohesion
-  // freezes at 2.2 overshoots to 0.6 within 5 ms and is round (0.93-0.94) from 20 ms on.
+  // freezes at 2.2 overshoots to 0.6 within 5 ms and is round (0.93-0.97) from 20 ms on.
   FluidConfig longer;
   longer.cohesion_range = 3;
   World w(free_hemisphere(longer)), two(free_hemisphere(FluidConfig{}));

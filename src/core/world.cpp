@@ -897,7 +897,9 @@ void World::Impl::phase_forces(float dt) {
 // The Akinci 2013 cohesion with a support of a s beyond the kernel's h = 2 s
 // (fluid.cohesion_range): the same pair force in q = r / (a s), scaled by (2 / a)^5 so that gamma
 // stays its Kirkwood-Buff tension. The fluid grid's cells are one spacing, so ceil(a) cells on
-// each side hold every neighbour; each particle sums its own in the grid's fixed order.
+// each side hold every neighbour. Each particle gathers those candidates in the grid's fixed
+// order and sums them in blocks of 16 lanes (vectorised; i itself and the padding weighted 0),
+// the lanes added in lane order: the same float result for any thread count.
 void World::Impl::add_long_range_cohesion() {
   const auto n = static_cast<std::int64_t>(f.size());
   const float range = scene.fluid.cohesion_range, s = k.spacing, rho0 = k.rho0;
@@ -905,30 +907,44 @@ void World::Impl::add_long_range_cohesion() {
   const float scale = scene.fluid.surface_tension * s / k.mass * scene.fluid.cohesion *
                       akinci2013::cohesion_range_factor(range);
   const int reach = static_cast<int>(std::ceil(hc / fluid_grid.cell_size() - 1e-4f));
-#pragma omp parallel for schedule(static) num_threads(thread_count())
-  for (std::int64_t ii = 0; ii < n; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
+#pragma omp parallel num_threads(thread_count())
+  {
     const float *px = f.x.data(), *py = f.y.data(), *pz = f.z.data(), *rho = f.density.data();
-    const float xi = px[i], yi = py[i], zi = pz[i], rhoi = rho[i];
-    float ax = 0, ay = 0, az = 0;
-    fluid_grid.for_each_range_within(xi, yi, zi, reach, [&](uint32_t j0, uint32_t j1) {
-#pragma omp simd reduction(+ : ax, ay, az)
-      for (uint32_t j = j0; j < j1; ++j) {
-        const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
-        const float r2 = dx * dx + dy * dy + dz * dz;
-        const bool within = r2 < hc2 && j != i;
-        const float r = within ? std::sqrt(r2) : hc;  // outside: any r > 0, weighted by zero
-        const float kij = 2.0f * rho0 / (rhoi + rho[j]);
-        const float coh =
-            within ? -kij * scale * akinci2013::cohesion_force_in(r * inv_hc) / r : 0.0f;
-        ax += coh * dx;
-        ay += coh * dy;
-        az += coh * dz;
+    std::vector<uint32_t> cand;
+#pragma omp for schedule(static)
+    for (std::int64_t ii = 0; ii < n; ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      const float xi = px[i], yi = py[i], zi = pz[i], rhoi = rho[i];
+      cand.clear();
+      fluid_grid.for_each_range_within(xi, yi, zi, reach, [&](uint32_t j0, uint32_t j1) {
+        for (uint32_t j = j0; j < j1; ++j) cand.push_back(j);
+      });
+      const int count = static_cast<int>(cand.size());
+      cand.resize(static_cast<std::size_t>(count) + 16);
+      const int padded = pad_list(cand.data(), count, i);
+      const uint32_t* list = cand.data();
+      const auto ui = static_cast<int32_t>(i);
+      float lax[16] = {}, lay[16] = {}, laz[16] = {};
+      for (int q0 = 0; q0 < padded; q0 += 16) {
+#pragma omp simd
+        for (int l = 0; l < 16; ++l) {
+          const auto j = static_cast<int32_t>(list[q0 + l]);  // signed: a dword gather
+          const float dx = xi - px[j], dy = yi - py[j], dz = zi - pz[j];
+          const float r2 = dx * dx + dy * dy + dz * dz;
+          const bool within = r2 < hc2 && j != ui;
+          const float r = within ? std::sqrt(r2) : hc;  // outside: any r > 0, weighted by zero
+          const float kij = 2.0f * rho0 / (rhoi + rho[j]);
+          const float coh =
+              within ? -kij * scale * akinci2013::cohesion_force_in(r * inv_hc) / r : 0.0f;
+          lax[l] += coh * dx;
+          lay[l] += coh * dy;
+          laz[l] += coh * dz;
+        }
       }
-    });
-    f.ax[i] += ax;
-    f.ay[i] += ay;
-    f.az[i] += az;
+      f.ax[i] += lane_sum(lax);
+      f.ay[i] += lane_sum(lay);
+      f.az[i] += lane_sum(laz);
+    }
   }
 }
 
