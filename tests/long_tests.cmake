@@ -17,7 +17,7 @@ endfunction()
 # (scripts/sanitize.sh leaves them out under ASan, where they cost 4-5x as much) and that COST,
 # so `ctest -j` starts them first instead of ending on one of them while the other core idles.
 # CTest ignores a name that is not in the suite; the test `long_tests_names` fails on one
-# (`ctest -N -L long` lists 19 tests).
+# (`ctest -N -L long` lists 20 tests).
 set(shizuku_long_tests
   KineticContactAngle.PinsADropUnderAGentlePushThatSlidesWithoutIt 115
   Abe2009.ContactAngleGrowsWithKift 80
@@ -32,6 +32,7 @@ set(shizuku_long_tests
   RelaxingLiquid.KineticTermResistsSlidingWithoutTheAbeForce 37
   FreeDrop.RelaxingLiquidRoundsAHemisphereIntoASphere 24
   FreeDrop.LongerCohesionRoundsAHemisphereIntoASphere 14
+  LongerCohesion.PuddleHasTheYoungLaplaceShapeOfTheMillimetreDropsAngle 31
   ViewerHeadless.SkippingBuriedParticlesChangesAlmostNoPixel 24
   KineticContactAngle.SplitsTheAnglesOfAPushedTwoMillimetreDrop 17
   RelaxingLiquid.FootAt75DegHasTheYoungLaplaceShapeAt1200Particles 20

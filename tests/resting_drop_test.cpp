@@ -5,10 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 #include "drop_fixture.hpp"
 #include "shizuku/io/scene_reader.hpp"
+#include "shizuku/young_laplace.hpp"
 
 namespace shizuku {
 namespace {
@@ -143,6 +145,31 @@ TEST(FreeDrop, LongerCohesionRoundsAHemisphereIntoASphere) {
   EXPECT_LT(std::sqrt(2 * w.kinetic_energy() / w.total_mass()), 0.01) << "rms speed [m/s]";
   testing::run_until(two, 0.05);
   EXPECT_GT(aspect(two), 2.0) << "where the 2 s cohesion holds the hemisphere";
+}
+
+TEST(LongerCohesion, PuddleHasTheYoungLaplaceShapeOfTheMillimetreDropsAngle) {
+  // scenes/long_cohesion_puddle.json: the cohesion reaching 3 s at weight 2.2 with the relaxing
+  // liquid's wall, beta 1.98, and a 6.1 mm drop (Bo 5) at R/s 6.6. Its angle is the one this
+  // liquid gives a 1 mm drop at the same R/s (130.3 deg by the Young-Laplace fit at 0.15 s,
+  // 2026-12-25). The puddle then has the height and footprint of the Young-Laplace drop of that
+  // angle, within 3.5 %. The 2 s cohesion's drops of this size end 2.9-3.0 mm high whatever
+  // angle is asked (docs/calibration.md).
+  const SceneConfig puddle =
+      io::load_scene(std::string(SHIZUKU_SOURCE_DIR) + "/scenes/long_cohesion_puddle.json");
+  SceneConfig small = calibration::experiment(6.6f, 0.0f, 1.98f, 15.0f);
+  small.fluid = puddle.fluid;
+  World drop(small), big(puddle);
+  run_until(drop, 0.15);  // both settled from 0.1 s on
+  run_until(big, 0.4);
+  const float angle = drop.measure().young_laplace_angle;
+  EXPECT_NEAR(angle, 132, 5) << "the 1 mm drop";
+  const DropMetrics m = big.measure();
+  std::printf("1 mm drop: %.1f deg; puddle: height %.3f mm, footprint %.3f mm\n", double(angle),
+              1e3 * m.height, 1e3 * m.footprint_radius);
+  const auto ref = reference::young_laplace(m.volume, angle, testing::kWaterCapillaryLength, 1e-2);
+  EXPECT_NEAR(m.height / ref.height, 1.0, 0.06) << m.height << " m against " << ref.height;
+  EXPECT_NEAR(m.footprint_radius / ref.footprint_radius, 1.0, 0.06)
+      << m.footprint_radius << " m against " << ref.footprint_radius;
 }
 
 TEST(FreeDrop, CurvatureTermConservesAngularMomentum) {

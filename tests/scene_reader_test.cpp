@@ -824,7 +824,7 @@ TEST(SceneReader, EveryBundledSceneLoadsAndBuildsItsWorld) {
       EXPECT_NEAR(w.scene().solids[0].wetting.k_ca, 0.25f, 0.01f);
     }
   }
-  EXPECT_GE(scenes, 9) << "the README lists nine scenes";
+  EXPECT_GE(scenes, 10) << "the README lists ten scenes";
 }
 
 }  // namespace
