@@ -33,13 +33,7 @@ void expect_same_fluid(const World& a, const World& b) {
 }
 
 SceneConfig pushed_drop() {
-  testing::DropOnPlate cfg;
-  cfg.particles = 150;
-  cfg.wetting.k_ift = 0.5f;
-  cfg.wetting.k_ca = 0.5f;
-  SceneConfig sc = cfg.scene();
-  sc.forces.push_back({{-3.0f, 0, 0}, 0.0f, 1e30f});
-  return sc;
+  return testing::pushed_drop(150);
 }
 
 /// The live edits a viewer or the rain soak makes: all of them must survive a checkpoint.

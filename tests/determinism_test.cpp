@@ -29,12 +29,7 @@ void expect_one_and_two_threads_agree(World& one, World& two, int steps) {
 }
 
 TEST(Determinism, OneAndTwoThreadsAreBitwiseIdentical) {
-  testing::DropOnPlate cfg;
-  cfg.particles = 400;
-  cfg.wetting.k_ift = 0.5f;
-  cfg.wetting.k_ca = 0.5f;
-  SceneConfig sc = cfg.scene();
-  sc.forces.push_back({{-3.0f, 0, 0}, 0.0f, 1e30f});
+  const SceneConfig sc = testing::pushed_drop(400);
   World one(sc), two(sc);
   expect_one_and_two_threads_agree(one, two, 300);
   const FluidParticles &a = one.fluid(), &b = two.fluid();

@@ -45,6 +45,18 @@ struct DropOnPlate {
   }
 };
 
+/// The DropOnPlate drop of `particles` with raw k_ift and k_ca 0.5, pushed along -x at 3 m/s^2
+/// from the start: every wetting model and the user force at work (determinism, checkpoints).
+inline SceneConfig pushed_drop(int particles) {
+  DropOnPlate cfg;
+  cfg.particles = particles;
+  cfg.wetting.k_ift = 0.5f;
+  cfg.wetting.k_ca = 0.5f;
+  SceneConfig sc = cfg.scene();
+  sc.forces.push_back({{-3.0f, 0, 0}, 0.0f, 1e30f});
+  return sc;
+}
+
 /// Capillary length of water, sqrt(gamma / (rho g)) [m]: the Young-Laplace references' l_c.
 inline const double kWaterCapillaryLength = std::sqrt(0.0728 / (1000 * 9.81));
 
