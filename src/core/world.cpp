@@ -255,7 +255,7 @@ struct World::Impl {
   void phase_density();
   void phase_normals();
   void phase_forces(float dt);
-  void add_long_range_cohesion();
+  void add_long_range_cohesion(float cohesion_accel);
   void phase_kinetic(float dt);
   /// Sum of unit(x_j - x_i) over i's fluid neighbours: the direction of the Abe force on i
   /// (valid from phase_density until the positions change).
@@ -733,7 +733,8 @@ void World::Impl::phase_forces(float dt) {
   // The cohesion pair force per gamma s, in the pair loop below where it reaches h; a longer
   // one is added by add_long_range_cohesion.
   const bool long_cohesion = scene.fluid.cohesion_range != kKernelSupportInSpacings;
-  const float coh_scale = long_cohesion ? 0.0f : gs_over_m * scene.fluid.cohesion;
+  const float cohesion = gs_over_m * scene.fluid.cohesion;
+  const float coh_scale = long_cohesion ? 0.0f : cohesion;
   // XSPH (Monaghan 1989) as a velocity-averaging viscosity, a_i += (eps/dt) sum_j V_ij
   // (v_j - v_i) W_ij: it damps particle-scale relative motion and leaves bulk flow alone.
   const float xsph = dt > 0 ? scene.fluid.xsph / dt : 0.0f;
@@ -891,7 +892,7 @@ void World::Impl::phase_forces(float dt) {
       f.az[i] = body.z + az + fz * inv_m;
     }
   }
-  if (long_cohesion) add_long_range_cohesion();
+  if (long_cohesion) add_long_range_cohesion(cohesion);
 }
 
 // The Akinci 2013 cohesion with a support of a s beyond the kernel's h = 2 s
@@ -899,13 +900,13 @@ void World::Impl::phase_forces(float dt) {
 // stays its Kirkwood-Buff tension. The fluid grid's cells are one spacing, so ceil(a) cells on
 // each side hold every neighbour. Each particle gathers those candidates in the grid's fixed
 // order and sums them in blocks of 16 lanes (vectorised; i itself and the padding weighted 0),
-// the lanes added in lane order: the same float result for any thread count.
-void World::Impl::add_long_range_cohesion() {
+// the lanes added in lane order: the same float result for any thread count. `cohesion_accel`
+// is a pair force of gamma s as an acceleration, times fluid.cohesion (phase_forces has it).
+void World::Impl::add_long_range_cohesion(float cohesion_accel) {
   const auto n = static_cast<std::int64_t>(f.size());
   const float range = scene.fluid.cohesion_range, s = k.spacing, rho0 = k.rho0;
   const float hc = range * s, hc2 = hc * hc, inv_hc = 1.0f / hc;
-  const float scale = scene.fluid.surface_tension * s / k.mass * scene.fluid.cohesion *
-                      akinci2013::cohesion_range_factor(range);
+  const float scale = cohesion_accel * akinci2013::cohesion_range_factor(range);
   const int reach = static_cast<int>(std::ceil(hc / fluid_grid.cell_size() - 1e-4f));
 #pragma omp parallel num_threads(thread_count())
   {
