@@ -148,11 +148,11 @@ TEST(FreeDrop, LongerCohesionRoundsAHemisphereIntoASphere) {
 }
 
 TEST(LongerCohesion, PuddleHasTheYoungLaplaceShapeOfTheMillimetreDropsAngle) {
-  // scenes/long_cohesion_puddle.json: the cohesion reaching 3 s at weight 2.2 with the relaxing
-  // liquid's wall, beta 1.98, and a 6.1 mm drop (Bo 5) at R/s 6.6. Its angle is the one this
-  // liquid gives a 1 mm drop at the same R/s (130.3 deg by the Young-Laplace fit at 0.15 s,
-  // 2026-12-25). The puddle then has the height and footprint of the Young-Laplace drop of that
-  // angle, within 3.5 %. The 2 s cohesion's drops of this size end 2.9-3.0 mm high whatever
+  // scenes/long_cohesion_puddle.json: the long-range liquid (the cohesion reaching 3 s at weight
+  // 2.2 with the relaxing liquid's wall), beta 1.98, and a 6.1 mm drop (Bo 5) at R/s 6.6. Its angle
+  // is the one this liquid gives a 1 mm drop at the same R/s (130.3 deg by the Young-Laplace fit at
+  // 0.15 s, 2026-12-25). The puddle then has the height and footprint of the Young-Laplace drop of
+  // that angle, within 3.5 %. The 2 s cohesion's drops of this size end 2.9-3.0 mm high whatever
   // angle is asked (docs/calibration.md).
   const SceneConfig puddle =
       io::load_scene(std::string(SHIZUKU_SOURCE_DIR) + "/scenes/long_cohesion_puddle.json");

@@ -214,6 +214,32 @@ TEST(SceneReader, RelaxingLiquidSetsItsWeightsUnlessGiven) {
   EXPECT_NE(e.find("relaxing"), std::string::npos) << "names what is expected: " << e;
 }
 
+TEST(SceneReader, LongRangeLiquidSetsItsWeightsAndRangeUnlessGiven) {
+  const SceneConfig r = parse(with_drop(R"("fluid": {"liquid": "long_range"})"));
+  EXPECT_EQ(r.fluid.liquid, LiquidModel::kLongRange);
+  EXPECT_FLOAT_EQ(r.fluid.cohesion, kLongRangeCohesion);
+  EXPECT_FLOAT_EQ(r.fluid.cohesion_range, kLongRangeCohesionRange);
+  EXPECT_FLOAT_EQ(r.fluid.curvature, 0.0f);
+  EXPECT_TRUE(wall_balances_all(r.fluid.liquid)) << "the relaxing liquid's wall";
+  EXPECT_FALSE(wall_balances_all(LiquidModel::kCohesive));
+  const SceneConfig o =
+      parse(with_drop(R"("fluid": {"cohesion_range": 2.5, "liquid": "long_range"})"));
+  EXPECT_FLOAT_EQ(o.fluid.cohesion_range, 2.5f) << "a range given explicitly wins";
+  EXPECT_FLOAT_EQ(o.fluid.cohesion, kLongRangeCohesion);
+  const std::string e = parse_error(with_drop(R"("fluid": {"liquid": "honey"})"));
+  EXPECT_NE(e.find("long_range"), std::string::npos) << "names what is expected: " << e;
+  for (LiquidModel l : {LiquidModel::kCohesive, LiquidModel::kRelaxing, LiquidModel::kLongRange}) {
+    LiquidModel back = LiquidModel::kCohesive;
+    ASSERT_TRUE(parse_liquid(liquid_name(l), &back)) << liquid_name(l);
+    EXPECT_EQ(back, l);
+    const std::string fluid = "\"fluid\": {\"liquid\": \"" + std::string(liquid_name(l)) + "\"}";
+    EXPECT_EQ(parse(with_drop(fluid)).fluid.liquid, l) << "the scene's name is the summary's";
+  }
+  LiquidModel unchanged = LiquidModel::kRelaxing;
+  EXPECT_FALSE(parse_liquid("long-range", &unchanged));
+  EXPECT_EQ(unchanged, LiquidModel::kRelaxing);
+}
+
 TEST(SceneReader, PlaneAndDropByParticleCount) {
   const SceneConfig s = parse(R"({
     "solids": [{"shape": "plane", "point": [0, 0, 0], "normal": [0, 1, 0], "half_size": 0.005,

@@ -641,27 +641,31 @@ TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
   FluidConfig other = fluid;
   other.cohesion = 0.7f;
   e = error(w, other);
-  EXPECT_NE(e.find("measured at fluid.cohesion 0.5 and fluid.curvature 0.19, got 0.7 and 0.19"),
+  EXPECT_NE(e.find("the relaxing liquid's beta table is measured at fluid.cohesion 0.5, "
+                   "fluid.curvature 0.19 and fluid.cohesion_range 2, got 0.7, 0.19 and 2 (or "
+                   "give beta)"),
             std::string::npos)
       << e;
   FluidConfig weighted;  // the cohesive liquid with other weights: the k_ift table does not hold
   weighted.cohesion = 0.5f;
   e = error(c, weighted);
-  EXPECT_NE(e.find("the k_ift table is measured at fluid.cohesion 1 and fluid.curvature 0"),
+  EXPECT_NE(e.find("the cohesive liquid's k_ift table is measured at fluid.cohesion 1, "
+                   "fluid.curvature 0 and fluid.cohesion_range 2, got 0.5, 0 and 2"),
             std::string::npos)
       << e;
   // Both tables are measured with the cohesion reaching the kernel's h = 2 s.
   FluidConfig longer;
   longer.cohesion_range = 3;
   e = error(c, longer);
-  EXPECT_NE(e.find("the angle tables are measured with fluid.cohesion_range 2, got 3 (give k_ift "
-                   "and beta)"),
+  EXPECT_NE(e.find("fluid.cohesion_range 2, got 1, 0 and 3 (give k_ift and beta"),
             std::string::npos)
       << e;
   other = fluid;
   other.cohesion_range = 2.5f;
   e = error(w, other);
-  EXPECT_NE(e.find("fluid.cohesion_range 2, got 2.5 (or give beta)"), std::string::npos) << e;
+  EXPECT_NE(e.find("fluid.cohesion_range 2, got 0.5, 0.19 and 2.5 (or give beta)"),
+            std::string::npos)
+      << e;
   WettingConfig none = w;
   none.model = WettingModel::kNone;
   EXPECT_NE(error(none, fluid).find("none model"), std::string::npos);

@@ -123,13 +123,12 @@ void check_table(const calibration::Table& table, const std::vector<float>& reso
 /// it stands for; with --placements M, the mean over M placements of the drop (their onsets
 /// bracketed in 5-50 deg). Prints the table and the fitted curve.
 int calibrate_kinetic(const CalibrateOptions& opt) {
-  if (opt.liquid != "cohesive" && opt.liquid != "relaxing") {
-    std::fprintf(stderr, "shizuku: --liquid: expected cohesive or relaxing, got '%s'\n",
+  LiquidModel liquid = LiquidModel::kCohesive;
+  if (!parse_liquid(opt.liquid, &liquid)) {
+    std::fprintf(stderr, "shizuku: --liquid: expected cohesive, relaxing or long_range, got '%s'\n",
                  opt.liquid.c_str());
     return kExitBadInput;
   }
-  const LiquidModel liquid =
-      opt.liquid == "relaxing" ? LiquidModel::kRelaxing : LiquidModel::kCohesive;
   if (opt.resolutions_given && opt.resolutions.size() != 1) {
     std::fprintf(stderr, "shizuku: --resolutions / --spacing: --k-ca takes one R/s, got %zu\n",
                  opt.resolutions.size());
@@ -240,7 +239,9 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
       "\nfit: retention = %.3f (1 - exp(-k_ca / %.3f)), rms residual %.3f, up to k_ca %.3g\n",
       double(fit.max), double(fit.scale), std::sqrt(sse / double(points.size())),
       double(fit.k_ca_max));
-  if (liquid == LiquidModel::kRelaxing)
+  if (liquid == LiquidModel::kLongRange)
+    std::printf("(the long-range liquid has no sliding-onset curves in the library yet)\n");
+  else if (liquid == LiquidModel::kRelaxing)
     std::printf(
         "(the relaxing liquid's curves are calibration::kRelaxingRetention, one per angle at\n"
         "R/s 4.924; docs/calibration.md)\n");
@@ -255,10 +256,13 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
   return 0;
 }
 
-/// Settled angle of the relaxing liquid's experiment from one cap, single-threaded.
+/// Settled angle of the relaxing (or long-range) liquid's experiment from one cap,
+/// single-threaded.
 float relaxing_angle(float resolution, float beta, float cap_deg, const CalibrateOptions& opt,
-                     float colour = 0, int placement = 0) {
-  SceneConfig sc = calibration::relaxing_experiment(resolution, beta, cap_deg, colour, placement);
+                     float colour = 0, int placement = 0,
+                     LiquidModel liquid = LiquidModel::kRelaxing) {
+  SceneConfig sc =
+      calibration::relaxing_experiment(resolution, beta, cap_deg, colour, placement, liquid);
   if (opt.duration_given) sc.simulation.duration = float(opt.duration);
   World w(sc);
   w.set_threads(1);
@@ -269,15 +273,21 @@ float relaxing_angle(float resolution, float beta, float cap_deg, const Calibrat
 
 /// The relaxing liquid's tables: for each resolution and beta (data/relaxing_angle_calibration.csv)
 /// or colour at kRelaxingColourBeta (data/relaxing_colour_calibration.csv), the angles settled
-/// from both caps of calibration::kRelaxingCaps, and their mean.
+/// from both caps of calibration::kRelaxingCaps, and their mean. With --liquid long_range, the
+/// long-range liquid's beta table (data/long_range_angle_calibration.csv) the same way.
 int calibrate_relaxing(const CalibrateOptions& opt) {
   const std::vector<float> resolutions =
       opt.resolutions_given ? opt.resolutions : std::vector<float>{4.924f, 6.6f, 9.85f};
   const bool by_colour = !opt.relaxing_colours.empty();
+  const LiquidModel liquid =
+      opt.liquid == "long_range" && !by_colour ? LiquidModel::kLongRange : LiquidModel::kRelaxing;
+  const bool long_range = liquid == LiquidModel::kLongRange;
   const std::vector<float>& values = by_colour ? opt.relaxing_colours : opt.relaxing_betas;
   const char* name = by_colour ? "colour" : "beta";
   const std::string option = by_colour ? "--relaxing-colours" : "--relaxing-betas";
-  const float most = by_colour ? 3.0f : 5.0f;
+  // The long-range liquid's adhesion is scaled with its cohesion (beta / weight 0.9 is about
+  // 130 deg), so its betas reach further.
+  const float most = by_colour ? 3.0f : long_range ? 10.0f : 5.0f;
   for (float b : values)
     if (!(b >= 0.0f && b <= most)) {
       std::fprintf(stderr, "shizuku: %s: %s must be from 0 to %g, got %g\n", option.c_str(), name,
@@ -298,10 +308,10 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
   table.beta = calibration::kRelaxingColourBeta;  // written only for the colour table
   table.fit = fit_of(opt);
   // the experiment at one point: beta swept, or the colour at the fixed beta
-  auto run = [&opt, by_colour](float r, float value, float cap, int placement = 0) {
+  auto run = [&opt, by_colour, liquid](float r, float value, float cap, int placement = 0) {
     return by_colour
                ? relaxing_angle(r, calibration::kRelaxingColourBeta, cap, opt, value, placement)
-               : relaxing_angle(r, value, cap, opt, 0.0f, placement);
+               : relaxing_angle(r, value, cap, opt, 0.0f, placement, liquid);
   };
   // One job per point, cap and placement, in that order: job (point q, cap c, placement k) is
   // number (2 q + c) np + k.
@@ -350,7 +360,7 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
   if (spread > 0)
     std::printf("note: at %d point(s) the two deposits differ by more than 5 deg\n", spread);
   if (!all_measured(table)) return 1;
-  if (!opt.out.empty() && table.fit != calibration::shipped_relaxing().fit)
+  if (!opt.out.empty() && !long_range && table.fit != calibration::shipped_relaxing().fit)
     // The colour table continues the beta table: the library takes the pair only by one fit.
     std::printf(
         "shizuku: note: the shipped relaxing tables are measured by the %s fit and this one by "
@@ -360,22 +370,25 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
         calibration::fit_name(table.fit), by_colour ? "--relaxing-betas" : "--relaxing-colours",
         opt.young_laplace ? " with --young-laplace" : " without --young-laplace");
   if (!opt.out.empty()) {
-    std::string command = option + " ", res;
+    std::string command = (long_range ? "--liquid long_range " : "") + option + " ", res;
     for (float b : values) command += std::to_string(b).substr(0, 5) + ",";
     for (float r : resolutions) res += std::to_string(r).substr(0, 5) + ",";
     const std::string against =
         by_colour ? "against the solid's colour at beta " + std::to_string(table.beta).substr(0, 3)
                   : std::string("against the adhesion beta");
     const std::string comment =
-        "Static contact angle of the relaxing liquid (calibration::relaxing_experiment)\n" +
-        against + " (k_ift 0), for drops of resolution R/s: the mean of the\n" +
+        std::string("Static contact angle of the ") + liquid_name(liquid) +
+        " liquid (calibration::relaxing_experiment)\n" + against +
+        " (k_ift 0), for drops of resolution R/s: the mean of the\n" +
         "angles settled from caps of 45 and 110 deg" +
         (np > 1 ? " (each the mean of " + std::to_string(np) + " placements)" : std::string()) +
         ", by " + estimator(opt) + ". Written by `shizuku calibrate " +
         command.substr(0, command.size() - 1) + " --resolutions " + res.substr(0, res.size() - 1) +
         (np > 1 ? " --placements " + std::to_string(np) : std::string()) +
         (opt.young_laplace ? " --young-laplace" : "") + "`\n(" +
-        (opt.duration_given ? std::to_string(opt.duration) + " s" : "0.2 s") +
+        (opt.duration_given ? std::to_string(opt.duration) + " s"
+         : long_range       ? std::to_string(calibration::kLongRangeSettle).substr(0, 3) + " s"
+                            : "0.2 s") +
         " per run); rebuild to embed it.";
     if (!write_table(opt.out, calibration::to_csv(table, comment))) return 1;
   }
@@ -450,10 +463,18 @@ int calibrate_command(const CalibrateOptions& options) {
                  "onsets, not angles)\n");
     return kExitBadInput;
   }
-  if (opt.liquid_given && opt.k_ca.empty()) {
+  if (opt.liquid_given && opt.k_ca.empty() && opt.relaxing_betas.empty()) {
     std::fprintf(stderr,
-                 "shizuku: --liquid: only with --k-ca (--relaxing-betas is the relaxing "
-                 "liquid's angle table, the default the cohesive one's)\n");
+                 "shizuku: --liquid: only with --k-ca or --relaxing-betas (the default is the "
+                 "cohesive liquid's k_ift table, --relaxing-colours the relaxing liquid's)\n");
+    return kExitBadInput;
+  }
+  if (opt.liquid_given && !opt.relaxing_betas.empty() && opt.liquid != "relaxing" &&
+      opt.liquid != "long_range") {
+    std::fprintf(stderr,
+                 "shizuku: --liquid: with --relaxing-betas, expected relaxing or long_range, got "
+                 "'%s' (the cohesive liquid's table is against k_ift: --k-ift)\n",
+                 opt.liquid.c_str());
     return kExitBadInput;
   }
   for (float r : opt.resolutions)

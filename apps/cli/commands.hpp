@@ -46,10 +46,11 @@ struct CalibrateOptions {
   /// Given: calibrate the kinetic term instead (calibration::kRetentionCurves): the sliding
   /// onset of the incline experiment for each k_ca [gamma s], at one of `resolutions`.
   std::vector<float> k_ca;
-  /// With k_ca: the liquid of the incline experiment, "cohesive" (calibration::kRetentionCurves)
-  /// or "relaxing" (calibration::kRelaxingRetention).
+  /// With k_ca: the liquid of the incline experiment, "cohesive" (calibration::kRetentionCurves),
+  /// "relaxing" (calibration::kRelaxingRetention) or "long_range". With relaxing_betas: the
+  /// liquid whose beta table to measure, "relaxing" (unless given) or "long_range".
   std::string liquid = "cohesive";
-  bool liquid_given = false;  ///< --liquid was given (only with --k-ca)
+  bool liquid_given = false;  ///< --liquid was given (only with --k-ca or relaxing_betas)
   /// With k_ca: the static angle of the incline drop [deg]; <= 0: calibration::kinetic_angle,
   /// the angle kRetentionCurves are measured at.
   float angle = -1;

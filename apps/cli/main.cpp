@@ -87,7 +87,8 @@ int main(int argc, char** argv) {
                       "cohesive liquid, 120 for the relaxing one)");
   cal_cmd->add_option("--liquid", cal.liquid,
                       "With --k-ca: the liquid whose sliding onset to measure (cohesive, "
-                      "relaxing)");
+                      "relaxing, long_range); with --relaxing-betas: whose beta table (relaxing, "
+                      "long_range: data/long_range_angle_calibration.csv)");
   cal_cmd
       ->add_option("--relaxing-betas", cal.relaxing_betas,
                    "Calibrate the relaxing liquid instead: angle for each beta (table "

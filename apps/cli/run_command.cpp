@@ -426,7 +426,7 @@ int run_command(const RunOptions& opt) {
           {"state_hash", io::hex64(io::state_hash(w))},
           {"dt_retries", loop.retries},
           {"sessions", loop.sessions},
-          {"liquid", w.scene().fluid.liquid == LiquidModel::kRelaxing ? "relaxing" : "cohesive"},
+          {"liquid", liquid_name(w.scene().fluid.liquid)},
           {"constants",
            {{"spacing", k.spacing},
             {"support_radius", k.h},

@@ -182,7 +182,8 @@ float retention(float k_ca, float resolution, float angle_deg = 90.0f);
 /// themselves, not where they carry another angle's curve to a resolution).
 float k_ca_max(float resolution, float angle_deg = 90.0f);
 /// The static angle of the sliding experiment of each liquid [deg]: 90 for the cohesive liquid
-/// (kRetention); 120 for the relaxing liquid, whose beta table starts near 102 deg.
+/// (kRetention); 120 for the relaxing liquid, whose beta table starts near 102 deg, and for the
+/// long-range liquid.
 inline constexpr float kKineticAngle = 90.0f;
 inline constexpr float kKineticAngleRelaxing = 120.0f;
 float kinetic_angle(LiquidModel liquid);
@@ -246,8 +247,9 @@ float scene_resolution(const SceneConfig& scene);
 /// number 0.54) at `resolution` R/s (default 4.92, 500 particles) with a static angle and
 /// hysteresis in degrees (hysteresis < 0: none given; set k_ca yourself), one spacing above a plate
 /// that runs from -3 radii to 30 radii along +x, the downhill direction; of the cohesive liquid or,
-/// with `liquid` kRelaxing, of relaxing_liquid(). `placement` > 0 moves the drop across the
-/// plate's boundary lattice (placement_offset; 0, the centre, is where kRetention was measured).
+/// with `liquid` kRelaxing or kLongRange, of relaxing_liquid() or long_range_liquid(). `placement`
+/// > 0 moves the drop across the plate's boundary lattice (placement_offset; 0, the centre, is
+/// where kRetention was measured).
 SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radius = kInclineRadius,
                                LiquidModel liquid = LiquidModel::kCohesive,
                                float resolution = kInclineResolution, int placement = 0);
@@ -333,8 +335,13 @@ std::pair<float, float> mean_and_sd(const std::vector<float>& angles);
 /// liquid without history settles to the same angle from both; docs/calibration.md).
 /// `placement` puts the drop at another spot of the plate's boundary lattice
 /// (placement_offset; 0: the table's single runs at R/s 4.924-9.85).
+/// With `liquid` kLongRange, the long-range liquid's experiment instead (long_range_liquid(),
+/// colour 0, settled for kLongRangeSettle: its beta table).
 SceneConfig relaxing_experiment(float resolution, float beta, float cap_deg, float colour = 0,
-                                int placement = 0);
+                                int placement = 0, LiquidModel liquid = LiquidModel::kRelaxing);
+/// How long the long-range liquid's calibration drops settle [s]: its first beta curve's drops
+/// settled in 0.3 s (docs/models.md); the relaxing liquid's settle in 0.2.
+inline constexpr float kLongRangeSettle = 0.3f;
 /// The fixed beta of the relaxing liquid's colour table: its beta table's 0.9 row, so that
 /// the colour table's colour-0 row is that row's experiment.
 inline constexpr float kRelaxingColourBeta = 0.9f;

@@ -128,11 +128,17 @@ enum class LiquidModel {
   /// relax to one angle, set by beta (its own table, about 102-175 deg; below, by
   /// the solid's colour).
   kRelaxing,
+  /// The cohesion reaching 3 spacings at 2.2 times its weight, no curvature term, and the
+  /// relaxing liquid's balanced wall: no yield stress, so drops from 1 mm to puddles take the
+  /// Young-Laplace shape of one angle, set by beta (its own table; docs/models.md, "A longer
+  /// cohesion").
+  kLongRange,
 };
 
 struct FluidConfig {
-  /// The particle liquid. kRelaxing also sets the defaults of cohesion and curvature (the
-  /// scene reader applies them; in code, start from relaxing_liquid()).
+  /// The particle liquid. kRelaxing and kLongRange also set the defaults of cohesion, curvature
+  /// and cohesion_range (the scene reader applies them; in code, start from relaxing_liquid()
+  /// or long_range_liquid()).
   LiquidModel liquid = LiquidModel::kCohesive;
   float density = 1000.0f;          ///< rest density rho0 [kg/m^3]
   float surface_tension = 0.0728f;  ///< gamma [N/m], drives the Akinci 2013 cohesion
@@ -176,6 +182,42 @@ inline FluidConfig relaxing_liquid() {
   f.curvature = kRelaxingCurvature;
   return f;
 }
+
+/// Cohesion weight and range of the long-range liquid, which its beta table is measured at. At
+/// range 3 the yield stress is gone (a free hemisphere rounds up); the weight 2.2 makes a puddle
+/// feel gamma (at 1 it felt about half; docs/models.md).
+inline constexpr float kLongRangeCohesion = 2.2f;
+inline constexpr float kLongRangeCohesionRange = 3.0f;
+
+/// The long-range liquid (water otherwise): LiquidModel::kLongRange with its weights.
+inline FluidConfig long_range_liquid() {
+  FluidConfig f;
+  f.liquid = LiquidModel::kLongRange;
+  f.cohesion = kLongRangeCohesion;
+  f.curvature = 0.0f;
+  f.cohesion_range = kLongRangeCohesionRange;
+  return f;
+}
+
+/// A liquid with the weights its tables are measured at: FluidConfig{} (cohesive),
+/// relaxing_liquid() or long_range_liquid().
+inline FluidConfig named_liquid(LiquidModel liquid) {
+  if (liquid == LiquidModel::kRelaxing) return relaxing_liquid();
+  if (liquid == LiquidModel::kLongRange) return long_range_liquid();
+  return FluidConfig{};
+}
+
+/// Whether a liquid's wall balances adhesion on every particle at rest height, whatever its
+/// density (the relaxing and long-range liquids; the cohesive liquid's wall, Akinci's, only on
+/// particles at rest density).
+inline bool wall_balances_all(LiquidModel liquid) {
+  return liquid != LiquidModel::kCohesive;
+}
+
+/// The liquid's name in scenes and summary.json: "cohesive", "relaxing" or "long_range".
+const char* liquid_name(LiquidModel liquid);
+/// The liquid named `name` (as liquid_name writes it) into `out`; false for another name.
+bool parse_liquid(std::string_view name, LiquidModel* out);
 
 /// The most worker threads a scene or --threads may ask for (OpenMP allocates per thread).
 inline constexpr int kMaxThreads = 1024;

@@ -305,7 +305,7 @@ RetentionCurve RetentionCurve::fit(const std::vector<std::pair<float, float>>& p
 }
 
 float kinetic_angle(LiquidModel liquid) {
-  return liquid == LiquidModel::kRelaxing ? kKineticAngleRelaxing : kKineticAngle;
+  return liquid == LiquidModel::kCohesive ? kKineticAngle : kKineticAngleRelaxing;
 }
 
 namespace {
@@ -579,18 +579,24 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
   if (w.hysteresis_deg > 90)
     return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg; expected 0 to 90";
   const bool relaxing = fluid.liquid == LiquidModel::kRelaxing;
-  if (fluid.cohesion_range != kKernelSupportInSpacings)
-    return key + ".contact_angle_deg: the angle tables are measured with fluid.cohesion_range " +
-           num(kKernelSupportInSpacings) + ", got " + num(fluid.cohesion_range) +
-           (relaxing ? " (or give beta)" : " (give k_ift and beta)");
-  if (relaxing) {  // beta sets the angle of both models; the Abe force is off (k_ift 0)
-    if (w.model == WettingModel::kNone)
-      return key + ".contact_angle_deg: the none model has no adhesion to set an angle with";
-    if (fluid.cohesion != kRelaxingCohesion || fluid.curvature != kRelaxingCurvature)
-      return key + ".contact_angle_deg: the relaxing liquid's table is measured at " +
-             "fluid.cohesion " + num(kRelaxingCohesion) + " and fluid.curvature " +
-             num(kRelaxingCurvature) + ", got " + num(fluid.cohesion) + " and " +
-             num(fluid.curvature) + " (or give beta)";
+  const bool long_range = fluid.liquid == LiquidModel::kLongRange;
+  const bool by_beta = relaxing || long_range;  // beta sets the angle; the Abe force is off
+  const FluidConfig base = named_liquid(fluid.liquid);
+  if (fluid.cohesion != base.cohesion || fluid.curvature != base.curvature ||
+      fluid.cohesion_range != base.cohesion_range)
+    return key + ".contact_angle_deg: the " + liquid_name(fluid.liquid) + " liquid's " +
+           (by_beta ? "beta" : "k_ift") + " table is measured at fluid.cohesion " +
+           num(base.cohesion) + ", fluid.curvature " + num(base.curvature) +
+           " and fluid.cohesion_range " + num(base.cohesion_range) + ", got " +
+           num(fluid.cohesion) + ", " + num(fluid.curvature) + " and " + num(fluid.cohesion_range) +
+           (by_beta ? " (or give beta)" : " (give k_ift and beta, or \"liquid\": \"relaxing\")");
+  if (by_beta && w.model == WettingModel::kNone)
+    return key + ".contact_angle_deg: the none model has no adhesion to set an angle with";
+  if (!by_beta && w.model != WettingModel::kAbe)
+    return key + ".contact_angle_deg: only the abe model is calibrated in degrees";
+  if (long_range)
+    return key + ".contact_angle_deg: the long_range liquid has no angle table yet (give beta)";
+  if (relaxing) {
     if (w.hysteresis_deg >= 0 && !relaxing_retention_covers(w.contact_angle_deg, resolution)) {
       // Its sliding onset is measured at a few resolutions and angles (kRelaxingRetention).
       std::string where;
@@ -614,13 +620,6 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
                num(w.contact_angle_deg);
       return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg" + what;
     }
-  } else {
-    if (w.model != WettingModel::kAbe)
-      return key + ".contact_angle_deg: only the abe model is calibrated in degrees";
-    if (fluid.cohesion != 1.0f || fluid.curvature != 0.0f)
-      return key + ".contact_angle_deg: the k_ift table is measured at fluid.cohesion 1 and " +
-             "fluid.curvature 0, got " + num(fluid.cohesion) + " and " + num(fluid.curvature) +
-             " (give k_ift and beta, or \"liquid\": \"relaxing\")";
   }
   const Table& t = shipped_for(fluid.liquid);
   const auto [lo, hi] = liquid_angle_range(fluid.liquid, resolution);
@@ -810,13 +809,14 @@ SceneConfig experiment(float resolution, float k_ift, float beta, float c, int p
 }
 
 SceneConfig relaxing_experiment(float resolution, float beta, float cap_deg, float colour,
-                                int placement) {
+                                int placement, LiquidModel liquid) {
+  const bool long_range = liquid == LiquidModel::kLongRange;
   SceneConfig sc = experiment(resolution, 0.0f, beta, 15.0f);
   sc.solids[0].wetting.colour = colour;
-  sc.name = "relaxing-angle-calibration";
-  sc.fluid = relaxing_liquid();
-  sc.simulation.duration = 0.2f;
-  sc.output.every = 0.2f;
+  sc.name = long_range ? "long-range-angle-calibration" : "relaxing-angle-calibration";
+  sc.fluid = long_range ? long_range_liquid() : relaxing_liquid();
+  sc.simulation.duration = long_range ? kLongRangeSettle : 0.2f;
+  sc.output.every = sc.simulation.duration;
   sc.drops[0].cap_angle_deg = cap_deg;
   const float s = sc.simulation.particle_spacing;
   const auto [ox, oz] = placement_offset(placement);

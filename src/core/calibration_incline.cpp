@@ -16,7 +16,7 @@ namespace shizuku::calibration {
 SceneConfig incline_experiment(float angle_deg, float hysteresis_deg, float radius,
                                LiquidModel liquid, float resolution, int placement) {
   SceneConfig sc = experiment(resolution, 0.0f, 0.9f, 15.0f);
-  if (liquid == LiquidModel::kRelaxing) sc.fluid = relaxing_liquid();
+  sc.fluid = named_liquid(liquid);
   const float s = radius / resolution;
   sc.name = "incline-calibration";
   sc.simulation.particle_spacing = s;

@@ -60,6 +60,27 @@ std::string vec(Vec3 v) {
 
 }  // namespace
 
+const char* liquid_name(LiquidModel liquid) {
+  switch (liquid) {
+    case LiquidModel::kCohesive:
+      return "cohesive";
+    case LiquidModel::kRelaxing:
+      return "relaxing";
+    case LiquidModel::kLongRange:
+      return "long_range";
+  }
+  return "cohesive";
+}
+
+bool parse_liquid(std::string_view name, LiquidModel* out) {
+  for (LiquidModel l : {LiquidModel::kCohesive, LiquidModel::kRelaxing, LiquidModel::kLongRange})
+    if (name == liquid_name(l)) {
+      *out = l;
+      return true;
+    }
+  return false;
+}
+
 float raw_wetting_value(const WettingConfig& w, std::string_view key) {
   if (key == "k_ift") return w.k_ift;
   if (key == "c") return w.c;

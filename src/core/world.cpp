@@ -745,7 +745,7 @@ void World::Impl::phase_forces(float dt) {
   const bool has_boundary = b.size() > 0;
   const bool with_curvature = curv != 0, with_xsph = xsph > 0;
   const bool with_cut = with_curvature && layer_cut;  // the wetted layer (phase_density)
-  const bool wall_balances_all = scene.fluid.liquid == LiquidModel::kRelaxing;
+  const bool balanced_wall = wall_balances_all(scene.fluid.liquid);
   const float vol = m / rho0;  // V = m / rho0 [m^3]
   const float h = k.h;
 #pragma omp parallel num_threads(thread_count())
@@ -774,7 +774,7 @@ void World::Impl::phase_forces(float dt) {
       // that adhesion is balanced on every particle (p_w = max(0, p - P_coh) + beta P_adh, as
       // P_adh >= 0; docs/models.md).
       const float pcomp = f.pressure[i] - k.cohesion_pressure;
-      const float pwall = wall_balances_all ? std::max(0.0f, pcomp) : pcomp;
+      const float pwall = balanced_wall ? std::max(0.0f, pcomp) : pcomp;
       const float inv_rhoi2 = 1.0f / (rhoi * rhoi);
       const float nxi = f.nx[i], nyi = f.ny[i], nzi = f.nz[i];
       const int padded = pad_list(js.data(), fluid_neighbour_list(i, js), i);

@@ -520,8 +520,10 @@ FluidConfig read_fluid(const Node& n) {
                  "sound_speed", "cohesion", "cohesion_range", "curvature", "xsph"});
   FluidConfig f;
   get_enum(n, "liquid", f.liquid,
-           {{"cohesive", LiquidModel::kCohesive}, {"relaxing", LiquidModel::kRelaxing}});
-  if (f.liquid == LiquidModel::kRelaxing) f = relaxing_liquid();  // its weights, unless given
+           {{"cohesive", LiquidModel::kCohesive},
+            {"relaxing", LiquidModel::kRelaxing},
+            {"long_range", LiquidModel::kLongRange}});
+  f = named_liquid(f.liquid);  // its weights, unless given
   get(n, "density", f.density);
   get(n, "surface_tension", f.surface_tension);
   get(n, "viscosity", f.viscosity);
