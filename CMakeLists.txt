@@ -46,12 +46,15 @@ endif()
 set(SHIZUKU_CALIBRATION_FILE ${CMAKE_SOURCE_DIR}/data/contact_angle_calibration.csv)
 set(SHIZUKU_RELAXING_CALIBRATION_FILE ${CMAKE_SOURCE_DIR}/data/relaxing_angle_calibration.csv)
 set(SHIZUKU_RELAXING_COLOUR_FILE ${CMAKE_SOURCE_DIR}/data/relaxing_colour_calibration.csv)
+set(SHIZUKU_LONG_RANGE_CALIBRATION_FILE ${CMAKE_SOURCE_DIR}/data/long_range_angle_calibration.csv)
 file(READ ${SHIZUKU_CALIBRATION_FILE} SHIZUKU_CALIBRATION_CSV)
 file(READ ${SHIZUKU_RELAXING_CALIBRATION_FILE} SHIZUKU_RELAXING_CALIBRATION_CSV)
 file(READ ${SHIZUKU_RELAXING_COLOUR_FILE} SHIZUKU_RELAXING_COLOUR_CSV)
+file(READ ${SHIZUKU_LONG_RANGE_CALIBRATION_FILE} SHIZUKU_LONG_RANGE_CALIBRATION_CSV)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SHIZUKU_CALIBRATION_FILE}
                                                               ${SHIZUKU_RELAXING_CALIBRATION_FILE}
-                                                              ${SHIZUKU_RELAXING_COLOUR_FILE})
+                                                              ${SHIZUKU_RELAXING_COLOUR_FILE}
+                                                              ${SHIZUKU_LONG_RANGE_CALIBRATION_FILE})
 configure_file(src/core/contact_angle_calibration_data.hpp.in
                ${CMAKE_BINARY_DIR}/generated/contact_angle_calibration_data.hpp @ONLY)
 

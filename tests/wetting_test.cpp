@@ -671,19 +671,75 @@ TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
   EXPECT_NE(error(none, fluid).find("none model"), std::string::npos);
 }
 
-/// The relaxing liquid's calibration drop (500 particles) asked for `angle_deg`, settled from
-/// each cap of calibration::kRelaxingCaps; `colour`, if given, gets the solid's resolved colour.
-std::array<float, 2> settled_from_both_caps(float angle_deg, float* colour = nullptr) {
+TEST(ContactAngleTable, LongRangeLiquidMapsDegreesToBeta) {
+  const FluidConfig fluid = long_range_liquid();
+  const calibration::Table& t = calibration::shipped_long_range();
+  EXPECT_EQ(&calibration::shipped_for(LiquidModel::kLongRange), &t);
+  EXPECT_EQ(t.parameter, calibration::Parameter::kBeta);
+  EXPECT_EQ(t.fit, calibration::AngleFit::kYoungLaplace);
+  const auto [lo, hi] = calibration::liquid_angle_range(LiquidModel::kLongRange, 6.6f);
+  EXPECT_LT(lo, 95.0f);
+  EXPECT_GT(hi, 145.0f);
+  WettingConfig w;
+  w.k_ift = 0.4f;
+  w.contact_angle_deg = 120;
+  ASSERT_EQ(calibration::resolve_degrees(w, fluid, 6.6f, "w"), "");
+  EXPECT_FLOAT_EQ(w.beta, calibration::value_for(t, 120, 6.6f));
+  EXPECT_GT(w.beta, calibration::value_for(calibration::shipped_relaxing(), 120, 6.6f))
+      << "its adhesion is scaled with its cohesion (weight 2.2)";
+  EXPECT_FLOAT_EQ(w.k_ift, 0.0f) << "its angle comes from beta alone";
+  WettingConfig akinci = w;  // beta is Akinci's adhesion: that model takes the angle too
+  akinci.model = WettingModel::kAkinci;
+  EXPECT_EQ(calibration::resolve_degrees(akinci, fluid, 6.6f, "w"), "");
+  auto error = [&fluid](WettingConfig x, const FluidConfig& f) {
+    return calibration::resolve_degrees(x, f, 6.6f, "w");
+  };
+  WettingConfig hyst;
+  hyst.contact_angle_deg = 120;
+  hyst.hysteresis_deg = 10;
+  EXPECT_NE(error(hyst, fluid)
+                .find("w.hysteresis_deg: 10 deg of hysteresis: the long_range "
+                      "liquid's sliding onset is not calibrated"),
+            std::string::npos)
+      << error(hyst, fluid);
+  WettingConfig ptfe;
+  ptfe.material = "ptfe";
+  EXPECT_NE(error(ptfe, fluid).find("or remove the material and give its static angle"),
+            std::string::npos)
+      << error(ptfe, fluid);
+  WettingConfig low;
+  low.contact_angle_deg = 40;
+  const std::string e = error(low, fluid);
+  EXPECT_NE(e.find("outside the calibrated range"), std::string::npos) << e;
+  EXPECT_NE(e.find("of the long_range liquid (or give beta instead of an angle)"),
+            std::string::npos)
+      << e;
+  FluidConfig shorter = fluid;  // its table holds at range 3 only
+  shorter.cohesion_range = 2;
+  EXPECT_NE(error(w, shorter)
+                .find("the long_range liquid's beta table is measured at "
+                      "fluid.cohesion 2.2, fluid.curvature 0 and "
+                      "fluid.cohesion_range 3, got 2.2, 0 and 2 (or give beta)"),
+            std::string::npos)
+      << error(w, shorter);
+}
+
+/// The relaxing (or `liquid`'s) calibration drop (500 particles) asked for `angle_deg`, settled
+/// from each cap of calibration::kRelaxingCaps; `colour`, if given, gets the solid's resolved
+/// colour.
+std::array<float, 2> settled_from_both_caps(float angle_deg, float* colour = nullptr,
+                                            LiquidModel liquid = LiquidModel::kRelaxing) {
   std::array<float, 2> settled{};
   for (int i = 0; i < 2; ++i) {
-    SceneConfig sc = calibration::relaxing_experiment(4.924f, 0.0f, calibration::kRelaxingCaps[i]);
+    SceneConfig sc = calibration::relaxing_experiment(4.924f, 0.0f, calibration::kRelaxingCaps[i],
+                                                      0.0f, 0, liquid);
     sc.solids[0].wetting.contact_angle_deg = angle_deg;
     World w(sc);
     if (colour) *colour = w.scene().solids[0].wetting.colour;
     testing::run_until(w, sc.simulation.duration);
     // by the fit the table was measured with: the angle the table promises
     settled[std::size_t(i)] =
-        calibration::angle_by(w.measure(), calibration::shipped_relaxing().fit);
+        calibration::angle_by(w.measure(), calibration::shipped_for(liquid).fit);
     std::printf("from a %.0f deg cap: %.1f deg\n", double(calibration::kRelaxingCaps[i]),
                 double(settled[std::size_t(i)]));
   }
@@ -701,6 +757,17 @@ TEST(RelaxingLiquid, SettlesToItsAngleFromEitherCap) {
   EXPECT_NEAR(settled[0], 120.0f, 7.5f);
   EXPECT_NEAR(settled[1], 120.0f, 7.5f);
   EXPECT_NEAR(settled[0], settled[1], 10.0f) << "the settled angle does not depend on the deposit";
+}
+
+TEST(LongRangeLiquid, SettlesToItsAngleFromEitherCap) {
+  // The long-range liquid's table at 500 particles, 110 deg asked (a beta between its table's
+  // rows), put down as caps of 45 and 110 deg: both settle near it (its table's two caps agree
+  // within 4 deg at 500 particles from beta 1.5 on; docs/calibration.md).
+  const std::array<float, 2> settled =
+      settled_from_both_caps(110, nullptr, LiquidModel::kLongRange);
+  EXPECT_NEAR(settled[0], 110.0f, 5.0f);
+  EXPECT_NEAR(settled[1], 110.0f, 5.0f);
+  EXPECT_NEAR(settled[0], settled[1], 5.0f) << "the settled angle does not depend on the deposit";
 }
 
 TEST(RelaxingLiquid, SolidsColourEntersTheNormalsLinearly) {

@@ -89,6 +89,7 @@ void MetricHistory::clear() {
 HysteresisSlider hysteresis_slider(const SceneConfig& scene, float static_deg) {
   const float res = calibration::scene_resolution(scene);
   const bool relaxing = scene.fluid.liquid == LiquidModel::kRelaxing;
+  if (scene.fluid.liquid == LiquidModel::kLongRange) return {};  // no sliding-onset curves yet
   if (relaxing && !calibration::relaxing_retention_covers(static_deg, res)) return {};
   const float most = relaxing ? calibration::relaxing_max_hysteresis_deg(static_deg, res)
                               : calibration::max_hysteresis_deg(static_deg, res);
@@ -113,7 +114,7 @@ std::vector<MaterialChoice> material_choices(const SceneConfig& scene) {
     c.lo_deg = lo;
     c.hi_deg = hi;
     c.reachable = m.static_deg >= lo && m.static_deg <= hi;
-    if (!c.reachable && scene.fluid.liquid != LiquidModel::kRelaxing) {
+    if (!c.reachable && scene.fluid.liquid == LiquidModel::kCohesive) {
       const auto [rlo, rhi] = calibration::relaxing_angle_range(res);
       c.relaxing_reaches = m.static_deg >= rlo && m.static_deg <= rhi;
     }

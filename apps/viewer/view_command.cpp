@@ -554,6 +554,9 @@ class App {
           panel_text("-> beta %.3f, colour %.3f (relaxing liquid, tables at R/s %.1f)",
                      double(rw.beta), double(rw.colour), double(res));
           puddle_note(rw.colour);
+        } else if (scene.fluid.liquid == LiquidModel::kLongRange) {
+          panel_text("-> beta %.3f (long-range liquid, table at R/s %.1f)",
+                     double(calibration::value_for(table, wet_ui_.angle, res)), double(res));
         } else {
           panel_text("-> k_ift %.3f (table at R/s %.1f, beta %.2f, c %.0f)",
                      double(calibration::value_for(table, wet_ui_.angle, res)), double(res),

@@ -59,6 +59,9 @@ const Table& shipped_relaxing();
 /// the solid's colour at the table's fixed beta (docs/calibration.md).
 const Table& shipped_relaxing_colour();
 
+/// long_range_angle_calibration.csv: the long-range liquid's angle against beta (k_ift 0).
+const Table& shipped_long_range();
+
 /// The relaxing liquid's constants for an angle: beta from its beta table where that reaches
 /// (colour 0), below it the colour table's beta and colour.
 struct RelaxingWetting {
@@ -88,8 +91,8 @@ std::string to_csv(const Table& table, const std::string& comment);
 /// Angles reachable at `resolution`: each table resolution's range, interpolated in log(R/s)
 /// as value_for does.
 std::pair<float, float> angle_range(const Table& table, float resolution);
-/// Angles a liquid's calibration reaches at `resolution`: the cohesive k_ift table's range, or
-/// relaxing_angle_range.
+/// Angles a liquid's calibration reaches at `resolution`: the cohesive k_ift table's range,
+/// relaxing_angle_range, or the long-range beta table's range.
 std::pair<float, float> liquid_angle_range(LiquidModel liquid, float resolution);
 
 /// The constant (k_ift or beta) that gives `angle_deg` for a drop of `resolution` R/s: the

@@ -203,6 +203,12 @@ const Table& shipped_relaxing_colour() {
   return table;
 }
 
+const Table& shipped_long_range() {
+  static const Table table = shipped_table(
+      kLongRangeCalibrationCsv, "data/long_range_angle_calibration.csv", Parameter::kBeta);
+  return table;
+}
+
 std::pair<float, float> relaxing_angle_range(float resolution) {
   return {angle_range(shipped_relaxing_colour(), resolution).first,
           angle_range(shipped_relaxing(), resolution).second};
@@ -217,7 +223,15 @@ RelaxingWetting relaxing_wetting_for(float angle_deg, float resolution) {
 }
 
 const Table& shipped_for(LiquidModel liquid) {
-  return liquid == LiquidModel::kRelaxing ? shipped_relaxing() : shipped();
+  switch (liquid) {
+    case LiquidModel::kRelaxing:
+      return shipped_relaxing();
+    case LiquidModel::kLongRange:
+      return shipped_long_range();
+    case LiquidModel::kCohesive:
+      break;
+  }
+  return shipped();
 }
 
 float angle_by(const DropMetrics& m, AngleFit fit) {
@@ -594,8 +608,17 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
     return key + ".contact_angle_deg: the none model has no adhesion to set an angle with";
   if (!by_beta && w.model != WettingModel::kAbe)
     return key + ".contact_angle_deg: only the abe model is calibrated in degrees";
-  if (long_range)
-    return key + ".contact_angle_deg: the long_range liquid has no angle table yet (give beta)";
+  if (long_range && w.hysteresis_deg >= 0) {
+    // Its sliding onset (k_ca against retention) is not measured yet: no curve to invert.
+    const std::string what =
+        " of hysteresis: the long_range liquid's sliding onset is not calibrated, so it takes "
+        "a static angle only (k_ca may still be given; docs/calibration.md)";
+    if (!w.material.empty())
+      return key + ".material: '" + w.material + "' has " + num(w.hysteresis_deg) + " deg" + what +
+             "; or remove the material and give its static angle, contact_angle_deg " +
+             num(w.contact_angle_deg);
+    return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg" + what;
+  }
   if (relaxing) {
     if (w.hysteresis_deg >= 0 && !relaxing_retention_covers(w.contact_angle_deg, resolution)) {
       // Its sliding onset is measured at a few resolutions and angles (kRelaxingRetention).
@@ -636,11 +659,17 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
     return key + ".contact_angle_deg: " + num(w.contact_angle_deg) +
            " deg is outside the calibrated range " + fixed1(lo) + "-" + fixed1(hi) +
            " deg for drops of R/s = " + fixed1(resolution, "%.3g") +
-           (relaxing ? " of the relaxing liquid" : "") +
+           (by_beta ? std::string(" of the ") + liquid_name(fluid.liquid) + " liquid" : "") +
            (w.material.empty() ? "" : " (material '" + w.material + "')") +
-           (relaxing ? " (or give beta and colour instead of an angle)"
-                     : " (or give k_ift and beta instead of an angle)") +
+           (relaxing     ? " (or give beta and colour instead of an angle)"
+            : long_range ? " (or give beta instead of an angle)"
+                         : " (or give k_ift and beta instead of an angle)") +
            other;
+  }
+  if (long_range) {
+    w.beta = value_for(t, w.contact_angle_deg, resolution);
+    w.k_ift = 0;
+    return {};
   }
   if (relaxing) {
     const RelaxingWetting rw = relaxing_wetting_for(w.contact_angle_deg, resolution);
