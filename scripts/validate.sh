@@ -11,20 +11,33 @@
 # docs/images/validation_*.png. Exit status 1 if any case is outside its tolerance.
 # Extra arguments go to ctest (e.g. -R Sliding to run only those cases, -j2 to run two side by
 # side, one OpenMP thread each); a subset (-R, -E, -I, -L or their long forms) writes its table
-# to build/validation_subset.md, leaving docs/validation.md (the whole suite's) alone.
+# to build/validation_subset.md, leaving docs/validation.md (the whole suite's) alone. With
+# --merge (not passed to ctest), a subset's rows go into docs/validation.md instead: each
+# replaces the row of the same group, case and quantity there, new ones are added, the others
+# are kept, and the header says which run wrote which (for a case added or remeasured while
+# the rest of the suite's results are unchanged, bit for bit).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
 root="$PWD"
 report="$root/docs/validation.md"
 images="images"  # the plots, relative to the report
+merge=0 subset=0 args=()
 for a in "$@"; do
   case "$a" in
+    --merge) merge=1; continue ;;
     -R* | -E* | -I* | -L* | --tests-regex* | --exclude-regex* | --tests-information* | \
       --label-regex* | --label-exclude*)
-      report="$root/build/validation_subset.md" images="../docs/images" ;;
+      subset=1 report="$root/build/validation_subset.md" images="../docs/images" ;;
   esac
+  args+=("$a")
 done
+if [[ $merge -eq 1 ]]; then
+  [[ $subset -eq 1 ]] || { echo "validate: --merge: only with a subset (-R, -E, -L, ...)" >&2; exit 2; }
+  [[ -s "$root/docs/validation.md" ]] || { echo "validate: --merge: no docs/validation.md to merge into" >&2; exit 2; }
+  report="$root/docs/validation.md" images="images"
+fi
+set -- "${args[@]}"
+bash scripts/setup.sh
 rows="$root/build/validation-rows.md"
 data="$root/build/validation-data"
 rm -rf "$data" "$rows" "$rows.incomplete" "$rows.sorted"
@@ -157,6 +170,7 @@ plot_shapes relaxing_ "110 125" 2 760 validation_shapes_relaxing "The relaxing l
 plot_shapes relaxing_ "45 75" 2 700 validation_shapes_relaxing_low \
   "The relaxing liquid below its beta table (colour)"
 plot_shapes relaxing_ "150" 1 420 validation_shapes_relaxing_150 "The relaxing liquid at 150 deg"
+plot_shapes long_range_ "100 130" 2 760 validation_shapes_long_range "The long-range liquid"
 
 # The 2 mm drop on PTFE: both liquids at R/s 5.3 and 9.85 (a 2 x 2 grid), drawn when all four ran.
 ptfe_plot() {
@@ -192,6 +206,19 @@ if [[ "$report" == "$root/docs/validation.md" ]]; then
     echo "validate: a plot failed (see above); the table is still written"
 fi
 
+# --merge: the report's rows that this run did not remeasure, then this run's.
+before=""
+if [[ $merge -eq 1 ]]; then
+  before=$(awk '/^Written by|^Merged by/ {p = 1} p && /What each case is/ {sub(/ *What each case is.*/, ""); print; exit} p' \
+    "$report" | tr '\n' ' ' | sed 's/ *$//')
+  awk -F' [|] ' 'FNR == NR { if ($0 ~ /^\| /) seen[$1 FS $2 FS $3] = 1; next }
+    /^## All rows/ { table = 1; next }
+    table && /^$/ && started { exit }
+    table && /^\| / && $1 != "| group" && $0 !~ /^\|---/ { started = 1; if (!(($1 FS $2 FS $3) in seen)) print }' \
+    "$rows" "$report" >"$rows.kept"
+  cat "$rows" >>"$rows.kept"
+  mv "$rows.kept" "$rows"
+fi
 pass=$(grep -c '| pass |' "$rows" || true)
 total=$(grep -c '^| ' "$rows" || true)
 # Rows grouped as the cases are listed in calibration.md, whatever order the tests finished in.
@@ -200,8 +227,15 @@ tmp="$report.tmp"
 {
   echo "# Validation: measured against reference"
   echo
-  echo "Written by \`bash scripts/validate.sh\` on $(date -u +%Y-%m-%d) ($(nproc) cores, ${seconds} s,"
-  echo "commit ${commit}). What each case is, how it is measured and what"
+  if [[ $merge -eq 1 ]]; then
+    echo "Merged by \`bash scripts/validate.sh --merge ${args[*]}\` on $(date -u +%Y-%m-%d) ($(nproc) cores,"
+    echo "${seconds} s, commit ${commit}): its rows replace those of the same case, and the others"
+    echo "are from before. Before: ${before}"
+    echo "What each case is, how it is measured and what"
+  else
+    echo "Written by \`bash scripts/validate.sh\` on $(date -u +%Y-%m-%d) ($(nproc) cores, ${seconds} s,"
+    echo "commit ${commit}). What each case is, how it is measured and what"
+  fi
   echo "the results mean: [calibration.md](calibration.md#validation). Angles: absolute error;"
   echo "lengths: relative error."
   echo
@@ -221,7 +255,7 @@ tmp="$report.tmp"
   echo "$pass of $total rows pass."
   [[ -n "$incomplete" ]] && { echo; echo "**Incomplete:** these tests stopped before writing all their rows: ${incomplete//;/, }."; }
   for img in validation_shapes validation_shapes_relaxing validation_shapes_relaxing_low \
-    validation_shapes_relaxing_150 validation_ptfe validation_sliding validation_onsets validation_kinetic validation_kinetic_relaxing \
+    validation_shapes_relaxing_150 validation_shapes_long_range validation_ptfe validation_sliding validation_onsets validation_kinetic validation_kinetic_relaxing \
     validation_kinetic_ensemble validation_kinetic_ensemble_relaxing validation_kinetic_ensemble_flat; do
     [[ -s "docs/images/$img.png" ]] && { echo; echo "![$img]($images/$img.png)"; }
   done

@@ -11,7 +11,7 @@
 set -euo pipefail
 awk -F' [|] ' '
   function num(x) { gsub(/[^-+0-9.eE]/, "", x); return x + 0 }
-  function liquid(c) { return c ~ /relaxing/ ? "relaxing" : "cohesive" }
+  function liquid(c) { return c ~ /relaxing/ ? "relaxing" : c ~ /long-range/ ? "long-range" : "cohesive" }
   function scale(x) { if (x < 0) x = -x; return x > 1e-12 ? x : 1e-12 }  # no division by 0
   NF == 8 && $1 ~ /^\| [a-z]/ && $1 != "| group" {  # 8 columns: not the summary itself
     g = substr($1, 3); l = liquid($2); k = g SUBSEP l

@@ -17,7 +17,7 @@ endfunction()
 # (scripts/sanitize.sh leaves them out under ASan, where they cost 4-5x as much) and that COST,
 # so `ctest -j` starts them first instead of ending on one of them while the other core idles.
 # CTest ignores a name that is not in the suite; the test `long_tests_names` fails on one
-# (`ctest -N -L long` lists 20 tests).
+# (`ctest -N -L long` lists 21 tests).
 set(shizuku_long_tests
   KineticContactAngle.PinsADropUnderAGentlePushThatSlidesWithoutIt 115
   Abe2009.ContactAngleGrowsWithKift 80
@@ -37,7 +37,8 @@ set(shizuku_long_tests
   KineticContactAngle.SplitsTheAnglesOfAPushedTwoMillimetreDrop 17
   RelaxingLiquid.FootAt75DegHasTheYoungLaplaceShapeAt1200Particles 20
   RelaxingLiquid.LowAngleHasNoHistoryAt1200Particles 150
-  FreeDrop.RelaxingLiquidRoundsTheMergedDropUp 15)
+  FreeDrop.RelaxingLiquidRoundsTheMergedDropUp 15
+  LongRangeLiquid.SettlesToItsAngleFromEitherCap 32)
 shizuku_apply_costs(shizuku_long_tests LABELS long)
 
 # The validation cases (label `validation`, scripts/validate.sh): their seconds in the whole
@@ -50,7 +51,9 @@ shizuku_apply_costs(shizuku_long_tests LABELS long)
 # `-R 'PushLeftEnsemble|FlatPush'` run of 2026-12-22 on a 50 mm plate.
 # The two kinetic sweeps, four placements a tilt since 2026-12-24: 4x their single sweeps.
 # FlatPushOfTheInclineSweepsDrop (2026-12-22, later): 130 s in `-R FlatPush` (one thread, as
-# under -j2; 69 s on 2 threads). Check with `ctest -N -L validation` (33 tests).
+# under -j2; 69 s on 2 threads). The long-range liquid's six (2026-12-25): their seconds in the
+# `-R 'LongRange|FreeHemisphere'` run at -j2 (its 100 deg shapes plus the gentle puddle, about
+# 250 s more). Check with `ctest -N -L validation` (39 tests).
 set(shizuku_validation_costs
   KineticHysteresisValidation.PushLeftEnsembleOnTheRelaxingLiquid 1592
   RelaxingValidation.SameAngleAtTwoResolutions 605
@@ -84,5 +87,11 @@ set(shizuku_validation_costs
   RelaxingValidation.LowAngleDoesNotDependOnTheDeposit 63
   WettingValidation.FastAngleAt1200Particles 21
   WettingValidation.FreeHemisphereRoundsUpIntoASphere 13
-  SlidingValidation.FastHysteresisHoldsWhatTiltRunsWithoutIt 11)
+  SlidingValidation.FastHysteresisHoldsWhatTiltRunsWithoutIt 11
+  LongRangeValidation.SameAngleAtTwoResolutions 931
+  LongRangeValidation.ShapesMatchYoungLaplaceAt100Deg 800
+  LongRangeValidation.ShapesMatchYoungLaplaceAt130Deg 559
+  LongRangeValidation.PtfeDropHasItsPublishedShape 212
+  LongRangeValidation.SettledAngleDoesNotDependOnTheDeposit 109
+  LongRangeValidation.SameAngleAt150Particles 99)
 shizuku_apply_costs(shizuku_validation_costs)

@@ -13,6 +13,7 @@ cat >"$rows" <<'ROWS'
 | puddle | relaxing (gentle), Bo 5.01, target 45 deg | height | 1 | 1 | +0.00 % | 15 % | pass |
 | young-laplace | Bo 5.01, target 45 deg | height | 1 | 1 | +0.00 % | 10 % | pass |
 | young-laplace | Bo 0.13, target 75 deg | height | 1 | 1 | +0.00 % | 10 % | pass |
+| young-laplace | long-range, Bo 0.13, target 100 deg | height | 1 | 1 | +0.00 % | 10 % | pass |
 | kinetic sweep, same speed | relaxing, R 2.0 mm, 120 deg | adv - rec | 6 | 5 | +1.00° | at least | pass |
 | kinetic sweep | R 2.0 mm, 90 deg | adv - rec | 6 | 5 | +1.00° | at least | pass |
 | sliding onset | R 2.0 mm, 90 ± 10.0 deg | critical tilt | 23 | 24 | -1.00° | 5° | pass |
@@ -26,6 +27,7 @@ expected=' resolution | target 75 deg, R/s 6.6
  young-laplace | Bo 5.01, target 45 deg
  young-laplace | Bo 0.13, target 75 deg
  puddle | relaxing (gentle), Bo 5.01, target 45 deg
+ young-laplace | long-range, Bo 0.13, target 100 deg
  sliding onset | R 2.0 mm, 90 ± 10.0 deg
  sliding onset | R 2.0 mm, relaxing, ptfe 110 ± 13.0 deg
  kinetic sweep | R 2.0 mm, 90 deg
@@ -37,5 +39,5 @@ if [[ "$out" != "$expected" ]]; then
   diff <(echo "$expected") <(echo "$out") >&2 || true
   exit 1
 fi
-[[ $(bash "$sort_rows" "$rows" | wc -l) -eq 11 ]] || { echo "FAIL: rows lost" >&2; exit 1; }
+[[ $(bash "$sort_rows" "$rows" | wc -l) -eq 12 ]] || { echo "FAIL: rows lost" >&2; exit 1; }
 echo "validation_sort: ok"

@@ -165,6 +165,8 @@ TEST(WettingValidation, FreeHemisphereRoundsUpIntoASphere) {
           free_hemisphere_aspect(FluidConfig{}), 1.0, 0.1, false, ""});
   record({"liquid", "same, relaxing liquid (cohesion 0.5, curvature 0.19)", "<r_h^2>/<y^2>",
           free_hemisphere_aspect(relaxing_liquid()), 1.0, 0.1, false, ""});
+  record({"liquid", "same, long-range liquid (cohesion 2.2 reaching 3 s)", "<r_h^2>/<y^2>",
+          free_hemisphere_aspect(long_range_liquid()), 1.0, 0.1, false, ""});
 }
 
 /// The drop of `sc` deposited as a cap of `cap_deg` (its base one spacing above the plate at
@@ -199,6 +201,15 @@ TEST(WettingValidation, SettledAngleDoesNotDependOnTheDeposit) {
   rl.solids[0].wetting.contact_angle_deg = 120;
   record({"liquid", "relaxing liquid, 120 deg: at 110 vs 45 deg", "angle difference",
           settled_from_cap(rl, 110) - settled_from_cap(rl, 45), 0.0, 5.0, false});
+}
+
+TEST(LongRangeValidation, SettledAngleDoesNotDependOnTheDeposit) {
+  // The long-range liquid at 120 deg (its beta table, measured from these caps too).
+  SceneConfig lr = calibration::experiment(6.6f, 0.0f, 0.9f, 15.0f);
+  lr.fluid = long_range_liquid();
+  lr.solids[0].wetting.contact_angle_deg = 120;
+  record({"liquid", "long-range liquid, 120 deg: at 110 vs 45 deg", "angle difference",
+          settled_from_cap(lr, 110) - settled_from_cap(lr, 45), 0.0, 5.0, false});
 }
 
 TEST(RelaxingValidation, LowAngleDoesNotDependOnTheDeposit) {
@@ -247,6 +258,33 @@ TEST(RelaxingValidation, SameAngleAt150Particles) {
                   double(target), a.particles, double(a.sd));
     record({"relaxing", name, table_angle_name(relaxing_liquid()), a.mean, target, 5.0, false});
   }
+}
+
+// The long-range liquid in degrees (data/long_range_angle_calibration.csv), dropped as a
+// sphere one spacing above the plate (its table was measured from caps; it has no deposit
+// history), at R/s 4.924 (the mean of eight placements from 32 on) and 9.85 (one drop), and at
+// the paper's scale, R/s 3.3 (the mean of twenty), each by the Young-Laplace fit.
+void long_range_angle_rows(float resolution, int placements) {
+  const FluidConfig fluid = long_range_liquid();
+  for (float target : {100.0f, 130.0f}) {
+    const PlacementMean a = placement_mean(resolution, target, placements, fluid);
+    char name[112];
+    if (placements > 1)
+      std::snprintf(name, sizeof name,
+                    "long-range, target %.0f deg, R/s %.3g (%d p), mean of %d, sd %.1f deg",
+                    double(target), double(resolution), a.particles, placements, double(a.sd));
+    else
+      std::snprintf(name, sizeof name, "long-range, target %.0f deg, R/s %.3g (%d p)",
+                    double(target), double(resolution), a.particles);
+    record({"long-range", name, table_angle_name(fluid), a.mean, target, 5.0, false});
+  }
+}
+TEST(LongRangeValidation, SameAngleAtTwoResolutions) {
+  long_range_angle_rows(4.924f, 8);
+  long_range_angle_rows(9.85f, 1);
+}
+TEST(LongRangeValidation, SameAngleAt150Particles) {
+  long_range_angle_rows(3.3f, 20);
 }
 
 // A low angle, set by the solid's colour, at the same two resolutions, deposited gently (as the
@@ -433,6 +471,34 @@ TEST(RelaxingValidation, ShapesMatchYoungLaplaceAt150Deg) {
   relaxing_shapes(150.0f);
 }
 
+// The long-range liquid, dropped as a sphere (its 1 mm drops have no deposit history), at two
+// angles of its table; one test each, so that ctest -j runs them side by side. At 100 deg its
+// puddle (6.1 mm, Bo 5) also settles from a gentle deposit, which does not overshoot its
+// footprint: at R/s 6.6 the dropped one spread to 10.4 mm and stayed there (3.2 mm high, 89 deg
+// by the fit), the gentle one stood at 9.6 mm (4.8 mm high, 106 deg), where Young-Laplace at
+// 100 deg is 9.7 mm and 4.4 mm (probes of 2026-12-25). The row says how far apart the two end.
+void long_range_puddle_deposit_row(float target, const DropMetrics& dropped) {
+  constexpr float kRadius = 6.1e-3f, kDuration = 0.5f;
+  const DropMetrics gentle =
+      settle(kRadius, 9.85f, target, kDuration, nullptr, long_range_liquid(), 0, Deposit::kGentle);
+  char name[200];
+  std::snprintf(name, sizeof name,
+                "long-range, Bo %.2f, target %.0f deg (%d p): dropped %.1f deg (%.2f mm high), "
+                "gently %.1f deg (%.2f mm high)",
+                reference::bond_number(dropped.volume, kLc), double(target), gentle.particles,
+                double(dropped.young_laplace_angle), 1e3 * double(dropped.height),
+                double(gentle.young_laplace_angle), 1e3 * double(gentle.height));
+  record({"puddle", name, "angle difference (Young-Laplace fit)",
+          dropped.young_laplace_angle - gentle.young_laplace_angle, 0.0, 5.0, false});
+}
+TEST(LongRangeValidation, ShapesMatchYoungLaplaceAt100Deg) {
+  long_range_puddle_deposit_row(100.0f, shapes_at(100.0f, long_range_liquid(), Deposit::kDropped,
+                                                  "long-range, ", "long_range_"));
+}
+TEST(LongRangeValidation, ShapesMatchYoungLaplaceAt130Deg) {
+  shapes_at(130.0f, long_range_liquid(), Deposit::kDropped, "long-range, ", "long_range_");
+}
+
 // "A 2 mm water drop on PTFE set by its published angle behaves like one" (issue 3): the drop
 // of the sliding-onset rows (R 2 mm, Bond number 0.54) against the Young-Laplace drop of its
 // volume at PTFE's static 110 deg, at the resolution those rows use (R/s 5.3, 624 p, the
@@ -458,6 +524,16 @@ TEST(WettingValidation, PtfeDropHasItsPublishedShape) {
     shape_rows(theta, 2.0e-3f, relaxing_liquid(), Deposit::kGentle, tag,
                "ptfe_relaxing_" + r10 + "_", {res, "", "material", "material shape"});
   }
+}
+
+// The same on the long-range liquid, by the static angle (it takes no hysteresis in degrees
+// yet), dropped, at the shape grid's resolution.
+TEST(LongRangeValidation, PtfeDropHasItsPublishedShape) {
+  const materials::Material* ptfe = materials::find("ptfe");
+  ASSERT_NE(ptfe, nullptr);
+  shape_rows(ptfe->static_deg, 2.0e-3f, long_range_liquid(), Deposit::kDropped,
+             "long-range, R 2.0 mm, ptfe's static angle, R/s 9.85, ", "ptfe_long_range_985_",
+             {9.85f, "", "material", "material shape"});
 }
 
 }  // namespace
