@@ -541,6 +541,28 @@ TEST(ContactAngleTable, LargeCohesiveDropsAreNotedAsMissingTheirAngle) {
   EXPECT_TRUE(calibration::wetting_notes(sc).empty());
 }
 
+TEST(ContactAngleTable, LongRangePuddlesBelowAbout115DegAreNoted) {
+  // The long-range liquid's puddles of lower angles keep their deposit (its 1 mm drops do not):
+  // a run notes a drop of Bond number 2 or more whose beta sets less than about 115 deg.
+  SceneConfig sc = calibration::relaxing_experiment(9.85f, 4.0f, 110.0f, 0.0f, 0,
+                                                    LiquidModel::kLongRange);  // 1 mm: Bo 0.13
+  EXPECT_TRUE(calibration::wetting_notes(sc).empty()) << "a 1 mm drop is not noted";
+  sc.simulation.particle_spacing = 6.1e-3f / 9.85f;  // the same drop at 6.1 mm: Bo 5
+  std::vector<std::string> notes = calibration::wetting_notes(sc);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("solids[0] (plate): beta 4 sets an angle below about 115 deg, and a "
+                          "drop of the long-range liquid this large (Bond number 5"),
+            std::string::npos)
+      << notes[0];
+  sc.solids[0].wetting.beta = 2.0f;  // about 131 deg: its puddles hold the angle
+  EXPECT_TRUE(calibration::wetting_notes(sc).empty());
+  EXPECT_LT(calibration::value_for(calibration::shipped_long_range(), 115, 9.85f),
+            calibration::kLongRangeNoteBeta + 0.2f)
+      << "the threshold is about 115 deg";
+  EXPECT_GT(calibration::value_for(calibration::shipped_long_range(), 115, 9.85f),
+            calibration::kLongRangeNoteBeta - 0.2f);
+}
+
 TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
   const FluidConfig fluid = relaxing_liquid();
   const calibration::Table& t = calibration::shipped_relaxing();

@@ -359,6 +359,13 @@ inline constexpr float kRelaxingCaps[2] = {45.0f, 110.0f};
 /// settled at 83 deg unnoted.
 inline constexpr float kColourNoteColour = 0.7f;
 inline constexpr double kColourNoteBond = 2.0;
+/// The long-range liquid's puddles below about 115 deg keep how they were put down (its 1 mm
+/// drops do not): at Bo 5 and 100 deg, 4003 particles, dropped as a sphere it stayed as far as
+/// it spread (84 deg by the Young-Laplace fit, 23 % low), put down gently it stood steeper
+/// (100.7 deg, 4.70 mm high: 7.7 % above Young-Laplace at 100 deg); at 130 deg the dropped puddle
+/// is within 2 % of Young-Laplace. Noted (wetting_notes) for beta above kLongRangeNoteBeta (about
+/// 115 deg) on drops of Bond number kColourNoteBond and more.
+inline constexpr float kLongRangeNoteBeta = 2.8f;
 /// Bond number rho g R^2 / gamma of a scene's largest drop (R from scene_resolution), with the
 /// magnitude of its gravity.
 double scene_bond_number(const SceneConfig& scene);
@@ -371,6 +378,8 @@ inline constexpr double kCohesiveNoteBond = 0.5;
 /// Bond number kCohesiveNoteBond or more (its yield stress: such drops settle tens of degrees
 /// off); on a liquid with a curvature term, a colour above kColourNoteColour on a drop of
 /// Bond number kColourNoteBond or more (it settles steeper), naming the solid and its colour;
+/// on the long-range liquid, a beta above kLongRangeNoteBeta on such a drop (it keeps its
+/// deposit);
 /// and, on a resolved scene (World::scene(), whose angles in degrees have set their constants),
 /// each raw constant the scene gave (WettingConfig::raw_given) that the angles replaced, with
 /// both values. Empty for every other scene.

@@ -774,8 +774,27 @@ std::vector<std::string> wetting_notes(const SceneConfig& sc) {
   // 57 deg from a sphere and 44-47 deg from a cap spread past its footprint, 75 deg at 80-84 deg
   // from either).
   static_assert(kColourNoteColour == wetted_layer::kCutFromColour, "the note starts with the cut");
-  if (!(sc.fluid.curvature > 0)) return notes;  // the colour only enters the curvature's normals
   const double bond = scene_bond_number(sc);
+  if (sc.fluid.liquid == LiquidModel::kLongRange) {
+    // Its puddles below about 115 deg keep their deposit (docs/calibration.md, "The long-range
+    // liquid's table").
+    for (std::size_t i = 0; i < sc.solids.size() && bond >= kColourNoteBond; ++i) {
+      const WettingConfig& w = sc.solids[i].wetting;
+      if (w.model == WettingModel::kNone || !(w.beta > kLongRangeNoteBeta)) continue;
+      char line[512];
+      std::snprintf(line, sizeof line,
+                    "solids[%zu] (%s): beta %.3g sets an angle below about 115 deg, and a drop of "
+                    "the long-range liquid this large (Bond number %.2g) keeps how it was put "
+                    "down: at Bond number 5 and 100 deg, dropped as a sphere it stayed as far as "
+                    "it spread (84 deg, 23 %% low), put down gently it settled at 101 deg, 8 %% "
+                    "high; put it down gently (\"settle_time\") (docs/calibration.md, \"The "
+                    "long-range liquid's table\")",
+                    i, sc.solids[i].name.c_str(), double(w.beta), bond);
+      notes.emplace_back(line);
+    }
+    return notes;
+  }
+  if (!(sc.fluid.curvature > 0)) return notes;  // the colour only enters the curvature's normals
   for (std::size_t i = 0; i < sc.solids.size() && bond >= kColourNoteBond; ++i) {
     const WettingConfig& w = sc.solids[i].wetting;
     if (w.model == WettingModel::kNone || !(w.colour > kColourNoteColour)) continue;
