@@ -228,7 +228,11 @@ tmp="$report.tmp"
   echo "# Validation: measured against reference"
   echo
   if [[ $merge -eq 1 ]]; then
-    echo "Merged by \`bash scripts/validate.sh --merge ${args[*]}\` on $(date -u +%Y-%m-%d) ($(nproc) cores,"
+    shown=""  # the arguments as a shell would take them: quoted where they hold a | or a space
+    for a in "${args[@]}"; do
+      [[ "$a" =~ ^[A-Za-z0-9_./=-]*$ ]] && shown+=" $a" || shown+=" '$a'"
+    done
+    echo "Merged by \`bash scripts/validate.sh --merge${shown}\` on $(date -u +%Y-%m-%d) ($(nproc) cores,"
     echo "${seconds} s, commit ${commit}): its rows replace those of the same case, and the others"
     echo "are from before. Before: ${before}"
     echo "What each case is, how it is measured and what"
