@@ -554,6 +554,9 @@ TEST(ContactAngleTable, LongRangePuddlesBelowAbout115DegAreNoted) {
                           "drop of the long-range liquid this large (Bond number 5"),
             std::string::npos)
       << notes[0];
+  sc.simulation.settle_time = 0.25f;  // put down gently, as the note advises
+  EXPECT_TRUE(calibration::wetting_notes(sc).empty());
+  sc.simulation.settle_time = 0;
   sc.solids[0].wetting.beta = 2.0f;  // about 131 deg: its puddles hold the angle
   EXPECT_TRUE(calibration::wetting_notes(sc).empty());
   EXPECT_LT(calibration::value_for(calibration::shipped_long_range(), 115, 9.85f),

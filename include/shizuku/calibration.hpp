@@ -379,7 +379,7 @@ inline constexpr double kCohesiveNoteBond = 0.5;
 /// off); on a liquid with a curvature term, a colour above kColourNoteColour on a drop of
 /// Bond number kColourNoteBond or more (it settles steeper), naming the solid and its colour;
 /// on the long-range liquid, a beta above kLongRangeNoteBeta on such a drop (it keeps its
-/// deposit);
+/// deposit) unless the scene settles it gently (simulation.settle_time > 0);
 /// and, on a resolved scene (World::scene(), whose angles in degrees have set their constants),
 /// each raw constant the scene gave (WettingConfig::raw_given) that the angles replaced, with
 /// both values. Empty for every other scene.

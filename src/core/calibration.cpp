@@ -777,8 +777,9 @@ std::vector<std::string> wetting_notes(const SceneConfig& sc) {
   const double bond = scene_bond_number(sc);
   if (sc.fluid.liquid == LiquidModel::kLongRange) {
     // Its puddles below about 115 deg keep their deposit (docs/calibration.md, "The long-range
-    // liquid's table").
-    for (std::size_t i = 0; i < sc.solids.size() && bond >= kColourNoteBond; ++i) {
+    // liquid's table"); a scene that settles its drops gently has done what the note advises.
+    const bool gentle = sc.simulation.settle_time > 0;
+    for (std::size_t i = 0; i < sc.solids.size() && bond >= kColourNoteBond && !gentle; ++i) {
       const WettingConfig& w = sc.solids[i].wetting;
       if (w.model == WettingModel::kNone || !(w.beta > kLongRangeNoteBeta)) continue;
       char line[512];
