@@ -272,8 +272,9 @@ TEST(ViewerWetting, HysteresisSliderSpansWhatTheCalibrationHolds) {
   sc.fluid = relaxing_liquid();
   h = hysteresis_slider(sc, 120);
   ASSERT_TRUE(h.offered);
-  EXPECT_NEAR(h.most_deg, calibration::relaxing_max_hysteresis_deg(120, res), 0.1f);
-  EXPECT_FLOAT_EQ(hysteresis_k_ca(sc, 120, 10), calibration::relaxing_k_ca_for(120, 10, res));
+  EXPECT_NEAR(h.most_deg, calibration::max_hysteresis_deg(LiquidModel::kRelaxing, 120, res), 0.1f);
+  EXPECT_FLOAT_EQ(hysteresis_k_ca(sc, 120, 10),
+                  calibration::k_ca_for(LiquidModel::kRelaxing, 120, 10, res));
   EXPECT_FALSE(hysteresis_slider(sc, 150).offered) << "no relaxing curve near 150 deg";
   sc.simulation.particle_spacing *= 0.75f;  // R/s 6.7: beyond the relaxing curves
   EXPECT_FALSE(hysteresis_slider(sc, 120).offered);

@@ -617,16 +617,17 @@ TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
       << e;
   ASSERT_EQ(calibration::resolve_degrees(ptfe, fluid, 4.924f, "w"), "");
   EXPECT_FLOAT_EQ(ptfe.k_ift, 0.0f);
-  EXPECT_FLOAT_EQ(ptfe.k_ca, calibration::relaxing_k_ca_for(110, 26));
+  EXPECT_FLOAT_EQ(ptfe.k_ca, calibration::k_ca_for(LiquidModel::kRelaxing, 110, 26));
   // cos 97 - cos 123 = 0.423, which 1.065 (1 - exp(-k / 0.623)) holds at k = 0.315
-  EXPECT_NEAR(calibration::relaxing_retention(ptfe.k_ca, 110), 0.4227f, 1e-3f);
+  EXPECT_NEAR(calibration::retention(LiquidModel::kRelaxing, ptfe.k_ca, 110), 0.4227f, 1e-3f);
   EXPECT_NEAR(ptfe.k_ca, 0.315f, 0.002f);
   // Between the two angles, linear; more hysteresis, more k_ca; too much is refused.
-  EXPECT_NEAR(calibration::relaxing_retention(0.3f, 115),
-              0.5f * (calibration::relaxing_retention(0.3f, 110) +
-                      calibration::relaxing_retention(0.3f, 120)),
+  EXPECT_NEAR(calibration::retention(LiquidModel::kRelaxing, 0.3f, 115),
+              0.5f * (calibration::retention(LiquidModel::kRelaxing, 0.3f, 110) +
+                      calibration::retention(LiquidModel::kRelaxing, 0.3f, 120)),
               1e-6f);
-  EXPECT_LT(calibration::relaxing_k_ca_for(115, 10), calibration::relaxing_k_ca_for(115, 20));
+  EXPECT_LT(calibration::k_ca_for(LiquidModel::kRelaxing, 115, 10),
+            calibration::k_ca_for(LiquidModel::kRelaxing, 115, 20));
   WettingConfig much = w;
   much.hysteresis_deg = 60;
   e = calibration::resolve_degrees(much, fluid, 4.924f, "w");
@@ -634,35 +635,36 @@ TEST(ContactAngleTable, RelaxingLiquidMapsDegreesToBeta) {
                    "on the relaxing liquid; at most "),
             std::string::npos)
       << e;
-  EXPECT_FALSE(calibration::relaxing_retention_covers(150, 4.924f));
-  EXPECT_TRUE(calibration::relaxing_retention_covers(105, 5.3f));
+  EXPECT_FALSE(calibration::retention_covers(LiquidModel::kRelaxing, 150, 4.924f));
+  EXPECT_TRUE(calibration::retention_covers(LiquidModel::kRelaxing, 105, 5.3f));
   // In resolution: each angle's curves at R/s 3.3 and 4.924, used from 10 % below the first to
   // 10 % above the second, and between them linearly in log(R/s).
-  EXPECT_TRUE(calibration::relaxing_retention_covers(120, 3.0f));
-  EXPECT_TRUE(calibration::relaxing_retention_covers(120, 4.0f));
-  EXPECT_FALSE(calibration::relaxing_retention_covers(120, 2.9f));
-  EXPECT_FALSE(calibration::relaxing_retention_covers(120, 5.5f));
+  EXPECT_TRUE(calibration::retention_covers(LiquidModel::kRelaxing, 120, 3.0f));
+  EXPECT_TRUE(calibration::retention_covers(LiquidModel::kRelaxing, 120, 4.0f));
+  EXPECT_FALSE(calibration::retention_covers(LiquidModel::kRelaxing, 120, 2.9f));
+  EXPECT_FALSE(calibration::retention_covers(LiquidModel::kRelaxing, 120, 5.5f));
   for (const calibration::RetentionAtAngle& m : calibration::kRelaxingRetention)
-    EXPECT_FLOAT_EQ(calibration::relaxing_retention(0.3f, m.angle, m.resolution), m.curve.at(0.3f))
+    EXPECT_FLOAT_EQ(calibration::retention(LiquidModel::kRelaxing, 0.3f, m.angle, m.resolution),
+                    m.curve.at(0.3f))
         << m.angle << " deg at R/s " << m.resolution;
   const float mid = std::sqrt(3.3f * 4.924f);  // halfway in log(R/s)
-  EXPECT_NEAR(calibration::relaxing_retention(0.3f, 120, mid),
-              0.5f * (calibration::relaxing_retention(0.3f, 120, 3.3f) +
-                      calibration::relaxing_retention(0.3f, 120, 4.924f)),
+  EXPECT_NEAR(calibration::retention(LiquidModel::kRelaxing, 0.3f, 120, mid),
+              0.5f * (calibration::retention(LiquidModel::kRelaxing, 0.3f, 120, 3.3f) +
+                      calibration::retention(LiquidModel::kRelaxing, 0.3f, 120, 4.924f)),
               1e-5f);
-  EXPECT_FLOAT_EQ(calibration::relaxing_retention(0.3f, 120, 2.5f),
-                  calibration::relaxing_retention(0.3f, 120, 3.3f))
+  EXPECT_FLOAT_EQ(calibration::retention(LiquidModel::kRelaxing, 0.3f, 120, 2.5f),
+                  calibration::retention(LiquidModel::kRelaxing, 0.3f, 120, 3.3f))
       << "the nearest curve outside them";
   // At a measured resolution that curve alone, up to its own largest k_ca: 35 deg around 110
   // asks for a retention of 0.565, which the 500-particle curve reaches at k_ca 0.47 (< 0.5)
   // and the 151-particle one not at all (its fit stops at 0.35, retention 0.52); 38 deg (0.61)
   // is beyond both.
-  EXPECT_NEAR(calibration::relaxing_k_ca_for(110, 35, 4.924f), 0.47f, 0.01f);
-  EXPECT_TRUE(std::isnan(calibration::relaxing_k_ca_for(110, 35, 3.3f)));
-  EXPECT_TRUE(std::isnan(calibration::relaxing_k_ca_for(110, 38, 4.924f)));
+  EXPECT_NEAR(calibration::k_ca_for(LiquidModel::kRelaxing, 110, 35, 4.924f), 0.47f, 0.01f);
+  EXPECT_TRUE(std::isnan(calibration::k_ca_for(LiquidModel::kRelaxing, 110, 35, 3.3f)));
+  EXPECT_TRUE(std::isnan(calibration::k_ca_for(LiquidModel::kRelaxing, 110, 38, 4.924f)));
   ASSERT_EQ(calibration::resolve_degrees(hyst, fluid, 3.3f, "w"), "");
-  EXPECT_FLOAT_EQ(hyst.k_ca, calibration::relaxing_k_ca_for(120, 10, 3.3f));
-  EXPECT_NE(hyst.k_ca, calibration::relaxing_k_ca_for(120, 10, 4.924f));
+  EXPECT_FLOAT_EQ(hyst.k_ca, calibration::k_ca_for(LiquidModel::kRelaxing, 120, 10, 3.3f));
+  EXPECT_NE(hyst.k_ca, calibration::k_ca_for(LiquidModel::kRelaxing, 120, 10, 4.924f));
   FluidConfig other = fluid;
   other.cohesion = 0.7f;
   e = error(w, other);
@@ -1026,6 +1028,19 @@ TEST(ContactAngleTable, HysteresisMapsToKcaByTheSlidingOnsetCurve) {
     ASSERT_NE(at, std::string::npos) << r << ": " << m;
     EXPECT_LT(std::stof(m.substr(at + 8)), w.hysteresis_deg) << m;
   }
+  // The same calls by liquid: the cohesive liquid's curves reach every drop, and a liquid
+  // without curves has none to invert.
+  const LiquidModel cohesive = LiquidModel::kCohesive;
+  EXPECT_TRUE(calibration::retention_covers(cohesive, 150, 20));
+  EXPECT_FLOAT_EQ(calibration::k_ca_for(cohesive, 100, 20, 5.6f),
+                  calibration::k_ca_for(100, 20, 5.6f));
+  EXPECT_FLOAT_EQ(calibration::retention(cohesive, 0.3f, 100, 5.6f),
+                  calibration::retention(0.3f, 5.6f, 100));
+  EXPECT_FLOAT_EQ(calibration::max_hysteresis_deg(cohesive, 100, 5.6f),
+                  calibration::max_hysteresis_deg(100, 5.6f));
+  EXPECT_TRUE(calibration::retention_curves(cohesive).empty());
+  EXPECT_EQ(calibration::retention_curves(LiquidModel::kRelaxing).data(),
+            calibration::kRelaxingRetention);
 }
 
 TEST(ContactAngleTable, RetentionDependsOnTheStaticAngle) {

@@ -88,20 +88,17 @@ void MetricHistory::clear() {
 
 HysteresisSlider hysteresis_slider(const SceneConfig& scene, float static_deg) {
   const float res = calibration::scene_resolution(scene);
-  const bool relaxing = scene.fluid.liquid == LiquidModel::kRelaxing;
-  if (scene.fluid.liquid == LiquidModel::kLongRange) return {};  // no sliding-onset curves yet
-  if (relaxing && !calibration::relaxing_retention_covers(static_deg, res)) return {};
-  const float most = relaxing ? calibration::relaxing_max_hysteresis_deg(static_deg, res)
-                              : calibration::max_hysteresis_deg(static_deg, res);
+  const LiquidModel liquid = scene.fluid.liquid;
+  if (liquid == LiquidModel::kLongRange) return {};  // no sliding-onset curves yet
+  if (!calibration::retention_covers(liquid, static_deg, res)) return {};
+  const float most = calibration::max_hysteresis_deg(liquid, static_deg, res);
   if (!(most > 0)) return {};
   return {true, std::floor(10 * most) / 10};
 }
 
 float hysteresis_k_ca(const SceneConfig& scene, float static_deg, float hysteresis_deg) {
-  const float res = calibration::scene_resolution(scene);
-  return scene.fluid.liquid == LiquidModel::kRelaxing
-             ? calibration::relaxing_k_ca_for(static_deg, hysteresis_deg, res)
-             : calibration::k_ca_for(static_deg, hysteresis_deg, res);
+  return calibration::k_ca_for(scene.fluid.liquid, static_deg, hysteresis_deg,
+                               calibration::scene_resolution(scene));
 }
 
 std::vector<MaterialChoice> material_choices(const SceneConfig& scene) {

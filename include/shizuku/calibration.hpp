@@ -12,6 +12,7 @@
 #pragma once
 
 #include <functional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -214,26 +215,33 @@ inline constexpr RetentionAtAngle kRelaxingRetention[] = {
     {120.0f, 3.300f, {1.058f, 0.828f, 0.6f}},   // rms 0.019; at 0.7, 0.8 two of four held
     {120.0f, 4.924f, {0.803f, 0.651f, 0.8f}},   // rms 0.025; at 0.1 three of four had an onset
 };
-/// Where they are used: static angles within 10 deg of a measured one (100-130 deg), and drops
-/// from 10 % below the coarsest resolution an angle was measured at to 10 % above its finest;
-/// a hysteresis elsewhere is refused for the relaxing liquid (a drop of another resolution
-/// holds another share, as the cohesive liquid's curves show).
-inline constexpr float kRelaxingRetentionResolutionSpan = 0.10f;
-inline constexpr float kRelaxingRetentionAngleSpan = 10.0f;
-/// Whether kRelaxingRetention covers a drop of `resolution` at `static_deg`.
-bool relaxing_retention_covers(float static_deg, float resolution);
-/// The retention k_ca gives the relaxing liquid's drop of `resolution` R/s at `static_deg`:
-/// each measured angle's curves linearly in log(R/s) between the two about `resolution` (the
-/// nearest outside them), then linearly in angle between the two measured angles about
-/// `static_deg` (the nearest outside them).
-float relaxing_retention(float k_ca, float static_deg, float resolution = kInclineResolution);
-/// k_ca for a hysteresis on the relaxing liquid (the inverse of relaxing_retention); NaN where
-/// it asks for more than the curves hold.
-float relaxing_k_ca_for(float static_deg, float hysteresis_deg,
-                        float resolution = kInclineResolution);
-/// The largest hysteresis [deg] around `static_deg` the relaxing liquid's curves hold at
-/// `resolution`.
-float relaxing_max_hysteresis_deg(float static_deg, float resolution = kInclineResolution);
+/// The curves of a liquid whose angle beta sets: kRelaxingRetention; none yet for the
+/// long-range liquid, and none for the cohesive liquid (its curves are kRetentionCurves and
+/// kRetentionAtAngles).
+std::span<const RetentionAtAngle> retention_curves(LiquidModel liquid);
+/// Where those are used: static angles within 10 deg of a measured one, and drops from 10 %
+/// below the coarsest resolution an angle was measured at to 10 % above its finest; a
+/// hysteresis elsewhere is refused for those liquids (a drop of another resolution holds
+/// another share, as the cohesive liquid's curves show).
+inline constexpr float kRetentionResolutionSpan = 0.10f;
+inline constexpr float kRetentionAngleSpan = 10.0f;
+/// Whether a liquid's sliding-onset curves cover a drop of `resolution` at `static_deg`
+/// (always, for the cohesive liquid: its curves are carried to any resolution and angle).
+bool retention_covers(LiquidModel liquid, float static_deg, float resolution);
+/// The retention k_ca gives a drop of `liquid` of `resolution` R/s at `static_deg`. For the
+/// cohesive liquid, retention() above; for the others, each measured angle's curves linearly in
+/// log(R/s) between the two about `resolution` (the nearest outside them), then linearly in
+/// angle between the two measured angles about `static_deg` (the nearest outside them). NaN (as
+/// below) for a liquid without curves.
+float retention(LiquidModel liquid, float k_ca, float static_deg,
+                float resolution = kInclineResolution);
+/// k_ca for a hysteresis on a drop of `liquid` (the inverse of that retention); NaN where it
+/// asks for more than the curves hold.
+float k_ca_for(LiquidModel liquid, float static_deg, float hysteresis_deg,
+               float resolution = kInclineResolution);
+/// The largest hysteresis [deg] around `static_deg` a liquid's curves hold at `resolution`.
+float max_hysteresis_deg(LiquidModel liquid, float static_deg,
+                         float resolution = kInclineResolution);
 
 /// Resolves the angles a user gives (material, contact_angle_deg, hysteresis_deg) into model
 /// constants for a drop of `resolution` of `fluid`: fills k_ift, c, beta and k_ca (the cohesive

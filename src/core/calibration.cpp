@@ -397,9 +397,8 @@ struct AngleBracket {
 };
 
 /// The angles of a table of curves sorted by angle and then resolution (kRetentionAtAngles,
-/// kRelaxingRetention), each with its consecutive curves.
-template <std::size_t N>
-std::vector<AngleNode> angle_nodes(const RetentionAtAngle (&curves)[N]) {
+/// retention_curves()), each with its consecutive curves.
+std::vector<AngleNode> angle_nodes(std::span<const RetentionAtAngle> curves) {
   std::vector<AngleNode> nodes;
   for (const RetentionAtAngle& a : curves)
     if (!nodes.empty() && nodes.back().angle == a.angle)
@@ -506,10 +505,10 @@ float max_hysteresis_deg(float static_deg, float resolution) {
 
 namespace {
 
-/// One angle's relaxing curves at `resolution`: one that is it alone (same_resolution), else
-/// the two about it linearly in log(R/s), the
-/// nearest outside them; the retention at k_ca and the smaller k_ca_max of the curves weighed.
-std::pair<float, float> relaxing_at(const AngleNode& a, float k_ca, float resolution) {
+/// One angle's curves of a by-beta liquid at `resolution`: one that is it alone
+/// (same_resolution), else the two about it linearly in log(R/s), the nearest outside them; the
+/// retention at k_ca and the smaller k_ca_max of the curves weighed.
+std::pair<float, float> by_beta_at(const AngleNode& a, float k_ca, float resolution) {
   const RetentionAtAngle* c = a.first;
   for (std::size_t i = 0; i < a.count; ++i)
     if (same_resolution(resolution, c[i].resolution))
@@ -519,45 +518,68 @@ std::pair<float, float> relaxing_at(const AngleNode& a, float k_ca, float resolu
   return {nearest.at(k_ca), nearest.k_ca_max};
 }
 
-/// The two measured angles of the relaxing curves about `static_deg` (bracket_of).
-AngleBracket relaxing_bracket(float static_deg) {
-  return bracket_of(angle_nodes(kRelaxingRetention), static_deg);
+/// The two measured angles of a by-beta liquid's curves about `static_deg` (bracket_of).
+AngleBracket by_beta_bracket(LiquidModel liquid, float static_deg) {
+  return bracket_of(angle_nodes(retention_curves(liquid)), static_deg);
 }
 
-float relaxing_k_ca_max(float static_deg, float resolution) {
-  const AngleBracket b = relaxing_bracket(static_deg);
-  return std::min(relaxing_at(b.lo, 0, resolution).second, relaxing_at(b.hi, 0, resolution).second);
+float by_beta_retention(LiquidModel liquid, float k_ca, float static_deg, float resolution) {
+  const AngleBracket b = by_beta_bracket(liquid, static_deg);
+  return (1 - b.w) * by_beta_at(b.lo, k_ca, resolution).first +
+         b.w * by_beta_at(b.hi, k_ca, resolution).first;
+}
+
+float by_beta_k_ca_max(LiquidModel liquid, float static_deg, float resolution) {
+  const AngleBracket b = by_beta_bracket(liquid, static_deg);
+  return std::min(by_beta_at(b.lo, 0, resolution).second, by_beta_at(b.hi, 0, resolution).second);
 }
 
 }  // namespace
 
-bool relaxing_retention_covers(float static_deg, float resolution) {
-  for (const AngleNode& a : angle_nodes(kRelaxingRetention)) {
+std::span<const RetentionAtAngle> retention_curves(LiquidModel liquid) {
+  switch (liquid) {
+    case LiquidModel::kRelaxing:
+      return kRelaxingRetention;
+    case LiquidModel::kLongRange:  // not measured yet
+    case LiquidModel::kCohesive:
+      break;
+  }
+  return {};
+}
+
+bool retention_covers(LiquidModel liquid, float static_deg, float resolution) {
+  if (liquid == LiquidModel::kCohesive) return true;
+  for (const AngleNode& a : angle_nodes(retention_curves(liquid))) {
     const float lo = a.first[0].resolution, hi = a.first[a.count - 1].resolution;
-    if (std::fabs(static_deg - a.angle) <= kRelaxingRetentionAngleSpan &&
-        resolution >= lo * (1 - kRelaxingRetentionResolutionSpan) &&
-        resolution <= hi * (1 + kRelaxingRetentionResolutionSpan))
+    if (std::fabs(static_deg - a.angle) <= kRetentionAngleSpan &&
+        resolution >= lo * (1 - kRetentionResolutionSpan) &&
+        resolution <= hi * (1 + kRetentionResolutionSpan))
       return true;
   }
   return false;
 }
 
-float relaxing_retention(float k_ca, float static_deg, float resolution) {
-  const AngleBracket b = relaxing_bracket(static_deg);
-  return (1 - b.w) * relaxing_at(b.lo, k_ca, resolution).first +
-         b.w * relaxing_at(b.hi, k_ca, resolution).first;
+float retention(LiquidModel liquid, float k_ca, float static_deg, float resolution) {
+  if (liquid == LiquidModel::kCohesive) return retention(k_ca, resolution, static_deg);
+  if (retention_curves(liquid).empty()) return std::numeric_limits<float>::quiet_NaN();
+  return by_beta_retention(liquid, k_ca, static_deg, resolution);
 }
 
-float relaxing_k_ca_for(float static_deg, float hysteresis_deg, float resolution) {
-  return invert_retention([&](float k) { return relaxing_retention(k, static_deg, resolution); },
-                          hysteresis_retention(static_deg, hysteresis_deg),
-                          relaxing_k_ca_max(static_deg, resolution));
+float k_ca_for(LiquidModel liquid, float static_deg, float hysteresis_deg, float resolution) {
+  if (liquid == LiquidModel::kCohesive) return k_ca_for(static_deg, hysteresis_deg, resolution);
+  if (retention_curves(liquid).empty()) return std::numeric_limits<float>::quiet_NaN();
+  return invert_retention(
+      [&](float k) { return by_beta_retention(liquid, k, static_deg, resolution); },
+      hysteresis_retention(static_deg, hysteresis_deg),
+      by_beta_k_ca_max(liquid, static_deg, resolution));
 }
 
-float relaxing_max_hysteresis_deg(float static_deg, float resolution) {
+float max_hysteresis_deg(LiquidModel liquid, float static_deg, float resolution) {
+  if (liquid == LiquidModel::kCohesive) return max_hysteresis_deg(static_deg, resolution);
+  if (retention_curves(liquid).empty()) return std::numeric_limits<float>::quiet_NaN();
   return hysteresis_holding(
-      static_deg,
-      relaxing_retention(relaxing_k_ca_max(static_deg, resolution), static_deg, resolution));
+      static_deg, by_beta_retention(liquid, by_beta_k_ca_max(liquid, static_deg, resolution),
+                                    static_deg, resolution));
 }
 
 std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float resolution,
@@ -619,30 +641,29 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
              num(w.contact_angle_deg);
     return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg" + what;
   }
-  if (relaxing) {
-    if (w.hysteresis_deg >= 0 && !relaxing_retention_covers(w.contact_angle_deg, resolution)) {
-      // Its sliding onset is measured at a few resolutions and angles (kRelaxingRetention).
-      std::string where;
-      for (const AngleNode& a : angle_nodes(kRelaxingRetention)) {
-        where += (where.empty() ? "" : ", ") + fixed1(a.angle, "%.0f") + " deg at R/s ";
-        for (std::size_t i = 0; i < a.count; ++i)
-          where += (i ? " and " : "") + fixed1(a.first[i].resolution, "%.3g");
-      }
-      const std::string what =
-          " of hysteresis: the relaxing liquid's sliding onset is measured at " + where +
-          ", used within " + fixed1(kRelaxingRetentionAngleSpan, "%.0f") +
-          " deg of those angles and from " +
-          fixed1(100 * kRelaxingRetentionResolutionSpan, "%.0f") +
-          " % below an angle's coarsest resolution to as much above its finest; this drop is "
-          "R/s " +
-          fixed1(resolution, "%.3g") + " at " + num(w.contact_angle_deg) +
-          " deg (docs/calibration.md; k_ca may still be given)";
-      if (!w.material.empty())
-        return key + ".material: '" + w.material + "' has " + num(w.hysteresis_deg) + " deg" +
-               what + "; or remove the material and give its static angle, contact_angle_deg " +
-               num(w.contact_angle_deg);
-      return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg" + what;
+  if (by_beta && w.hysteresis_deg >= 0 &&
+      !retention_covers(fluid.liquid, w.contact_angle_deg, resolution)) {
+    // Its sliding onset is measured at a few resolutions and angles (retention_curves).
+    std::string where;
+    for (const AngleNode& a : angle_nodes(retention_curves(fluid.liquid))) {
+      where += (where.empty() ? "" : ", ") + fixed1(a.angle, "%.0f") + " deg at R/s ";
+      for (std::size_t i = 0; i < a.count; ++i)
+        where += (i ? " and " : "") + fixed1(a.first[i].resolution, "%.3g");
     }
+    const std::string what = std::string(" of hysteresis: the ") + liquid_name(fluid.liquid) +
+                             " liquid's sliding onset is measured at " + where + ", used within " +
+                             fixed1(kRetentionAngleSpan, "%.0f") +
+                             " deg of those angles and from " +
+                             fixed1(100 * kRetentionResolutionSpan, "%.0f") +
+                             " % below an angle's coarsest resolution to as much above its "
+                             "finest; this drop is R/s " +
+                             fixed1(resolution, "%.3g") + " at " + num(w.contact_angle_deg) +
+                             " deg (docs/calibration.md; k_ca may still be given)";
+    if (!w.material.empty())
+      return key + ".material: '" + w.material + "' has " + num(w.hysteresis_deg) + " deg" + what +
+             "; or remove the material and give its static angle, contact_angle_deg " +
+             num(w.contact_angle_deg);
+    return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg" + what;
   }
   const Table& t = shipped_for(fluid.liquid);
   const auto [lo, hi] = liquid_angle_range(fluid.liquid, resolution);
@@ -666,25 +687,24 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
                          : " (or give k_ift and beta instead of an angle)") +
            other;
   }
-  if (long_range) {
-    w.beta = value_for(t, w.contact_angle_deg, resolution);
-    w.k_ift = 0;
-    return {};
-  }
-  if (relaxing) {
-    const RelaxingWetting rw = relaxing_wetting_for(w.contact_angle_deg, resolution);
-    w.beta = rw.beta;
-    w.colour = rw.colour;
+  if (by_beta) {
+    if (long_range) {
+      w.beta = value_for(t, w.contact_angle_deg, resolution);
+    } else {
+      const RelaxingWetting rw = relaxing_wetting_for(w.contact_angle_deg, resolution);
+      w.beta = rw.beta;
+      w.colour = rw.colour;
+    }
     w.k_ift = 0;
     if (w.hysteresis_deg >= 0) {
-      w.k_ca = relaxing_k_ca_for(w.contact_angle_deg, w.hysteresis_deg, resolution);
+      w.k_ca = k_ca_for(fluid.liquid, w.contact_angle_deg, w.hysteresis_deg, resolution);
       if (!(w.k_ca >= 0))
         return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg around " +
                num(w.contact_angle_deg) + " deg is more than the kinetic model holds on the " +
-               "relaxing liquid; at most " +
-               fixed1(
-                   std::floor(10 * relaxing_max_hysteresis_deg(w.contact_angle_deg, resolution)) /
-                   10) +
+               liquid_name(fluid.liquid) + " liquid; at most " +
+               fixed1(std::floor(
+                          10 * max_hysteresis_deg(fluid.liquid, w.contact_angle_deg, resolution)) /
+                      10) +
                " deg (docs/calibration.md, sliding onset)" +
                (w.material.empty() ? "" : " (material '" + w.material + "')");
     }
