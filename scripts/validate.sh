@@ -111,6 +111,8 @@ plot_kinetic "$data/kinetic_sweep.dat" validation_kinetic.png \
   "Sliding 2 mm drop, 90 deg, tilts 5-45 deg: advancing - receding (open: pinned)"
 plot_kinetic "$data/kinetic_sweep_relaxing.dat" validation_kinetic_relaxing.png \
   "Relaxing liquid: sliding 2 mm drop, 120 deg, tilts 5-45 deg: advancing - receding (open: pinned)"
+plot_kinetic "$data/kinetic_sweep_long_range.dat" validation_kinetic_long_range.png \
+  "Long-range liquid: sliding 2 mm drop, 120 deg, tilts 5-45 deg: advancing - receding (open: pinned)"
 plot_kinetic "$data/kinetic_ensemble.dat" validation_kinetic_ensemble.png \
   "Push-left, 1000 particles, 6 starts: advancing - receding while pushed (open: held)" points
 plot_kinetic "$data/kinetic_ensemble_relaxing.dat" validation_kinetic_ensemble_relaxing.png \

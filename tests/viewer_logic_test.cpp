@@ -276,8 +276,18 @@ TEST(ViewerWetting, HysteresisSliderSpansWhatTheCalibrationHolds) {
   EXPECT_FLOAT_EQ(hysteresis_k_ca(sc, 120, 10),
                   calibration::k_ca_for(LiquidModel::kRelaxing, 120, 10, res));
   EXPECT_FALSE(hysteresis_slider(sc, 150).offered) << "no relaxing curve near 150 deg";
+  // The long-range liquid: its curves at this resolution (R/s 5, within 10 % of 4.924).
+  sc.fluid = long_range_liquid();
+  h = hysteresis_slider(sc, 120);
+  ASSERT_TRUE(h.offered);
+  EXPECT_NEAR(h.most_deg, calibration::max_hysteresis_deg(LiquidModel::kLongRange, 120, res), 0.1f);
+  EXPECT_FLOAT_EQ(hysteresis_k_ca(sc, 120, 10),
+                  calibration::k_ca_for(LiquidModel::kLongRange, 120, 10, res));
+  sc.fluid = relaxing_liquid();
   sc.simulation.particle_spacing *= 0.75f;  // R/s 6.7: beyond the relaxing curves
   EXPECT_FALSE(hysteresis_slider(sc, 120).offered);
+  sc.fluid = long_range_liquid();
+  EXPECT_FALSE(hysteresis_slider(sc, 120).offered) << "and the long-range ones";
 }
 
 TEST(ViewerWetting, MaterialsAreOfferedWhereTheLiquidReachesThem) {

@@ -721,12 +721,14 @@ TEST(ContactAngleTable, LongRangeLiquidMapsDegreesToBeta) {
   auto error = [&fluid](WettingConfig x, const FluidConfig& f) {
     return calibration::resolve_degrees(x, f, 6.6f, "w");
   };
+  // A hysteresis: its sliding onset is measured at 500 particles (kLongRangeRetention), so at
+  // R/s 6.6 it is refused with where it holds.
   WettingConfig hyst;
   hyst.contact_angle_deg = 120;
   hyst.hysteresis_deg = 10;
   EXPECT_NE(error(hyst, fluid)
-                .find("w.hysteresis_deg: 10 deg of hysteresis: the long_range "
-                      "liquid's sliding onset is not calibrated"),
+                .find("w.hysteresis_deg: 10 deg of hysteresis: the long_range liquid's sliding "
+                      "onset is measured at 120 deg at R/s 4.92, used within 10 deg"),
             std::string::npos)
       << error(hyst, fluid);
   WettingConfig ptfe;
@@ -749,6 +751,51 @@ TEST(ContactAngleTable, LongRangeLiquidMapsDegreesToBeta) {
                       "fluid.cohesion_range 3, got 2.2, 0 and 2 (or give beta)"),
             std::string::npos)
       << error(w, shorter);
+}
+
+TEST(ContactAngleTable, LongRangeHysteresisMapsToKcaByItsSlidingOnsetCurves) {
+  const LiquidModel lr = LiquidModel::kLongRange;
+  const FluidConfig fluid = long_range_liquid();
+  EXPECT_EQ(calibration::retention_curves(lr).data(), calibration::kLongRangeRetention);
+  // At a measured angle and resolution, its curve alone; the retention grows about linearly
+  // with k_ca over the measured range (the fit's scale at its bound).
+  for (const calibration::RetentionAtAngle& m : calibration::kLongRangeRetention) {
+    EXPECT_FLOAT_EQ(calibration::retention(lr, 0.2f, m.angle, m.resolution), m.curve.at(0.2f))
+        << m.angle;
+    EXPECT_NEAR(calibration::retention(lr, 0.2f, m.angle, m.resolution),
+                2 * calibration::retention(lr, 0.1f, m.angle, m.resolution), 0.02f)
+        << m.angle;
+  }
+  // PTFE by its published angles (110 deg, 26 deg: cos 97 - cos 123 = 0.423) at 500 particles:
+  // beta from the long-range table, k_ift 0, and the k_ca whose retention is that.
+  WettingConfig ptfe;
+  ptfe.material = "ptfe";
+  ASSERT_EQ(calibration::resolve_degrees(ptfe, fluid, 4.924f, "w"), "");
+  EXPECT_FLOAT_EQ(ptfe.k_ift, 0.0f);
+  EXPECT_FLOAT_EQ(ptfe.beta,
+                  calibration::value_for(calibration::shipped_long_range(), 110, 4.924f));
+  EXPECT_FLOAT_EQ(ptfe.k_ca, calibration::k_ca_for(lr, 110, 26, 4.924f));
+  EXPECT_NEAR(calibration::retention(lr, ptfe.k_ca, 110, 4.924f), 0.4227f, 1e-3f);
+  EXPECT_GT(ptfe.k_ca, 0.1f);
+  EXPECT_LT(ptfe.k_ca, 0.25f);
+  // More hysteresis, more k_ca; beyond what the curves hold, refused with the most they hold.
+  EXPECT_LT(calibration::k_ca_for(lr, 120, 10), calibration::k_ca_for(lr, 120, 20));
+  WettingConfig much;
+  much.contact_angle_deg = 120;
+  much.hysteresis_deg = 70;
+  const std::string e = calibration::resolve_degrees(much, fluid, 4.924f, "w");
+  EXPECT_NE(e.find("w.hysteresis_deg: 70 deg around 120 deg is more than the kinetic model holds "
+                   "on the long_range liquid; at most "),
+            std::string::npos)
+      << e;
+  const float most = calibration::max_hysteresis_deg(lr, 120, 4.924f);
+  EXPECT_GT(most, 30.0f);
+  EXPECT_LT(most, 70.0f);
+  // Where it holds: within 10 deg of a measured angle, from 10 % below to 10 % above 500 particles.
+  EXPECT_TRUE(calibration::retention_covers(lr, 110, 4.924f));
+  EXPECT_TRUE(calibration::retention_covers(lr, 120, 5.4f));
+  EXPECT_FALSE(calibration::retention_covers(lr, 120, 3.3f));
+  EXPECT_FALSE(calibration::retention_covers(lr, 120, 6.6f));
 }
 
 /// The relaxing (or `liquid`'s) calibration drop (500 particles) asked for `angle_deg`, settled

@@ -239,12 +239,13 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
       "\nfit: retention = %.3f (1 - exp(-k_ca / %.3f)), rms residual %.3f, up to k_ca %.3g\n",
       double(fit.max), double(fit.scale), std::sqrt(sse / double(points.size())),
       double(fit.k_ca_max));
-  if (liquid == LiquidModel::kLongRange)
-    std::printf("(the long-range liquid has no sliding-onset curves in the library yet)\n");
-  else if (liquid == LiquidModel::kRelaxing)
+  if (liquid != LiquidModel::kCohesive)  // its curves are by angle and resolution
     std::printf(
-        "(the relaxing liquid's curves are calibration::kRelaxingRetention, one per angle at\n"
-        "R/s 4.924; docs/calibration.md)\n");
+        "calibration::%s entry: {%.1ff, %.3ff, {%.3ff, %.3ff, %.3gf}}"
+        "  (include/shizuku/calibration.hpp)\n",
+        liquid == LiquidModel::kRelaxing ? "kRelaxingRetention" : "kLongRangeRetention",
+        double(angle), double(resolution), double(fit.max), double(fit.scale),
+        double(fit.k_ca_max));
   else if (angle != calibration::kinetic_angle(liquid))
     std::printf("(measured at %.0f deg; calibration::kRetentionCurves are at %.0f deg)\n",
                 double(angle), double(calibration::kinetic_angle(liquid)));

@@ -89,7 +89,6 @@ void MetricHistory::clear() {
 HysteresisSlider hysteresis_slider(const SceneConfig& scene, float static_deg) {
   const float res = calibration::scene_resolution(scene);
   const LiquidModel liquid = scene.fluid.liquid;
-  if (liquid == LiquidModel::kLongRange) return {};  // no sliding-onset curves yet
   if (!calibration::retention_covers(liquid, static_deg, res)) return {};
   const float most = calibration::max_hysteresis_deg(liquid, static_deg, res);
   if (!(most > 0)) return {};

@@ -215,9 +215,17 @@ inline constexpr RetentionAtAngle kRelaxingRetention[] = {
     {120.0f, 3.300f, {1.058f, 0.828f, 0.6f}},   // rms 0.019; at 0.7, 0.8 two of four held
     {120.0f, 4.924f, {0.803f, 0.651f, 0.8f}},   // rms 0.025; at 0.1 three of four had an onset
 };
-/// The curves of a liquid whose angle beta sets: kRelaxingRetention; none yet for the
-/// long-range liquid, and none for the cohesive liquid (its curves are kRetentionCurves and
-/// kRetentionAtAngles).
+/// The long-range liquid's sliding-onset curves, measured as the relaxing liquid's are (the
+/// 2 mm drop, `calibrate --k-ca 0.05,0.1,...,0.35 --liquid long_range --angle A [--resolutions
+/// 3.3] --placements 4`, 2026-12-25; docs/calibration.md, "The long-range liquid on an
+/// incline"). Its retention grows linearly with k_ca up to where the drop holds at 50 deg, so
+/// the fits' scale is at its bound (10) and max / scale is the slope. Sorted by angle, then by
+/// resolution.
+inline constexpr RetentionAtAngle kLongRangeRetention[] = {
+    {120.0f, 4.924f, {27.783f, 10.0f, 0.25f}},  // rms 0.014; at 0.05, 0.3 two of four
+};
+/// The curves of a liquid whose angle beta sets: kRelaxingRetention or kLongRangeRetention;
+/// none for the cohesive liquid (its curves are kRetentionCurves and kRetentionAtAngles).
 std::span<const RetentionAtAngle> retention_curves(LiquidModel liquid);
 /// Where those are used: static angles within 10 deg of a measured one, and drops from 10 %
 /// below the coarsest resolution an angle was measured at to 10 % above its finest; a
@@ -245,9 +253,9 @@ float max_hysteresis_deg(LiquidModel liquid, float static_deg,
 
 /// Resolves the angles a user gives (material, contact_angle_deg, hysteresis_deg) into model
 /// constants for a drop of `resolution` of `fluid`: fills k_ift, c, beta and k_ca (the cohesive
-/// liquid) or beta with k_ift = 0 and k_ca (the relaxing liquid, kRelaxingRetention),
-/// and the angles from the material when they were not given. Returns an error message
-/// (naming the key under `key`) or an empty string.
+/// liquid) or beta with k_ift = 0 and k_ca (the relaxing and long-range liquids,
+/// kRelaxingRetention and kLongRangeRetention), and the angles from the material when they were not
+/// given. Returns an error message (naming the key under `key`) or an empty string.
 std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float resolution,
                             const std::string& key);
 

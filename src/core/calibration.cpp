@@ -540,7 +540,8 @@ std::span<const RetentionAtAngle> retention_curves(LiquidModel liquid) {
   switch (liquid) {
     case LiquidModel::kRelaxing:
       return kRelaxingRetention;
-    case LiquidModel::kLongRange:  // not measured yet
+    case LiquidModel::kLongRange:
+      return kLongRangeRetention;
     case LiquidModel::kCohesive:
       break;
   }
@@ -630,17 +631,6 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
     return key + ".contact_angle_deg: the none model has no adhesion to set an angle with";
   if (!by_beta && w.model != WettingModel::kAbe)
     return key + ".contact_angle_deg: only the abe model is calibrated in degrees";
-  if (long_range && w.hysteresis_deg >= 0) {
-    // Its sliding onset (k_ca against retention) is not measured yet: no curve to invert.
-    const std::string what =
-        " of hysteresis: the long_range liquid's sliding onset is not calibrated, so it takes "
-        "a static angle only (k_ca may still be given; docs/calibration.md)";
-    if (!w.material.empty())
-      return key + ".material: '" + w.material + "' has " + num(w.hysteresis_deg) + " deg" + what +
-             "; or remove the material and give its static angle, contact_angle_deg " +
-             num(w.contact_angle_deg);
-    return key + ".hysteresis_deg: " + num(w.hysteresis_deg) + " deg" + what;
-  }
   if (by_beta && w.hysteresis_deg >= 0 &&
       !retention_covers(fluid.liquid, w.contact_angle_deg, resolution)) {
     // Its sliding onset is measured at a few resolutions and angles (retention_curves).

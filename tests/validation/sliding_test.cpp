@@ -92,7 +92,9 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
                 const std::string& data_name, float resolution = calibration::kInclineResolution,
                 LiquidModel liquid = LiquidModel::kCohesive, int placements = kOnsetPlacements) {
   const double gamma = 0.0728;
-  const bool relaxing = liquid == LiquidModel::kRelaxing;
+  const char* tag = liquid == LiquidModel::kRelaxing    ? "relaxing, "
+                    : liquid == LiquidModel::kLongRange ? "long-range, "
+                                                        : "";
   auto scene = [&](int placement) {
     SceneConfig sc = incline_scene(theta, hysteresis, radius, resolution, liquid, placement);
     if (!material.empty()) {
@@ -178,9 +180,8 @@ void onset_case(float theta, float hysteresis, const std::string& material, floa
   if (resolution != calibration::kInclineResolution)
     std::snprintf(count, sizeof count, ", %d p", sc.drops[0].particles);
   std::snprintf(name, sizeof name, "R %.1f mm, %s%s%.0f ± %.1f deg%s, mean of %d, sd %.1f deg",
-                1e3 * double(radius), relaxing ? "relaxing, " : "",
-                material.empty() ? "" : (material + " ").c_str(), double(theta),
-                double(hysteresis / 2), count, placements, double(sd));
+                1e3 * double(radius), tag, material.empty() ? "" : (material + " ").c_str(),
+                double(theta), double(hysteresis / 2), count, placements, double(sd));
   // Published k for sessile drops: 1 (Furmidge 1962), 4/pi (Extrand & Gent 1990),
   // 48/pi^3 = 1.55 (ElSherbini & Jacobi 2006). The reference is the middle one; the tolerance
   // spans all three and the noise of a 500-particle drop's angles (+-5 deg on each angle is
@@ -471,6 +472,24 @@ TEST(SlidingValidation, OnsetOnTheRelaxingLiquidAtOtherResolutions) {
   onset_case(0, 0, "ptfe", kRadius, "sliding_ptfe_relaxing_33.dat", 3.3f, LiquidModel::kRelaxing,
              8);
   onset_case(115, 20, "", kRadius, "sliding_115_relaxing_40.dat", 4.0f, LiquidModel::kRelaxing, 8);
+}
+
+TEST(SlidingValidation, OnsetOnTheLongRangeLiquid) {
+  // The long-range liquid's sliding onset (calibration::kLongRangeRetention, measured at R/s
+  // 4.924 on 100, 120 and 140 deg drops): PTFE by its published angles (110 deg, 26 deg of
+  // hysteresis, k_ca from the 100 and 120 deg curves blended in angle) and 120 +- 10 deg (the
+  // 120 deg curve's reproduction on the drop it was measured on), each at 500 particles.
+  onset_case(0, 0, "ptfe", kRadius, "sliding_ptfe_long_range.dat", calibration::kInclineResolution,
+             LiquidModel::kLongRange);
+  onset_case(120, 20, "", kRadius, "sliding_120_long_range.dat", calibration::kInclineResolution,
+             LiquidModel::kLongRange);
+}
+
+TEST(SlidingValidation, KineticModelOnTheLongRangeLiquid) {
+  // The long-range liquid at 120 deg, k_ca for 10 and 20 deg of hysteresis from its 120 deg
+  // curve (calibration::kLongRangeRetention), at the 500 particles that curve was measured at.
+  kinetic_sweep(LiquidModel::kLongRange, 120, {10, 20}, "long-range, ",
+                "kinetic_sweep_long_range.dat");
 }
 
 }  // namespace
