@@ -728,7 +728,8 @@ TEST(ContactAngleTable, LongRangeLiquidMapsDegreesToBeta) {
   hyst.hysteresis_deg = 10;
   EXPECT_NE(error(hyst, fluid)
                 .find("w.hysteresis_deg: 10 deg of hysteresis: the long_range liquid's sliding "
-                      "onset is measured at 120 deg at R/s 4.92, used within 10 deg"),
+                      "onset is measured at 120 deg at R/s 4.92, 130 deg at R/s 4.92, 140 deg "
+                      "at R/s 4.92, used within 5 deg of those angles"),
             std::string::npos)
       << error(hyst, fluid);
   WettingConfig ptfe;
@@ -757,33 +758,48 @@ TEST(ContactAngleTable, LongRangeHysteresisMapsToKcaByItsSlidingOnsetCurves) {
   const LiquidModel lr = LiquidModel::kLongRange;
   const FluidConfig fluid = long_range_liquid();
   EXPECT_EQ(calibration::retention_curves(lr).data(), calibration::kLongRangeRetention);
-  // At a measured angle and resolution, its curve alone; the retention grows about linearly
-  // with k_ca over the measured range (the fit's scale at its bound).
-  for (const calibration::RetentionAtAngle& m : calibration::kLongRangeRetention) {
+  // At a measured angle and resolution, its curve alone.
+  for (const calibration::RetentionAtAngle& m : calibration::kLongRangeRetention)
     EXPECT_FLOAT_EQ(calibration::retention(lr, 0.2f, m.angle, m.resolution), m.curve.at(0.2f))
         << m.angle;
-    EXPECT_NEAR(calibration::retention(lr, 0.2f, m.angle, m.resolution),
-                2 * calibration::retention(lr, 0.1f, m.angle, m.resolution), 0.02f)
-        << m.angle;
-  }
-  // PTFE by its published angles (110 deg, 26 deg: cos 97 - cos 123 = 0.423) at 500 particles:
-  // beta from the long-range table, k_ift 0, and the k_ca whose retention is that.
+  // At 120 deg the retention grows linearly with k_ca over the measured range (the fit's scale
+  // at its bound), about 2.8 k_ca; at 140 deg it saturates.
+  EXPECT_NEAR(calibration::retention(lr, 0.2f, 120), 2 * calibration::retention(lr, 0.1f, 120),
+              0.01f);
+  EXPECT_NEAR(calibration::retention(lr, 0.2f, 120), 0.55f, 0.03f);
+  EXPECT_LT(calibration::retention(lr, 0.2f, 140),
+            2 * calibration::retention(lr, 0.1f, 140) - 0.02f);
+  // 125 +- 10 deg at 500 particles: beta from the long-range table, k_ift 0, and the k_ca whose
+  // retention (cos 115 - cos 135 = 0.2845), halfway between the 120 and 130 deg curves, is that.
+  WettingConfig between;
+  between.contact_angle_deg = 125;
+  between.hysteresis_deg = 20;
+  ASSERT_EQ(calibration::resolve_degrees(between, fluid, 4.924f, "w"), "");
+  EXPECT_FLOAT_EQ(between.k_ift, 0.0f);
+  EXPECT_FLOAT_EQ(between.beta,
+                  calibration::value_for(calibration::shipped_long_range(), 125, 4.924f));
+  EXPECT_FLOAT_EQ(between.k_ca, calibration::k_ca_for(lr, 125, 20, 4.924f));
+  EXPECT_NEAR(calibration::retention(lr, between.k_ca, 125, 4.924f), 0.2845f, 1e-3f);
+  EXPECT_NEAR(calibration::retention(lr, 0.2f, 125, 4.924f),
+              0.5f * (calibration::retention(lr, 0.2f, 120, 4.924f) +
+                      calibration::retention(lr, 0.2f, 130, 4.924f)),
+              1e-6f);
+  // PTFE's 110 deg is more than 5 deg from a measured angle: there the drop's onset is a
+  // switch, not a curve (calibration.md), so its hysteresis is refused, with what to do.
   WettingConfig ptfe;
   ptfe.material = "ptfe";
-  ASSERT_EQ(calibration::resolve_degrees(ptfe, fluid, 4.924f, "w"), "");
-  EXPECT_FLOAT_EQ(ptfe.k_ift, 0.0f);
-  EXPECT_FLOAT_EQ(ptfe.beta,
-                  calibration::value_for(calibration::shipped_long_range(), 110, 4.924f));
-  EXPECT_FLOAT_EQ(ptfe.k_ca, calibration::k_ca_for(lr, 110, 26, 4.924f));
-  EXPECT_NEAR(calibration::retention(lr, ptfe.k_ca, 110, 4.924f), 0.4227f, 1e-3f);
-  EXPECT_GT(ptfe.k_ca, 0.1f);
-  EXPECT_LT(ptfe.k_ca, 0.25f);
+  std::string e = calibration::resolve_degrees(ptfe, fluid, 4.924f, "w");
+  EXPECT_NE(e.find("w.material: 'ptfe' has 26 deg of hysteresis: the long_range liquid's sliding "
+                   "onset is measured at 120 deg"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("this drop is R/s 4.92 at 110 deg"), std::string::npos) << e;
   // More hysteresis, more k_ca; beyond what the curves hold, refused with the most they hold.
   EXPECT_LT(calibration::k_ca_for(lr, 120, 10), calibration::k_ca_for(lr, 120, 20));
   WettingConfig much;
   much.contact_angle_deg = 120;
   much.hysteresis_deg = 70;
-  const std::string e = calibration::resolve_degrees(much, fluid, 4.924f, "w");
+  e = calibration::resolve_degrees(much, fluid, 4.924f, "w");
   EXPECT_NE(e.find("w.hysteresis_deg: 70 deg around 120 deg is more than the kinetic model holds "
                    "on the long_range liquid; at most "),
             std::string::npos)
@@ -791,8 +807,12 @@ TEST(ContactAngleTable, LongRangeHysteresisMapsToKcaByItsSlidingOnsetCurves) {
   const float most = calibration::max_hysteresis_deg(lr, 120, 4.924f);
   EXPECT_GT(most, 30.0f);
   EXPECT_LT(most, 70.0f);
-  // Where it holds: within 10 deg of a measured angle, from 10 % below to 10 % above 500 particles.
-  EXPECT_TRUE(calibration::retention_covers(lr, 110, 4.924f));
+  // Where it holds: within 5 deg of a measured angle, from 10 % below to 10 % above 500
+  // particles.
+  EXPECT_TRUE(calibration::retention_covers(lr, 115, 4.924f));
+  EXPECT_FALSE(calibration::retention_covers(lr, 114, 4.924f));
+  EXPECT_TRUE(calibration::retention_covers(lr, 145, 4.924f));
+  EXPECT_FALSE(calibration::retention_covers(lr, 146, 4.924f));
   EXPECT_TRUE(calibration::retention_covers(lr, 120, 5.4f));
   EXPECT_FALSE(calibration::retention_covers(lr, 120, 3.3f));
   EXPECT_FALSE(calibration::retention_covers(lr, 120, 6.6f));

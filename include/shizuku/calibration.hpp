@@ -218,21 +218,30 @@ inline constexpr RetentionAtAngle kRelaxingRetention[] = {
 /// The long-range liquid's sliding-onset curves, measured as the relaxing liquid's are (the
 /// 2 mm drop, `calibrate --k-ca 0.05,0.1,...,0.35 --liquid long_range --angle A [--resolutions
 /// 3.3] --placements 4`, 2026-12-25; docs/calibration.md, "The long-range liquid on an
-/// incline"). Its retention grows linearly with k_ca up to where the drop holds at 50 deg, so
-/// the fits' scale is at its bound (10) and max / scale is the slope. Sorted by angle, then by
-/// resolution.
+/// incline"), at 500 particles only: at 151 particles, and at 110 deg and below, the onset is a
+/// switch (the drop runs at 5 deg up to a k_ca that then holds it to 40-50 deg), not a curve.
+/// Sorted by angle, then by resolution.
 inline constexpr RetentionAtAngle kLongRangeRetention[] = {
-    {120.0f, 4.924f, {27.783f, 10.0f, 0.25f}},  // rms 0.014; at 0.05, 0.3 two of four
+    // rms 0.014; linear (about 2.8 k_ca: the fit's scale at its bound, max / scale the slope)
+    // up to 0.25, where the drop holds to 42 deg; at 0.05 and 0.3 two of four had an onset
+    {120.0f, 4.924f, {27.783f, 10.0f, 0.25f}},
+    {130.0f, 4.924f, {1.348f, 0.475f, 0.35f}},  // rms 0.034; at 0.05 one of four had an onset
+    {140.0f, 4.924f, {0.689f, 0.391f, 0.4f}},   // rms 0.018; at 0.05 and 0.1 it ran at 5 deg
 };
 /// The curves of a liquid whose angle beta sets: kRelaxingRetention or kLongRangeRetention;
 /// none for the cohesive liquid (its curves are kRetentionCurves and kRetentionAtAngles).
 std::span<const RetentionAtAngle> retention_curves(LiquidModel liquid);
-/// Where those are used: static angles within 10 deg of a measured one, and drops from 10 %
-/// below the coarsest resolution an angle was measured at to 10 % above its finest; a
-/// hysteresis elsewhere is refused for those liquids (a drop of another resolution holds
-/// another share, as the cohesive liquid's curves show).
+/// Where those are used: static angles within retention_angle_span() of a measured one, and
+/// drops from 10 % below the coarsest resolution an angle was measured at to 10 % above its
+/// finest; a hysteresis elsewhere is refused for those liquids (a drop of another resolution
+/// holds another share, as the cohesive liquid's curves show). The span is 10 deg for the
+/// relaxing liquid and 5 for the long-range one, whose onset changes in kind within 10 deg:
+/// at 110 deg and below its drop runs at 5 deg up to a k_ca that then holds it to 40-50 deg
+/// (docs/calibration.md, "The long-range liquid on an incline").
 inline constexpr float kRetentionResolutionSpan = 0.10f;
 inline constexpr float kRetentionAngleSpan = 10.0f;
+inline constexpr float kLongRangeRetentionAngleSpan = 5.0f;
+float retention_angle_span(LiquidModel liquid);
 /// Whether a liquid's sliding-onset curves cover a drop of `resolution` at `static_deg`
 /// (always, for the cohesive liquid: its curves are carried to any resolution and angle).
 bool retention_covers(LiquidModel liquid, float static_deg, float resolution);

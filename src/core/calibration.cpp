@@ -548,11 +548,15 @@ std::span<const RetentionAtAngle> retention_curves(LiquidModel liquid) {
   return {};
 }
 
+float retention_angle_span(LiquidModel liquid) {
+  return liquid == LiquidModel::kLongRange ? kLongRangeRetentionAngleSpan : kRetentionAngleSpan;
+}
+
 bool retention_covers(LiquidModel liquid, float static_deg, float resolution) {
   if (liquid == LiquidModel::kCohesive) return true;
   for (const AngleNode& a : angle_nodes(retention_curves(liquid))) {
     const float lo = a.first[0].resolution, hi = a.first[a.count - 1].resolution;
-    if (std::fabs(static_deg - a.angle) <= kRetentionAngleSpan &&
+    if (std::fabs(static_deg - a.angle) <= retention_angle_span(liquid) &&
         resolution >= lo * (1 - kRetentionResolutionSpan) &&
         resolution <= hi * (1 + kRetentionResolutionSpan))
       return true;
@@ -642,7 +646,7 @@ std::string resolve_degrees(WettingConfig& w, const FluidConfig& fluid, float re
     }
     const std::string what = std::string(" of hysteresis: the ") + liquid_name(fluid.liquid) +
                              " liquid's sliding onset is measured at " + where + ", used within " +
-                             fixed1(kRetentionAngleSpan, "%.0f") +
+                             fixed1(retention_angle_span(fluid.liquid), "%.0f") +
                              " deg of those angles and from " +
                              fixed1(100 * kRetentionResolutionSpan, "%.0f") +
                              " % below an angle's coarsest resolution to as much above its "

@@ -476,12 +476,13 @@ TEST(SlidingValidation, OnsetOnTheRelaxingLiquidAtOtherResolutions) {
 
 TEST(SlidingValidation, OnsetOnTheLongRangeLiquid) {
   // The long-range liquid's sliding onset (calibration::kLongRangeRetention, measured at R/s
-  // 4.924 on 100, 120 and 140 deg drops): PTFE by its published angles (110 deg, 26 deg of
-  // hysteresis, k_ca from the 100 and 120 deg curves blended in angle) and 120 +- 10 deg (the
-  // 120 deg curve's reproduction on the drop it was measured on), each at 500 particles.
-  onset_case(0, 0, "ptfe", kRadius, "sliding_ptfe_long_range.dat", calibration::kInclineResolution,
-             LiquidModel::kLongRange);
+  // 4.924 on 120, 130 and 140 deg drops): 120 +- 10 deg (the 120 deg curve's reproduction on
+  // the drop it was measured on) and 135 +- 10 deg (k_ca from the 130 and 140 deg curves,
+  // blended in angle), each at 500 particles. PTFE's 110 deg is outside its curves: below about
+  // 115 deg this liquid's onset is a switch, not a curve (docs/calibration.md).
   onset_case(120, 20, "", kRadius, "sliding_120_long_range.dat", calibration::kInclineResolution,
+             LiquidModel::kLongRange);
+  onset_case(135, 20, "", kRadius, "sliding_135_long_range.dat", calibration::kInclineResolution,
              LiquidModel::kLongRange);
 }
 
