@@ -528,6 +528,11 @@ TEST(ContactAngleTable, LargeCohesiveDropsAreNotedAsMissingTheirAngle) {
             std::string::npos)
       << notes[0];
   EXPECT_NE(notes[0].find("\"liquid\": \"relaxing\""), std::string::npos) << notes[0];
+  // and points to the liquid that holds these sizes' shapes (at 130 deg within 3 % up to Bo 5)
+  EXPECT_NE(notes[0].find("The long-range liquid (\"fluid\": {\"liquid\": \"long_range\"}) "
+                          "holds its Young-Laplace shape within 3 % at 130 deg"),
+            std::string::npos)
+      << notes[0];
   sc.solids[0].wetting.contact_angle_deg = -1;
   sc.solids[0].wetting.material = "ptfe";  // a material is an angle in degrees too
   EXPECT_EQ(calibration::wetting_notes(sc).size(), 1u);

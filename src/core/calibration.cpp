@@ -768,15 +768,17 @@ std::vector<std::string> wetting_notes(const SceneConfig& sc) {
       const WettingConfig& w = sc.solids[i].wetting;
       if (w.model != WettingModel::kAbe || (w.contact_angle_deg < 0 && w.material.empty()))
         continue;
-      char line[768];
+      char line[1024];
       std::snprintf(
           line, sizeof line,
           "solids[%zu] (%s): a drop of the cohesive liquid this large (R %.3g mm, Bond "
           "number %.2g) does not settle at the angle asked: in the validation its drops "
           "of Bond number 0.5-5 set to 45-125 deg settled at 19-82 deg by the "
           "Young-Laplace fit (its yield stress; docs/validation.md, docs/calibration.md). "
-          "The relaxing liquid (\"fluid\": {\"liquid\": \"relaxing\"}) holds 110-125 "
-          "deg at these sizes",
+          "The long-range liquid (\"fluid\": {\"liquid\": \"long_range\"}) holds its "
+          "Young-Laplace shape within 3 %% at 130 deg up to Bond number 5 (below about 115 "
+          "deg, put such a drop down gently), the relaxing liquid (\"liquid\": "
+          "\"relaxing\") 110-125 deg at these sizes",
           i, sc.solids[i].name.c_str(), 1e3 * radius, bond);
       notes.emplace_back(line);
     }
