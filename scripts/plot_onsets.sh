@@ -38,6 +38,8 @@ END {
     side[i] = y[i] > x[i]
     for (j = 1; j <= n; j++)
       if (j != i && (y[j] - y[i]) ^ 2 < 1 && (x[j] - x[i]) ^ 2 < 36) side[i] = x[j] > x[i]
+    # a left label that would run past the left axis (about 0.4 deg a character) goes right
+    if (side[i] && x[i] - 0.4 * length(l[i]) < 5) side[i] = 0
     ly[i] = y[i]
   }
   # two labels on one side within 1 deg in height (and 6 across) would overprint: the upper
@@ -61,7 +63,7 @@ set output "$out"
 set title "Sliding onset: measured critical tilt against Furmidge (k = 1, asked angles)"
 set xlabel "Furmidge's critical tilt [deg]"; set ylabel "measured critical tilt [deg]"
 set grid; set key top left
-set xrange [10:40]; set yrange [10:40]; set size ratio -1
+set xrange [5:40]; set yrange [5:40]; set size ratio -1
 plot x + 5 with lines dt 2 lc rgb "gray50" title "tolerance, 5 deg", \
      x - 5 with lines dt 2 lc rgb "gray50" notitle, \
      x with lines lc rgb "black" title "measured = Furmidge", \

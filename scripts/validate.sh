@@ -201,13 +201,6 @@ GP
 }
 ptfe_plot
 
-# Every onset case in one plot: only from a whole run (a subset's rows would redraw it with
-# the cases it ran alone; scripts/plot_onsets.sh redraws it from any table).
-if [[ "$report" == "$root/docs/validation.md" ]]; then
-  bash scripts/plot_onsets.sh "$rows" "$root/docs/images/validation_onsets.png" ||
-    echo "validate: a plot failed (see above); the table is still written"
-fi
-
 # --merge: the report's rows that this run did not remeasure, then this run's.
 before=""
 if [[ $merge -eq 1 ]]; then
@@ -220,6 +213,13 @@ if [[ $merge -eq 1 ]]; then
     "$rows" "$report" >"$rows.kept"
   cat "$rows" >>"$rows.kept"
   mv "$rows.kept" "$rows"
+fi
+# Every onset case in one plot: only from a whole run or a merge, whose rows are by now the
+# whole table's (a subset's rows alone would redraw it with the cases it ran;
+# scripts/plot_onsets.sh redraws it from any table).
+if [[ "$report" == "$root/docs/validation.md" ]]; then
+  bash scripts/plot_onsets.sh "$rows" "$root/docs/images/validation_onsets.png" ||
+    echo "validate: a plot failed (see above); the table is still written"
 fi
 pass=$(grep -c '| pass |' "$rows" || true)
 total=$(grep -c '^| ' "$rows" || true)
