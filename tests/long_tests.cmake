@@ -53,8 +53,9 @@ shizuku_apply_costs(shizuku_long_tests LABELS long)
 # FlatPushOfTheInclineSweepsDrop (2026-12-22, later): 130 s in `-R FlatPush` (one thread, as
 # under -j2; 69 s on 2 threads). The long-range liquid's six (2026-12-25): their seconds in the
 # `-R 'LongRange|FreeHemisphere'` run at -j2 (its 100 deg shapes plus the gentle puddle, about
-# 250 s more). The long-range liquid's onset and sweep (2026-12-25): their seconds in the
-# `-R TheLongRangeLiquid` run at -j2. Check with `ctest -N -L validation` (41 tests).
+# 250 s more). The long-range liquid's onset and sweep (2026-12-25): estimated one-thread
+# seconds from their own runs (the sweep 1205 s on a shared core, about 900 s of its CPU; the
+# onsets 365 s on 2 threads). Check with `ctest -N -L validation` (41 tests).
 set(shizuku_validation_costs
   KineticHysteresisValidation.PushLeftEnsembleOnTheRelaxingLiquid 1592
   RelaxingValidation.SameAngleAtTwoResolutions 605
@@ -95,6 +96,6 @@ set(shizuku_validation_costs
   LongRangeValidation.PtfeDropHasItsPublishedShape 212
   LongRangeValidation.SettledAngleDoesNotDependOnTheDeposit 109
   LongRangeValidation.SameAngleAt150Particles 99
-  SlidingValidation.KineticModelOnTheLongRangeLiquid 1600
-  SlidingValidation.OnsetOnTheLongRangeLiquid 1100)
+  SlidingValidation.KineticModelOnTheLongRangeLiquid 900
+  SlidingValidation.OnsetOnTheLongRangeLiquid 600)
 shizuku_apply_costs(shizuku_validation_costs)
