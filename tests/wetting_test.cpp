@@ -734,7 +734,7 @@ TEST(ContactAngleTable, LongRangeLiquidMapsDegreesToBeta) {
   EXPECT_NE(error(hyst, fluid)
                 .find("w.hysteresis_deg: 10 deg of hysteresis: the long_range liquid's sliding "
                       "onset is measured at 120 deg at R/s 4.92, 130 deg at R/s 4.92, 140 deg "
-                      "at R/s 4.92, used within 5 deg of those angles"),
+                      "at R/s 4.92, 150 deg at R/s 4.92, used within 5 deg of those angles"),
             std::string::npos)
       << error(hyst, fluid);
   WettingConfig ptfe;
@@ -799,6 +799,12 @@ TEST(ContactAngleTable, LongRangeHysteresisMapsToKcaByItsSlidingOnsetCurves) {
             std::string::npos)
       << e;
   EXPECT_NE(e.find("this drop is R/s 4.92 at 110 deg"), std::string::npos) << e;
+  // A superhydrophobic coating (155 deg, 8 deg: cos 151 - cos 159 = 0.059) is within 5 deg of
+  // the 150 deg curve, 0.706 (1 - exp(-k / 0.563)): k_ca 0.049.
+  WettingConfig coating;
+  coating.material = "superhydrophobic";
+  ASSERT_EQ(calibration::resolve_degrees(coating, fluid, 4.924f, "w"), "");
+  EXPECT_NEAR(coating.k_ca, 0.049f, 0.002f);
   // More hysteresis, more k_ca; beyond what the curves hold, refused with the most they hold.
   EXPECT_LT(calibration::k_ca_for(lr, 120, 10), calibration::k_ca_for(lr, 120, 20));
   WettingConfig much;
@@ -816,8 +822,8 @@ TEST(ContactAngleTable, LongRangeHysteresisMapsToKcaByItsSlidingOnsetCurves) {
   // particles.
   EXPECT_TRUE(calibration::retention_covers(lr, 115, 4.924f));
   EXPECT_FALSE(calibration::retention_covers(lr, 114, 4.924f));
-  EXPECT_TRUE(calibration::retention_covers(lr, 145, 4.924f));
-  EXPECT_FALSE(calibration::retention_covers(lr, 146, 4.924f));
+  EXPECT_TRUE(calibration::retention_covers(lr, 155, 4.924f));
+  EXPECT_FALSE(calibration::retention_covers(lr, 156, 4.924f));
   EXPECT_TRUE(calibration::retention_covers(lr, 120, 5.4f));
   EXPECT_FALSE(calibration::retention_covers(lr, 120, 3.3f));
   EXPECT_FALSE(calibration::retention_covers(lr, 120, 6.6f));

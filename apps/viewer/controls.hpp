@@ -48,7 +48,7 @@ Vec3 drag_pull(Vec3 target, Vec3 centroid, Vec3 plate_normal, float gain, float 
 /// The "hysteresis [deg]" slider of a scene's drop at a static angle: whether the liquid's
 /// sliding-onset calibration covers the drop (the relaxing liquid's curves hold at about
 /// 110-670 particles and 100-130 deg, the long-range liquid's at about 360-670 particles and
-/// 115-145 deg; the cohesive liquid's wherever its angle table reaches),
+/// 115-155 deg; the cohesive liquid's wherever its angle table reaches),
 /// the slider's end (the most the kinetic term holds there, rounded down to 0.1 deg), and the
 /// k_ca a hysteresis maps to.
 struct HysteresisSlider {

@@ -227,6 +227,9 @@ inline constexpr RetentionAtAngle kLongRangeRetention[] = {
     {120.0f, 4.924f, {27.783f, 10.0f, 0.25f}},
     {130.0f, 4.924f, {1.348f, 0.475f, 0.35f}},  // rms 0.034; at 0.05 one of four had an onset
     {140.0f, 4.924f, {0.689f, 0.391f, 0.4f}},   // rms 0.018; at 0.05 and 0.1 it ran at 5 deg
+    // rms 0.003, from k_ca 0.3, 0.4 and 0.5 alone: up to 0.15 it ran at 5 deg, at 0.2 three of
+    // four did (below 0.3 the fit, through (0, 0), is not measured)
+    {150.0f, 4.924f, {0.706f, 0.563f, 0.5f}},
 };
 /// The curves of a liquid whose angle beta sets: kRelaxingRetention or kLongRangeRetention;
 /// none for the cohesive liquid (its curves are kRetentionCurves and kRetentionAtAngles).

@@ -476,7 +476,7 @@ TEST(SlidingValidation, OnsetOnTheRelaxingLiquidAtOtherResolutions) {
 
 TEST(SlidingValidation, OnsetOnTheLongRangeLiquid) {
   // The long-range liquid's sliding onset (calibration::kLongRangeRetention, measured at R/s
-  // 4.924 on 120, 130 and 140 deg drops): 120 +- 10 deg (the 120 deg curve's reproduction on
+  // 4.924 on 120, 130, 140 and 150 deg drops): 120 +- 10 deg (the 120 deg curve's reproduction on
   // the drop it was measured on) and 135 +- 10 deg (k_ca from the 130 and 140 deg curves,
   // blended in angle), each at 500 particles. PTFE's 110 deg is outside its curves: below about
   // 115 deg this liquid's onset is a switch, not a curve (docs/calibration.md).
