@@ -9,11 +9,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <limits>
 #include <random>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "drop_fixture.hpp"
+#include "shizuku/young_laplace.hpp"
 
 namespace shizuku {
 namespace {
@@ -459,6 +463,52 @@ TEST(MeasureResolution, DisorderedPackingStillMeasures) {
         theta, worst_static, worst_dynamic, worst_footprint);
     EXPECT_LT(worst_footprint, 0.75) << theta;
   }
+}
+
+// A simulated puddle, not a lattice: its outer layer is packed tighter than a lattice's (in-plane
+// spacing 0.89 s), so its particles' filled fraction reads 0.85-0.88 instead of a lattice
+// surface's 0.79, at a lopsidedness of 0.11-0.12. With the fill test at a fixed 0.85 its top and
+// sides were not surface: 68 surface particles, all in the bottom layer, and the Young-Laplace fit
+// read 29 deg. The fitted angle must lie between the angles of the Young-Laplace drops of its
+// volume that have its height and its footprint (the puddle is frozen, not exactly that shape).
+TEST(MeasureSurface, ATightlyPackedSettledSurfaceIsFound) {
+  std::ifstream file(std::string(SHIZUKU_SOURCE_DIR) + "/tests/data/settled_puddle.xyz");
+  ASSERT_TRUE(file) << "tests/data/settled_puddle.xyz";
+  std::string line;
+  while (std::getline(file, line) && line.rfind('#', 0) == 0) {
+  }
+  const float s = std::stof(line);
+  Cloud cl;
+  for (float x, y, z; file >> x >> y >> z;) cl.x.push_back(x), cl.y.push_back(y), cl.z.push_back(z);
+  ASSERT_EQ(cl.x.size(), 1204u);
+  MeasureInput in = input_of(cl);
+  in.spacing = s;
+  in.particle_volume = s * s * s;
+  in.capillary_length = static_cast<float>(testing::kWaterCapillaryLength);
+  const DropMetrics m = measure_drop(in);
+  ASSERT_EQ(m.particles, 1204);
+  // The angle of the Young-Laplace drop of this volume whose `of(drop)` is `target`, by bisection
+  // (`rising`: of grows with the angle, as the height does; the footprint falls).
+  auto angle_with = [&](double target, bool rising, auto of) {
+    double lo = 30, hi = 170;
+    for (int k = 0; k < 24; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      const double v =
+          of(reference::young_laplace(double(m.volume), mid, testing::kWaterCapillaryLength));
+      ((v < target) == rising ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  const double by_height =
+      angle_with(m.height, true, [](const reference::SessileDrop& d) { return d.height; });
+  const double by_footprint =
+      angle_with(m.footprint_radius, false,
+                 [](const reference::SessileDrop& d) { return d.footprint_radius; });
+  std::printf(
+      "settled puddle: Young-Laplace fit %.1f deg; by its height %.1f, by its footprint %.1f\n",
+      double(m.young_laplace_angle), by_height, by_footprint);
+  EXPECT_GE(m.young_laplace_angle, std::min(by_height, by_footprint) - 3.0);
+  EXPECT_LE(m.young_laplace_angle, std::max(by_height, by_footprint) + 3.0);
 }
 
 TEST(MeasureFootprint, AThinnedBottomLayerLeavesTheContactLine) {

@@ -22,7 +22,9 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kLinkRadius = 1.5;           // connectivity radius [spacings]
 constexpr double kSupport = 2.0;              // neighbour radius of the surface test (SPH h = 2 s)
 constexpr double kSurfaceFraction = 0.85;     // surface: filled fraction below this ...
-constexpr double kSurfaceMoment = 0.05;       // ... and normalised first moment above this
+constexpr double kSurfaceMoment = 0.05;       // ... and normalised first moment above this;
+constexpr double kSurfaceMomentHigh = 0.09;   // above this moment the fill bound rises ...
+constexpr double kSurfaceFillSlope = 2.0;     // ... by this per unit of moment
 constexpr double kSlabHalfWidth = 1.25;       // symmetry-plane slab for the apex [spacings]
 constexpr double kWedgeHalfAngleDeg = 30;     // azimuthal half-width of a half profile [deg]
 constexpr double kLocalHeightFraction = 0.6;  // dynamic angles: profile below this share of H
@@ -577,6 +579,10 @@ DropMetrics measure_drop(const MeasureInput& in) {
   // Interior and base-layer particles score ~1 and ~0; the outer layer of a flat free
   // surface 0.79 and 0.11 (more so where convex), the next layer ~1 and ~0.005. Fill alone
   // also flags particles beside holes of a disordered packing; lopsidedness rejects those.
+  // Above a lopsidedness of 0.09 the fill bound rises: a settled drop's outer layer, packed
+  // tighter than a lattice's (in-plane spacing 0.89 s), fills 0.85-0.88 at a lopsidedness of
+  // 0.11-0.12, where interior particles beside holes reach 0.1 at most (docs/measurements.md,
+  // section 5).
   const double r = kSupport * s, full = 32 * kPi * r * r * r / 105;
   Points<3> shell;  // surface particle centres (a, z, b)
   std::vector<char> is_surface(n, 0);
@@ -593,7 +599,9 @@ DropMetrics measure_drop(const MeasureInput& in) {
         mom[2] += wv * (q[j].b - q[i].b);
       });
       const double lopsided = std::hypot(mom[0], mom[1], mom[2]) / (full * r);
-      if (filled >= kSurfaceFraction * full || lopsided < kSurfaceMoment) continue;
+      const double fill_bound =
+          kSurfaceFraction + kSurfaceFillSlope * std::max(0.0, lopsided - kSurfaceMomentHigh);
+      if (filled >= fill_bound * full || lopsided < kSurfaceMoment) continue;
       is_surface[i] = 1;
       shell.push_back({q[i].a, q[i].z, q[i].b});
     }
