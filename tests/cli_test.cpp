@@ -268,8 +268,10 @@ TEST_F(Cli, CalibrateByTheYoungLaplaceFit) {
 // `calibrate --spacing S`): R/s = 1 mm / S, so 0.3 mm is the 150-particle row, R/s 3.333.
 TEST_F(Cli, CalibrateTakesSpacingsForResolutions) {
   const fs::path csv = dir_ / "spacing.csv";
+  // k_ift far apart (61.6 and 108.9 deg): a 0.1 s run of about 150 particles scatters by
+  // degrees, and the table refuses an angle that falls as k_ift grows (0.25 and 0.5 did so).
   const Result r = run_shizuku(
-      "calibrate --spacing 3e-4 --k-ift 0.25,0.5 --duration 0.1 "
+      "calibrate --spacing 3e-4 --k-ift 0,1 --duration 0.1 "
       "--threads 2 --out " +
       csv.string());
   ASSERT_EQ(r.status, 0) << r.output;
