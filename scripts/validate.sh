@@ -201,15 +201,33 @@ GP
 }
 ptfe_plot
 
+# The runs that made the report, one line each, newest first: this run, then (--merge)
+# the report's list. A report written before that list (its runs in one nested sentence) gives
+# that sentence as one line.
+measured=$(grep -c '^| ' "$rows" || true)
+shown=""  # the arguments as a shell would take them: quoted where they hold a | or a space
+for a in "${args[@]}"; do
+  [[ "$a" =~ ^[A-Za-z0-9_./=-]*$ ]] && shown+=" $a" || shown+=" '$a'"
+done
+[[ $merge -eq 1 ]] && shown=" --merge${shown}"
+runs="- \`bash scripts/validate.sh${shown}\` on $(date -u +%Y-%m-%d) ($(nproc) cores, ${seconds} s, commit ${commit}): ${measured} rows"
 # --merge: the report's rows that this run did not remeasure, then this run's.
-before=""
 if [[ $merge -eq 1 ]]; then
-  before=$(awk '/^Written by|^Merged by/ {p = 1} p && /What each case is/ {sub(/ *What each case is.*/, ""); print; exit} p' \
-    "$report" | tr '\n' ' ' | sed 's/ *$//')
-  awk -F' [|] ' 'FNR == NR { if ($0 ~ /^\| /) seen[$1 FS $2 FS $3] = 1; next }
+  earlier=$(awk '/^## Summary/ {exit} /^- `bash scripts\/validate\.sh/ {print}' "$report")
+  if [[ -z "$earlier" ]]; then
+    earlier="- $(awk '/^Written by|^Merged by/ {p = 1} p && /What each case is/ {sub(/ *What each case is.*/, ""); print; exit} p' \
+      "$report" | tr '\n' ' ' | sed 's/ *$//')"
+  fi
+  runs+=$'\n'"$earlier"
+  # A row is the same case's by its group, quantity and case name, less what some names add
+  # after a ": " (what the run measured: a puddle's two deposits, a sweep point's speeds) and
+  # their ", sd N deg" (an onset's or a mean's scatter). The same-speed sweep rows name the
+  # kinetic drop's speed without a ": ", so a rerun of those keeps the earlier ones beside.
+  awk -F' [|] ' 'function key(g, c, q) { sub(/: .*/, "", c); gsub(/, sd [0-9.]+ deg/, "", c); return g FS c FS q }
+    FNR == NR { if ($0 ~ /^\| /) seen[key($1, $2, $3)] = 1; next }
     /^## All rows/ { table = 1; next }
     table && /^$/ && started { exit }
-    table && /^\| / && $1 != "| group" && $0 !~ /^\|---/ { started = 1; if (!(($1 FS $2 FS $3) in seen)) print }' \
+    table && /^\| / && $1 != "| group" && $0 !~ /^\|---/ { started = 1; if (!(key($1, $2, $3) in seen)) print }' \
     "$rows" "$report" >"$rows.kept"
   cat "$rows" >>"$rows.kept"
   mv "$rows.kept" "$rows"
@@ -229,21 +247,13 @@ tmp="$report.tmp"
 {
   echo "# Validation: measured against reference"
   echo
-  if [[ $merge -eq 1 ]]; then
-    shown=""  # the arguments as a shell would take them: quoted where they hold a | or a space
-    for a in "${args[@]}"; do
-      [[ "$a" =~ ^[A-Za-z0-9_./=-]*$ ]] && shown+=" $a" || shown+=" '$a'"
-    done
-    echo "Merged by \`bash scripts/validate.sh --merge${shown}\` on $(date -u +%Y-%m-%d) ($(nproc) cores,"
-    echo "${seconds} s, commit ${commit}): its rows replace those of the same case, and the others"
-    echo "are from before. Before: ${before}"
-    echo "What each case is, how it is measured and what"
-  else
-    echo "Written by \`bash scripts/validate.sh\` on $(date -u +%Y-%m-%d) ($(nproc) cores, ${seconds} s,"
-    echo "commit ${commit}). What each case is, how it is measured and what"
-  fi
-  echo "the results mean: [calibration.md](calibration.md#validation). Angles: absolute error;"
-  echo "lengths: relative error."
+  echo "The runs that made this table, newest first (a \`--merge\` run's rows replace those of the"
+  echo "same case from the runs below it):"
+  echo
+  echo "$runs"
+  echo
+  echo "What each case is, how it is measured and what the results mean:"
+  echo "[calibration.md](calibration.md#validation). Angles: absolute error; lengths: relative error."
   echo
   echo "## Summary"
   echo
