@@ -487,23 +487,17 @@ TEST(MeasureSurface, ATightlyPackedSettledSurfaceIsFound) {
   in.capillary_length = static_cast<float>(testing::kWaterCapillaryLength);
   const DropMetrics m = measure_drop(in);
   ASSERT_EQ(m.particles, 1204);
-  // The angle of the Young-Laplace drop of this volume whose `of(drop)` is `target`, by bisection
-  // (`rising`: of grows with the angle, as the height does; the footprint falls).
-  auto angle_with = [&](double target, bool rising, auto of) {
-    double lo = 30, hi = 170;
-    for (int k = 0; k < 24; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      const double v =
-          of(reference::young_laplace(double(m.volume), mid, testing::kWaterCapillaryLength));
-      ((v < target) == rising ? lo : hi) = mid;
-    }
-    return 0.5 * (lo + hi);
-  };
-  const double by_height =
-      angle_with(m.height, true, [](const reference::SessileDrop& d) { return d.height; });
+  // The angles of the Young-Laplace drops of this volume with its height (bisection: the height
+  // grows with the angle) and with its footprint.
+  const double lc = testing::kWaterCapillaryLength;
+  double lo = 30, hi = 170;
+  for (int k = 0; k < 24; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (reference::young_laplace(double(m.volume), mid, lc).height < m.height ? lo : hi) = mid;
+  }
+  const double by_height = 0.5 * (lo + hi);
   const double by_footprint =
-      angle_with(m.footprint_radius, false,
-                 [](const reference::SessileDrop& d) { return d.footprint_radius; });
+      reference::angle_for_footprint(double(m.volume), double(m.footprint_radius), lc);
   std::printf(
       "settled puddle: Young-Laplace fit %.1f deg; by its height %.1f, by its footprint %.1f\n",
       double(m.young_laplace_angle), by_height, by_footprint);
