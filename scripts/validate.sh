@@ -202,8 +202,7 @@ GP
 ptfe_plot
 
 # The runs that made the report, one line each, newest first: this run, then (--merge)
-# the report's list. A report written before that list (its runs in one nested sentence) gives
-# that sentence as one line.
+# the report's list.
 measured=$(grep -c '^| ' "$rows" || true)
 shown=""  # the arguments as a shell would take them: quoted where they hold a | or a space
 for a in "${args[@]}"; do
@@ -213,12 +212,7 @@ done
 runs="- \`bash scripts/validate.sh${shown}\` on $(date -u +%Y-%m-%d) ($(nproc) cores, ${seconds} s, commit ${commit}): ${measured} rows"
 # --merge: the report's rows that this run did not remeasure, then this run's.
 if [[ $merge -eq 1 ]]; then
-  earlier=$(awk '/^## Summary/ {exit} /^- `bash scripts\/validate\.sh/ {print}' "$report")
-  if [[ -z "$earlier" ]]; then
-    earlier="- $(awk '/^Written by|^Merged by/ {p = 1} p && /What each case is/ {sub(/ *What each case is.*/, ""); print; exit} p' \
-      "$report" | tr '\n' ' ' | sed 's/ *$//')"
-  fi
-  runs+=$'\n'"$earlier"
+  runs+=$'\n'"$(awk '/^## Summary/ {exit} /^- `bash scripts\/validate\.sh/ {print}' "$report")"
   # A row is the same case's by its group, quantity and case name, less what some names add
   # after a ": " (what the run measured: a puddle's two deposits, a sweep point's speeds) and
   # their ", sd N deg" (an onset's or a mean's scatter). The same-speed sweep rows name the
