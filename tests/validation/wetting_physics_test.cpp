@@ -83,8 +83,9 @@ const char* table_angle_name(const FluidConfig& fluid) {
                                                                   : "angle";
 }
 
-// The fast case CI runs (ctest test `validation_fast`): 75 deg at 1200 particles (75.3 deg
-// in the native build, 74.8 in the ASan one; 90 deg gave 88.4 and 93.9). (Not 150:
+// The fast case CI runs (ctest test `validation_fast`): 75 deg at 1200 particles (74.95 deg
+// in the native build, docs/validation.md; an ASan build of an earlier table gave 74.8, and
+// 90 deg gave 88.4 and 93.9). (Not 150:
 // single 150-particle runs are chaotic, and a build with another summation order, the ASan
 // one, settled the same drop at 75.8 deg instead of 88.8.)
 TEST(WettingValidation, FastAngleAt1200Particles) {
