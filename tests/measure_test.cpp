@@ -487,15 +487,9 @@ TEST(MeasureSurface, ATightlyPackedSettledSurfaceIsFound) {
   in.capillary_length = static_cast<float>(testing::kWaterCapillaryLength);
   const DropMetrics m = measure_drop(in);
   ASSERT_EQ(m.particles, 1204);
-  // The angles of the Young-Laplace drops of this volume with its height (bisection: the height
-  // grows with the angle) and with its footprint.
+  // The angles of the Young-Laplace drops of this volume with its height and with its footprint.
   const double lc = testing::kWaterCapillaryLength;
-  double lo = 30, hi = 170;
-  for (int k = 0; k < 24; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (reference::young_laplace(double(m.volume), mid, lc).height < m.height ? lo : hi) = mid;
-  }
-  const double by_height = 0.5 * (lo + hi);
+  const double by_height = reference::angle_for_height(double(m.volume), double(m.height), lc);
   const double by_footprint =
       reference::angle_for_footprint(double(m.volume), double(m.footprint_radius), lc);
   std::printf(

@@ -73,6 +73,19 @@ TEST(YoungLaplace, AngleForFootprintInvertsTheProfile) {
   }
 }
 
+TEST(YoungLaplace, AngleForHeightInvertsTheProfile) {
+  const double lc = 2.72e-3;
+  for (double v : {4.2e-9, 9.5e-7}) {  // Bond numbers ~0.13 and 5
+    for (double theta : {30.0, 150.0}) {
+      const SessileDrop d = young_laplace(v, theta, lc);
+      EXPECT_NEAR(angle_for_height(v, d.height, lc), theta, 1e-3) << v << ", " << theta;
+    }
+  }
+  // Out of reach: the ends of the range.
+  EXPECT_NEAR(angle_for_height(4.2e-9, 0, lc), kFootprintAngleMinDeg, 1e-4);
+  EXPECT_NEAR(angle_for_height(4.2e-9, 1.0, lc), kFootprintAngleMaxDeg, 1e-4);
+}
+
 // The fit's path (measure: young_laplace_angle): the drop of a given apex radius, in one
 // integration, is the drop of the angle that apex radius was solved for; the fast step agrees
 // with the reference one to ~1e-4; an apex too small to hold the volume is refused.

@@ -53,6 +53,9 @@ inline constexpr double kFootprintAngleMinDeg = 1.0, kFootprintAngleMaxDeg = 179
 /// The contact angle [deg] of the Young–Laplace drop of `volume` whose footprint has radius
 /// `footprint_radius` (bisection; clamped to kFootprintAngleMinDeg-kFootprintAngleMaxDeg).
 double angle_for_footprint(double volume, double footprint_radius, double capillary_length);
+/// The contact angle [deg] of the Young–Laplace drop of `volume` whose apex is `height` above
+/// the plane (bisection: the height grows with the angle; clamped to the same range).
+double angle_for_height(double volume, double height, double capillary_length);
 
 /// Limit of a large puddle: height 2 l_c sin(theta / 2).
 double puddle_height(double theta_deg, double capillary_length);

@@ -165,15 +165,30 @@ double puddle_height(double theta_deg, double capillary_length) {
   return 2.0 * capillary_length * std::sin(0.5 * radians(theta_deg));
 }
 
-double angle_for_footprint(double volume, double footprint_radius, double capillary_length) {
-  // The footprint of a drop of fixed volume shrinks as the angle grows: bisect on theta.
+namespace {
+// The angle in [kFootprintAngleMinDeg, kFootprintAngleMaxDeg] at which `length` of the drop of
+// `volume` (a quantity monotone in the angle) reaches `target`: bisection to 1e-5 deg.
+template <class Length>
+double bisect_angle(double volume, double target, double capillary_length, bool grows,
+                    Length length) {
   double lo = kFootprintAngleMinDeg, hi = kFootprintAngleMaxDeg;
-  for (int i = 0; i < 40; ++i) {
+  while (hi - lo > 1e-5) {
     const double mid = 0.5 * (lo + hi);
-    (young_laplace(volume, mid, capillary_length).footprint_radius > footprint_radius ? lo : hi) =
-        mid;
+    ((length(young_laplace(volume, mid, capillary_length)) < target) == grows ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
+}
+}  // namespace
+
+double angle_for_footprint(double volume, double footprint_radius, double capillary_length) {
+  // The footprint of a drop of fixed volume shrinks as the angle grows.
+  return bisect_angle(volume, footprint_radius, capillary_length, false,
+                      [](const SessileDrop& d) { return d.footprint_radius; });
+}
+
+double angle_for_height(double volume, double height, double capillary_length) {
+  return bisect_angle(volume, height, capillary_length, true,
+                      [](const SessileDrop& d) { return d.height; });
 }
 
 }  // namespace shizuku::reference
