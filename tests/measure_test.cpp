@@ -155,16 +155,57 @@ DropMetrics measure_young_laplace_drop(double radius, double resolution, float t
               m.young_laplace_angle);
   EXPECT_NEAR(m.young_laplace_angle, theta, tolerance) << "R " << radius << ", " << theta;
   EXPECT_NEAR(m.height, c.height, s);
+  // The fitted drop is this one: its lengths are the measured ones within a spacing, so the
+  // drop is not reported as off its shape.
+  EXPECT_NEAR(m.young_laplace_height, m.height, s) << "R " << radius << ", " << theta;
+  EXPECT_NEAR(m.young_laplace_footprint_radius, m.footprint_radius, s);
+  EXPECT_EQ(young_laplace_mismatch(m, s), "") << "R " << radius << ", " << theta;
   // The fit leaves the cap fit alone; without gravity towards the plane the gravity-free
   // drop is the cap; turned off, it reads NaN.
   in.capillary_length = 0;
   const DropMetrics flat = measure_drop(in);
   EXPECT_EQ(flat.contact_angle, m.contact_angle);
   EXPECT_EQ(flat.young_laplace_angle, flat.contact_angle);
+  const reference::SessileDrop cap_of_it =
+      reference::spherical_cap(double(flat.volume), double(flat.contact_angle));
+  EXPECT_FLOAT_EQ(flat.young_laplace_height, static_cast<float>(cap_of_it.height));
   in.capillary_length = static_cast<float>(lc);
   in.fit_young_laplace = false;
-  EXPECT_TRUE(std::isnan(measure_drop(in).young_laplace_angle));
+  const DropMetrics unfitted = measure_drop(in);
+  EXPECT_TRUE(std::isnan(unfitted.young_laplace_angle));
+  EXPECT_TRUE(std::isnan(unfitted.young_laplace_height));
+  EXPECT_EQ(young_laplace_mismatch(unfitted, s), "");
   return m;
+}
+
+// A drop that is no Young–Laplace drop: a flat disc 4 layers thick and 20 spacings across
+// (2 mm radius, 0.8 mm high), as a liquid with a yield stress can leave. No drop of one angle
+// has both its height and its footprint (the 2 mm-footprint drop of its volume is about twice
+// as high), so the fit's drop misses at least one of them by far more than a spacing, and the
+// measurement says so.
+TEST(MeasureYoungLaplace, ADropOfNoSingleAngleIsReported) {
+  Cloud disc;
+  for (int i = -10; i <= 10; ++i)
+    for (int k = -10; k <= 10; ++k)
+      for (int j = 0; j < 4 && i * i + k * k <= 100; ++j) {
+        disc.x.push_back(float(i) * kS);
+        disc.y.push_back((float(j) + 0.5f) * kS);
+        disc.z.push_back(float(k) * kS);
+      }
+  MeasureInput in = input_of(disc);
+  in.capillary_length = static_cast<float>(testing::kWaterCapillaryLength);
+  const DropMetrics m = measure_drop(in);
+  ASSERT_TRUE(std::isfinite(m.young_laplace_angle));
+  const std::string note = young_laplace_mismatch(m, kS);
+  std::printf(
+      "disc: fit %.1f deg; height %.2f s (fit's drop %.2f s), footprint %.2f s (%.2f s)\n%s\n",
+      double(m.young_laplace_angle), m.height / kS, m.young_laplace_height / kS,
+      m.footprint_radius / kS, m.young_laplace_footprint_radius / kS, note.c_str());
+  EXPECT_GT(std::max(std::fabs(m.young_laplace_height - m.height),
+                     std::fabs(m.young_laplace_footprint_radius - m.footprint_radius)),
+            2 * kS);
+  EXPECT_NE(note.find("does not have the shape of a single contact angle"), std::string::npos)
+      << note;
 }
 
 // ~4000 particles at R/s 10, ~520 at 5. The cap fit reads them low, increasingly so with the

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "commands.hpp"
@@ -53,18 +54,24 @@ Vec3 active_push(const SceneConfig& sc, double t) {
   return a;
 }
 
-json drop_json(const DropMetrics& m) {
-  return {{"particles", m.particles},
-          {"height", m.height},
-          {"footprint_radius", m.footprint_radius},
-          {"volume", m.volume},
-          {"contact_angle", m.contact_angle},
-          {"young_laplace_angle", m.young_laplace_angle},
-          {"advancing_angle", m.advancing_angle},
-          {"receding_angle", m.receding_angle},
-          {"centroid", vec(m.centroid)},
-          {"centroid_velocity", vec(m.centroid_velocity)},
-          {"motion_direction", vec(m.motion_direction)}};
+json drop_json(const DropMetrics& m, float spacing) {
+  json d = {{"particles", m.particles},
+            {"height", m.height},
+            {"footprint_radius", m.footprint_radius},
+            {"volume", m.volume},
+            {"contact_angle", m.contact_angle},
+            {"young_laplace_angle", m.young_laplace_angle},
+            {"young_laplace_height", m.young_laplace_height},
+            {"young_laplace_footprint_radius", m.young_laplace_footprint_radius},
+            {"advancing_angle", m.advancing_angle},
+            {"receding_angle", m.receding_angle},
+            {"centroid", vec(m.centroid)},
+            {"centroid_velocity", vec(m.centroid_velocity)},
+            {"motion_direction", vec(m.motion_direction)}};
+  // null where the drop has the shape of its fitted angle (or there is no fit)
+  const std::string mismatch = young_laplace_mismatch(m, spacing);
+  d["young_laplace_mismatch"] = mismatch.empty() ? json(nullptr) : json(mismatch);
+  return d;
 }
 
 json profile_json(const StepProfile& p) {
@@ -422,7 +429,7 @@ int run_command(const RunOptions& opt) {
           {"final_mean_density_error", w.mean_density_error()},
           {"final_max_particle_density_error", w.max_density_error()},
           {"ift_particles", w.ift_particle_count()},
-          {"drop", drop_json(last)},
+          {"drop", drop_json(last, k.spacing)},
           {"state_hash", io::hex64(io::state_hash(w))},
           {"dt_retries", loop.retries},
           {"sessions", loop.sessions},
@@ -590,6 +597,9 @@ int run_command(const RunOptions& opt) {
                  double(last.contact_angle), yl, dynamic, double(last.height),
                  double(last.footprint_radius), 100.0 * loop.worst_mean_error,
                  out.string().c_str());
+    if (const std::string mismatch = young_laplace_mismatch(last, w.constants().spacing);
+        !mismatch.empty())
+      std::fprintf(stderr, "shizuku: note: %s\n", mismatch.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nshizuku: run failed: %s\n", e.what());
     return kExitFailure;

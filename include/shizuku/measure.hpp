@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
+#include <string>
 #include <vector>
 
 #include "shizuku/vec3.hpp"
@@ -33,6 +35,12 @@ struct DropMetrics {
   /// where there is none; NaN where no profile fits or MeasureInput::fit_young_laplace is off
   /// [deg]
   float young_laplace_angle = 0;
+  /// Apex height and footprint radius of the drop young_laplace_angle was read off: the fitted
+  /// Young–Laplace drop, or the cap where there is no gravity; NaN where young_laplace_angle is.
+  /// Against height and footprint_radius they say whether the drop has the shape of one angle
+  /// at all (young_laplace_mismatch) [m]
+  float young_laplace_height = std::numeric_limits<float>::quiet_NaN();
+  float young_laplace_footprint_radius = std::numeric_limits<float>::quiet_NaN();
   float advancing_angle = 0;       ///< front angle along the direction of motion [deg]
   float receding_angle = 0;        ///< back angle along the direction of motion [deg]
   Vec3 centroid;                   ///< [m]
@@ -68,6 +76,18 @@ struct MeasureInput {
 
 /// Measures the largest connected drop among the particles.
 DropMetrics measure_drop(const MeasureInput& in);
+
+/// How far its height and footprint relative errors must both stay within for a drop to
+/// have the shape of the Young–Laplace drop its angle was read off: the validation's shape
+/// tolerance (docs/calibration.md); a difference of one spacing or less is always within.
+inline constexpr float kYoungLaplaceShapeTolerance = 0.10f;
+
+/// Where a measured drop is not the Young–Laplace drop its young_laplace_angle was read off
+/// (its height or footprint differs from that drop's by more than kYoungLaplaceShapeTolerance
+/// and more than `spacing`): a sentence that says by how much, and that the angle is then
+/// uncertain; empty where the two agree or there is no fit. A frozen or spreading drop, or a
+/// liquid that holds its shape, has no single angle (docs/measurements.md §6b).
+std::string young_laplace_mismatch(const DropMetrics& m, float spacing);
 
 /// The connected drops among `count` particles, joined by links shorter than 1.5 spacings as
 /// in measure_drop: for each particle the number of its drop, 0 the largest, then in order of

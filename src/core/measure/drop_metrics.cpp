@@ -6,9 +6,12 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <exception>
 #include <limits>
 #include <numbers>
+#include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -363,8 +366,10 @@ double signed_distance(const reference::SessileDrop& d, double rho, double y) {
 /// points more than one spacing off the first fit, over the apex radii of +-8 deg about it.
 /// The first search spans 20 deg below `guess` (the cap fit's angle, which gravity biases
 /// low: by 60 deg for a 150 deg drop of Bond number 2) to 178 deg, and from 2 deg if its best
-/// is that lower end (a drop far from any Young–Laplace shape). NaN if no profile fits.
-double fit_young_laplace(const Points<2>& pts, double V, double lc, double s, double guess) {
+/// is that lower end (a drop far from any Young–Laplace shape). The fitted drop, or none if no
+/// profile fits.
+std::optional<reference::SessileDrop> fit_young_laplace(const Points<2>& pts, double V, double lc,
+                                                        double s, double guess) {
   constexpr double kStep = 1e-2;  // the fast profile: ~1e-4 relative, a small part of a spacing
   std::vector<char> keep(pts.size(), 1);
   const double inf = std::numeric_limits<double>::infinity();
@@ -410,7 +415,6 @@ double fit_young_laplace(const Points<2>& pts, double V, double lc, double s, do
   auto log_apex = [&](double theta) {
     return std::log(reference::young_laplace(V, theta, lc, kStep).apex_radius);
   };
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   try {
     const double lowest = std::clamp(guess - 20, 2.0, 170.0), log_b_low = log_apex(lowest);
     const double log_b_high = log_apex(178.0);
@@ -418,19 +422,19 @@ double fit_young_laplace(const Points<2>& pts, double V, double lc, double s, do
     if (log_b > log_b_low - 1e-3 && lowest > 2.0) log_b = golden(log_b_high, log_apex(2.0), 1e-4);
     double inset = 0;
     reference::SessileDrop d;
-    if (!std::isfinite(cost(log_b, &inset, &d))) return nan;
+    if (!std::isfinite(cost(log_b, &inset, &d))) return std::nullopt;
     std::size_t kept = 0;
     for (std::size_t i = 0; i < pts.size(); ++i) {
       keep[i] = std::fabs(signed_distance(d, pts[i][0], pts[i][1]) - inset) <= s;
       kept += keep[i];
     }
     const double theta = d.contact_angle_deg;
-    if (kept < 10) return theta;
+    if (kept < 10) return d;
     log_b = golden(log_apex(std::min(178.5, theta + 8)), log_apex(std::max(1.5, theta - 8)), 1e-4);
-    if (!std::isfinite(cost(log_b, nullptr, &d))) return nan;
-    return d.contact_angle_deg;
+    if (!std::isfinite(cost(log_b, nullptr, &d))) return std::nullopt;
+    return d;
   } catch (const std::exception&) {
-    return nan;
+    return std::nullopt;
   }
 }
 
@@ -627,17 +631,23 @@ DropMetrics measure_drop(const MeasureInput& in) {
   // the sphere fit's axis (docs/measurements.md). Without gravity along the plane's normal the
   // gravity-free drop is the cap, and this is the cap fit's angle; NaN where the fit was not
   // asked for, or where no sphere or no profile fits.
-  double theta_yl = std::numeric_limits<double>::quiet_NaN();
+  std::optional<reference::SessileDrop> yl;
   const bool gravity = in.capillary_length > 0;
   if (in.fit_young_laplace && !gravity) {
-    theta_yl = theta_static;
+    yl = reference::spherical_cap(V, theta_static);
   } else if (in.fit_young_laplace && fit_ok) {
     Points<2> profile;
     for (const auto& p : shell)
       profile.push_back({std::hypot(p[0] - sc[0], p[2] - sc[2]), p[1] - z_b});
-    theta_yl = fit_young_laplace(profile, V, in.capillary_length, s, theta_static);
+    yl = fit_young_laplace(profile, V, in.capillary_length, s, theta_static);
   }
-  m.young_laplace_angle = static_cast<float>(theta_yl);
+  if (yl) {
+    m.young_laplace_angle = static_cast<float>(yl->contact_angle_deg);
+    m.young_laplace_height = static_cast<float>(yl->height);
+    m.young_laplace_footprint_radius = static_cast<float>(yl->footprint_radius);
+  } else {
+    m.young_laplace_angle = std::numeric_limits<float>::quiet_NaN();
+  }
 
   // ---- 7. Advancing / receding: circle fits to the front and back profiles ----
   const Vec3 v_in = m.centroid_velocity - frame.n * dot(m.centroid_velocity, frame.n);
@@ -725,6 +735,40 @@ DropMetrics measure_drop(const MeasureInput& in) {
   m.advancing_angle = static_cast<float>(contact_line_angle(+1));
   m.receding_angle = static_cast<float>(contact_line_angle(-1));
   return m;
+}
+
+std::string young_laplace_mismatch(const DropMetrics& m, float spacing) {
+  const double fit_h = m.young_laplace_height, fit_r = m.young_laplace_footprint_radius;
+  if (!(fit_h > 0) || !(fit_r > 0) || !(m.height > 0) || !(m.footprint_radius > 0)) return "";
+  // The relative difference of a measured length from the fitted drop's, if it is past both the
+  // shape tolerance and a spacing; 0 where it is within either.
+  auto off = [spacing](double measured, double fitted) {
+    const double d = measured - fitted;
+    return std::fabs(d) > kYoungLaplaceShapeTolerance * fitted && std::fabs(d) > spacing
+               ? d / fitted
+               : 0.0;
+  };
+  const double dh = off(m.height, fit_h), dr = off(m.footprint_radius, fit_r);
+  if (dh == 0 && dr == 0) return "";
+  std::string what;
+  auto say = [&what](double d, const char* more, const char* less) {
+    if (d == 0) return;
+    char part[64];
+    std::snprintf(part, sizeof part, "%.0f %% %s", 100 * std::fabs(d), d > 0 ? more : less);
+    what += (what.empty() ? "" : " and ") + std::string(part);
+  };
+  say(dh, "taller", "lower");
+  say(dr, "wider", "narrower");
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "the drop is %s than the Young-Laplace drop its angle of %.1f deg was fitted "
+                "with (height %.3g m against %.3g m, footprint radius %.3g m against %.3g m): "
+                "it does not have the shape of a single contact angle (it is frozen, still "
+                "spreading, or held by its liquid), so that angle is uncertain; its height and "
+                "footprint are the lengths to trust",
+                what.c_str(), double(m.young_laplace_angle), double(m.height), fit_h,
+                double(m.footprint_radius), fit_r);
+  return line;
 }
 
 std::vector<int> label_drops(const float* x, const float* y, const float* z, std::size_t count,
