@@ -214,10 +214,11 @@ runs="- \`bash scripts/validate.sh${shown}\` on $(date -u +%Y-%m-%d) ($(nproc) c
 if [[ $merge -eq 1 ]]; then
   runs+=$'\n'"$(awk '/^## Summary/ {exit} /^- `bash scripts\/validate\.sh/ {print}' "$report")"
   # A row is the same case's by its group, quantity and case name, less what some names add
-  # after a ": " (what the run measured: a puddle's two deposits, a sweep point's speeds) and
-  # their ", sd N deg" (an onset's or a mean's scatter). The same-speed sweep rows name the
-  # kinetic drop's speed without a ": ", so a rerun of those keeps the earlier ones beside.
-  awk -F' [|] ' 'function key(g, c, q) { sub(/: .*/, "", c); gsub(/, sd [0-9.]+ deg/, "", c); return g FS c FS q }
+  # after a ": " (what the run measured: a puddle's two deposits, a sweep point's speeds),
+  # their ", sd N deg" (an onset's or a mean's scatter) and a shape row's " at N deg" (the
+  # measured angle its reference drop has). The same-speed sweep rows name the kinetic drop's
+  # speed without a ": ", so a rerun of those keeps the earlier ones beside.
+  awk -F' [|] ' 'function key(g, c, q) { sub(/: .*/, "", c); gsub(/, sd [0-9.]+ deg/, "", c); sub(/ at [0-9.]+ deg$/, "", q); return g FS c FS q }
     FNR == NR { if ($0 ~ /^\| /) seen[key($1, $2, $3)] = 1; next }
     /^## All rows/ { table = 1; next }
     table && /^$/ && started { exit }
