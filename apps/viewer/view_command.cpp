@@ -574,7 +574,7 @@ class App {
           if (bond >= calibration::kCohesiveNoteBond)
             panel_text(
                 "Bond number %.2g: at this size the cohesive liquid settles far from the angle "
-                "asked (19-82 deg for 45-125 deg); the long-range liquid holds 130 deg "
+                "asked (24-84 deg for 45-125 deg); the long-range liquid holds 130 deg "
                 "within 3 %%, the relaxing liquid 110-125 deg",
                 bond);
         }

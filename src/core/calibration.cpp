@@ -773,7 +773,7 @@ std::vector<std::string> wetting_notes(const SceneConfig& sc) {
           line, sizeof line,
           "solids[%zu] (%s): a drop of the cohesive liquid this large (R %.3g mm, Bond "
           "number %.2g) does not settle at the angle asked: in the validation its drops "
-          "of Bond number 0.5-5 set to 45-125 deg settled at 19-82 deg by the "
+          "of Bond number 0.5-5 set to 45-125 deg settled at 24-84 deg by the "
           "Young-Laplace fit (its yield stress; docs/validation.md, docs/calibration.md). "
           "The long-range liquid (\"fluid\": {\"liquid\": \"long_range\"}) holds its "
           "Young-Laplace shape within 3 %% at 130 deg up to Bond number 5 (below about 115 "
