@@ -200,6 +200,11 @@ if(SHIZUKU_BUILD_TESTS)
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/validation_sort_test.sh
                    ${CMAKE_SOURCE_DIR}/scripts/validation_sort.sh)
   set_tests_properties(validation_sort PROPERTIES LABELS quick TIMEOUT 60)
+  # The row matching of validate.sh --merge (scripts/validation_merge.sh).
+  add_test(NAME validation_merge
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/validation_merge_test.sh
+                   ${CMAKE_SOURCE_DIR}/scripts/validation_merge.sh)
+  set_tests_properties(validation_merge PROPERTIES LABELS quick TIMEOUT 60)
   # Every name tests/long_tests.cmake labels is in the suite (CTest ignores unknown names).
   add_test(NAME long_tests_names
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/long_tests_names_test.sh

@@ -13,8 +13,9 @@
 # side, one OpenMP thread each); a subset (-R, -E, -I, -L or their long forms) writes its table
 # to build/validation_subset.md, leaving docs/validation.md (the whole suite's) alone. With
 # --merge (not passed to ctest), a subset's rows go into docs/validation.md instead: each
-# replaces the row of the same group, case and quantity there, new ones are added, the others
-# are kept, and the header says which run wrote which (for a case added or remeasured while
+# replaces the row of the same group, case and quantity there (scripts/validation_merge.sh
+# says how rows are matched), new ones are added, the others are kept, and the header says
+# which run wrote which (for a case added or remeasured while
 # the rest of the suite's results are unchanged, bit for bit).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -213,18 +214,7 @@ runs="- \`bash scripts/validate.sh${shown}\` on $(date -u +%Y-%m-%d) ($(nproc) c
 # --merge: the report's rows that this run did not remeasure, then this run's.
 if [[ $merge -eq 1 ]]; then
   runs+=$'\n'"$(awk '/^## Summary/ {exit} /^- `bash scripts\/validate\.sh/ {print}' "$report")"
-  # A row is the same case's by its group, quantity and case name, less what some names add
-  # after a ": " (what the run measured: a puddle's two deposits, a sweep point's speeds),
-  # their ", sd N deg" (an onset's or a mean's scatter) and a shape row's " at N deg" (the
-  # measured angle its reference drop has). The same-speed sweep rows name the kinetic drop's
-  # speed without a ": ", so a rerun of those keeps the earlier ones beside.
-  awk -F' [|] ' 'function key(g, c, q) { sub(/: .*/, "", c); gsub(/, sd [0-9.]+ deg/, "", c); sub(/ at [0-9.]+ deg$/, "", q); return g FS c FS q }
-    FNR == NR { if ($0 ~ /^\| /) seen[key($1, $2, $3)] = 1; next }
-    /^## All rows/ { table = 1; next }
-    table && /^$/ && started { exit }
-    table && /^\| / && $1 != "| group" && $0 !~ /^\|---/ { started = 1; if (!(key($1, $2, $3) in seen)) print }' \
-    "$rows" "$report" >"$rows.kept"
-  cat "$rows" >>"$rows.kept"
+  bash scripts/validation_merge.sh "$report" "$rows" >"$rows.kept"
   mv "$rows.kept" "$rows"
 fi
 # Every onset case in one plot: only from a whole run or a merge, whose rows are by now the
