@@ -91,6 +91,11 @@ struct SolidConfig {
   WettingConfig wetting;
 };
 
+/// The centre `tilt_deg` rotates a solid about: a box's centre, a plane's point, a mesh's
+/// bounding-box centre (the origin for a mesh without triangles). The core samples the solid
+/// and the exporters draw it tilted about this point.
+Vec3 solid_centre(const SolidConfig& solid);
+
 struct DropConfig {
   Vec3 center{0, 0.0012f, 0};
   /// Radius [m]; used when `particles` is 0.

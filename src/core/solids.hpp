@@ -17,9 +17,6 @@ struct SurfaceSample {
 /// Samples one solid (tilt applied about its own centre) at spacing s.
 SurfaceSample sample_solid(const SolidConfig& solid, float spacing);
 
-/// Centre of rotation for `tilt_deg` (box centre, plane point, mesh bounding-box centre).
-Vec3 solid_centre(const SolidConfig& solid);
-
 /// Signed distance of p to the (tilted) box, negative inside. For plane/mesh: +inf.
 float box_signed_distance(const SolidConfig& solid, Vec3 p);
 

@@ -48,33 +48,13 @@ std::string num(double v) {
   return b;
 }
 
-Vec3 centre_of(const SolidConfig& sd) {
-  switch (sd.shape) {
-    case SolidShape::kBox:
-      return (sd.min + sd.max) * 0.5f;
-    case SolidShape::kPlane:
-      return sd.point;
-    case SolidShape::kMesh: {
-      if (sd.triangles.empty()) return {};
-      Vec3 lo = sd.triangles[0].a, hi = lo;
-      for (const Triangle& t : sd.triangles)
-        for (Vec3 p : {t.a, t.b, t.c}) {
-          lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-          hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-        }
-      return (lo + hi) * 0.5f;
-    }
-  }
-  return {};
-}
-
 /// The solid's surface as triangles in scene coordinates, tilted as the core samples it
 /// (src/core/solids.cpp: rotation about the solid's centre; a plane's point stays put).
 std::vector<Triangle> solid_triangles(const SolidConfig& sd) {
   const Mat3 r = rotation_xyz_deg(sd.tilt_deg);
   std::vector<Triangle> tris;
   if (sd.shape == SolidShape::kBox) {
-    const Vec3 c = centre_of(sd);
+    const Vec3 c = solid_centre(sd);
     Vec3 v[8];
     for (int i = 0; i < 8; ++i) {
       const Vec3 p{(i & 1) ? sd.max.x : sd.min.x, (i & 2) ? sd.max.y : sd.min.y,
@@ -96,7 +76,7 @@ std::vector<Triangle> solid_triangles(const SolidConfig& sd) {
     tris.push_back({p - t1 - t2, p + t1 - t2, p + t1 + t2});
     tris.push_back({p - t1 - t2, p + t1 + t2, p - t1 + t2});
   } else {
-    const Vec3 c = centre_of(sd);
+    const Vec3 c = solid_centre(sd);
     for (const Triangle& t : sd.triangles)
       tris.push_back({c + r * (t.a - c), c + r * (t.b - c), c + r * (t.c - c)});
   }
