@@ -803,7 +803,7 @@ std::vector<std::string> wetting_notes(const SceneConfig& sc) {
                     "solids[%zu] (%s): beta %.3g sets an angle below about 115 deg, and a drop of "
                     "the long-range liquid this large (Bond number %.2g) keeps how it was put "
                     "down: at Bond number 5 and 100 deg, dropped as a sphere it stayed as far as "
-                    "it spread (84 deg, 23 %% low), put down gently it settled at 101 deg, 8 %% "
+                    "it spread (77 deg, 23 %% low), put down gently it settled at 108 deg, 8 %% "
                     "high; put it down gently (\"settle_time\") (docs/calibration.md, \"The "
                     "long-range liquid's table\")",
                     i, sc.solids[i].name.c_str(), double(w.beta), bond);
