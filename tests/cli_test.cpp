@@ -114,12 +114,24 @@ TEST_F(Cli, UsageErrorExitsTwo) {
   EXPECT_EQ(run_shizuku("frobnicate").status, 2);
   // Checked before anything starts: --frames 0 had opened the interactive viewer (status 1
   // without a display), a negative --sim-per-frame ran.
-  for (const char* args :
-       {"view scenes/push_left.json --frames 0",
-        "view scenes/push_left.json --frames 1 --sim-per-frame -1", "bench --threads 2000"}) {
+  // A word where a number goes says so, not that it is out of range.
+  const std::pair<const char*, const char*> ranged[] = {
+      {"view scenes/push_left.json --frames 0",
+       "--frames: must be an integer from 1 to 100000000, got 0"},
+      {"view scenes/push_left.json --frames 1 --sim-per-frame -1",
+       "--sim-per-frame: must be a number from 0 to 1, got -1"},
+      {"view scenes/push_left.json --frames 1 --sim-per-frame fast",
+       "--sim-per-frame: must be a number from 0 to 1, got fast"},
+      {"bench --threads 2000", "--threads: must be an integer from 0 to 1024, got 2000"},
+      {"bench --threads 1,two", "--threads: must be an integer from 0 to 1024, got two"},
+      {"run scenes/rest.json --out x --threads abc",
+       "--threads: must be an integer from 0 to 1024, got abc"},
+      {"run scenes/rest.json --out x --threads 1.5",
+       "--threads: must be an integer from 0 to 1024, got 1.5"}};
+  for (const auto& [args, message] : ranged) {
     const Result r = run_shizuku(args);
     EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
-    EXPECT_NE(r.output.find("not in range"), std::string::npos) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << args << "\n" << r.output;
   }
   // A bench too large for memory is refused before it allocates (it threw bad_alloc).
   const Result big = run_shizuku("bench --particles 2000000000");
@@ -176,7 +188,8 @@ TEST_F(Cli, BadCalibrationValuesAreNamed) {
       {"calibrate --resolutions 3.3 --check 0", "--check: expected angles between 0 and 180"},
       {"calibrate --resolutions 3.3 --out /no/such/dir/t.csv",
        "--out /no/such/dir/t.csv: its directory does not exist"},
-      {"calibrate --resolutions 3.3 --threads 5000", "--threads: Value 5000 not in range"},
+      {"calibrate --resolutions 3.3 --threads 5000",
+       "--threads: must be an integer from 0 to 1024, got 5000"},
   };
   for (const auto& [args, message] : cases) {
     const Result r = run_shizuku(args);

@@ -1,14 +1,51 @@
 // shizuku: command-line front end (DESIGN.md §4). Subcommands live in their own files.
 #include <CLI/CLI.hpp>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
+#include <system_error>
 
 #include "commands.hpp"
 #include "shizuku/config.hpp"
 #ifdef SHIZUKU_HAVE_VIEWER
 #include "view_command.hpp"
 #endif
+
+namespace {
+
+/// The ranged options' check, worded as the commands' own ("--threads: must be an integer
+/// from 0 to 1024, got abc"; CLI11's Range said "Value abc not in range 0 to 1024" of a word).
+CLI::Validator integer_from(long long lo, long long hi) {
+  const std::string want =
+      "must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi);
+  return {[lo, hi, want](std::string& text) {
+            long long v = 0;
+            const char* end = text.data() + text.size();
+            const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+            return ec == std::errc{} && ptr == end && v >= lo && v <= hi ? std::string()
+                                                                         : want + ", got " + text;
+          },
+          "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]"};
+}
+
+CLI::Validator number_from(double lo, double hi) {
+  char range[64];
+  std::snprintf(range, sizeof range, "%g to %g", lo, hi);
+  const std::string want = std::string("must be a number from ") + range;
+  return {[lo, hi, want](std::string& text) {
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            const bool whole = !text.empty() && end == text.c_str() + text.size();
+            return whole && std::isfinite(v) && v >= lo && v <= hi ? std::string()
+                                                                   : want + ", got " + text;
+          },
+          std::string("NUMBER in [") + range + "]"};
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace shizuku::cli;
@@ -21,7 +58,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out, "Output directory");
   run_cmd->add_option("--set", run.sets, "Override a scene value: key.path=value (repeatable)");
   run_cmd->add_option("--threads", run.threads, "Worker threads (0 = all)")
-      ->check(CLI::Range(0, shizuku::kMaxThreads));
+      ->check(integer_from(0, shizuku::kMaxThreads));
   run_cmd->add_flag("--quiet", run.quiet, "No progress line");
   run_cmd->add_option("--checkpoint-every", run.checkpoint_every,
                       "Write DIR/checkpoint.bin every T simulated seconds");
@@ -41,7 +78,7 @@ int main(int argc, char** argv) {
   auto* bench_cmd = app.add_subcommand("bench", "Particles-versus-speed table, full model");
   bench_cmd->add_option("--particles", bench.particles, "Particle counts")->delimiter(',');
   bench_cmd->add_option("--threads", bench.threads, "Thread counts")
-      ->check(CLI::Range(0, shizuku::kMaxThreads))
+      ->check(integer_from(0, shizuku::kMaxThreads))
       ->delimiter(',');
   bench_cmd->add_option("--json", bench.json, "Write the rows as JSON");
   bench_cmd->add_option("--seconds", bench.seconds, "Timed seconds per row");
@@ -70,7 +107,7 @@ int main(int argc, char** argv) {
   cal_cmd->add_option("--out", cal.out,
                       "Write the table (CSV), e.g. data/contact_angle_calibration.csv");
   cal_cmd->add_option("--threads", cal.threads, "Runs in parallel (0 = all cores)")
-      ->check(CLI::Range(0, shizuku::kMaxThreads));
+      ->check(integer_from(0, shizuku::kMaxThreads));
   cal_cmd->add_flag("--young-laplace", cal.young_laplace,
                     "Angle tables: measure each drop by the Young-Laplace fit instead of the "
                     "spherical-cap fit the shipped tables were measured with");
@@ -107,11 +144,11 @@ int main(int argc, char** argv) {
   view_cmd->add_option("scene", view.scene, "Scene file (JSON)")->required();
   view_cmd->add_option("--set", view.sets, "Override a scene value: key.path=value (repeatable)");
   view_cmd->add_option("--threads", view.threads, "Worker threads (0 = all)")
-      ->check(CLI::Range(0, shizuku::kMaxThreads));
+      ->check(integer_from(0, shizuku::kMaxThreads));
   view_cmd->add_option("--particles", view.particles,
                        "Resize the first drop to N particles on a plate 3 radii wide");
   view_cmd->add_option("--frames", view.frames, "Run N frames, then exit (headless, EGL)")
-      ->check(CLI::Range(1, 100000000));
+      ->check(integer_from(1, 100000000));
   view_cmd->add_option("--screenshot", view.screenshot, "Write the last frame as PNG");
   view_cmd->add_option("--record", view.record, "Write every frame as PNG into this directory");
   view_cmd->add_option("--size", view_size, "Framebuffer size WIDTHxHEIGHT (1280x720)");
@@ -127,7 +164,7 @@ int main(int argc, char** argv) {
       ->add_option("--sim-per-frame", view.sim_per_frame,
                    "Simulated seconds per frame (0 = substep controller; default 1/60 "
                    "with --frames, the controller otherwise)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(number_from(0.0, 1.0));
   view_cmd->add_option("--camera", view.camera, "yaw_deg,pitch_deg,distance_m")->delimiter(',');
   view_cmd->add_option("--tilt", view.tilt, "Plate tilt x_deg,z_deg")->delimiter(',');
 #endif
@@ -182,7 +219,7 @@ int main(int argc, char** argv) {
   soak_cmd->add_option("--drop-particles", soak.drop_particles, "Particles per raindrop");
   soak_cmd->add_option("--report-every", soak.report_every, "Wall seconds between soak.csv rows");
   soak_cmd->add_option("--threads", soak.threads, "Worker threads (0 = all)")
-      ->check(CLI::Range(0, shizuku::kMaxThreads));
+      ->check(integer_from(0, shizuku::kMaxThreads));
   soak_cmd->add_option("--seed", soak.seed, "Random seed of the drop positions");
 
   // Usage errors read as every other error does: one line, "shizuku: " first.
