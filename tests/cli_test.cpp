@@ -127,7 +127,9 @@ TEST_F(Cli, UsageErrorExitsTwo) {
       {"run scenes/rest.json --out x --threads abc",
        "--threads: must be an integer from 0 to 1024, got abc"},
       {"run scenes/rest.json --out x --threads 1.5",
-       "--threads: must be an integer from 0 to 1024, got 1.5"}};
+       "--threads: must be an integer from 0 to 1024, got 1.5"},
+      {"bench --particles 500,many", "--particles: expected a number, got 500,many"},
+      {"bench --seconds soon", "--seconds: expected a number, got soon"}};
   for (const auto& [args, message] : ranged) {
     const Result r = run_shizuku(args);
     EXPECT_EQ(r.status, 2) << args << "\n" << r.output;

@@ -225,7 +225,14 @@ int main(int argc, char** argv) {
   // Usage errors read as every other error does: one line, "shizuku: " first.
   app.failure_message([](const CLI::App* a, const CLI::Error& e) {
     const auto used = a->get_subcommands();  // the subcommand given, whose --help explains it
-    return "shizuku: " + std::string(e.what()) + " (see shizuku " +
+    std::string what = e.what();
+    // CLI11 words a word given to a numeric option "Could not convert: --seconds = abc".
+    const std::string cannot = "Could not convert: ";
+    if (const std::size_t eq = what.find(" = ");
+        what.rfind(cannot, 0) == 0 && eq != std::string::npos)
+      what = what.substr(cannot.size(), eq - cannot.size()) + ": expected a number, got " +
+             what.substr(eq + 3);
+    return "shizuku: " + what + " (see shizuku " +
            (used.empty() ? std::string() : used.front()->get_name() + " ") + "--help)\n";
   });
   try {
