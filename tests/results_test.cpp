@@ -89,6 +89,22 @@ TEST_F(ResultsAtomic, FailureNamesThePath) {
 
 // --- metrics.csv -------------------------------------------------------------------------------
 
+// The frame names every writer uses, and the test that removes an earlier run's frames and
+// finds the POV-Ray frames to render: fluid_ and six digits or more, one of four extensions.
+TEST(ResultsFrameNames, NamesAndTheirTest) {
+  EXPECT_EQ(io::frame_file_name(0, "vtu"), "fluid_000000.vtu");
+  EXPECT_EQ(io::frame_file_name(1234567, "pov"), "fluid_1234567.pov");
+  for (const char* ext : {"vtu", "pov", "obj", "ply"}) {
+    const std::string name = io::frame_file_name(42, ext);
+    EXPECT_TRUE(io::is_frame_file_name(name)) << name;
+    EXPECT_TRUE(io::is_frame_file_name(name, ext)) << name;
+  }
+  EXPECT_FALSE(io::is_frame_file_name("fluid_000042.vtu", "pov"));
+  for (const char* other : {"fluid.pvd", "boundary.vtu", "fluid_00042.vtu", "fluid_00004a.vtu",
+                            "fluid_000042.png", "my_000042.vtu", "fluid_000042", "fluid_.vtu"})
+    EXPECT_FALSE(io::is_frame_file_name(other)) << other;
+}
+
 TEST_F(ResultsCsv, HasHeaderAndFullPrecisionRows) {
   const std::string file = path("metrics.csv");
   MetricsCsv csv(file);

@@ -12,6 +12,7 @@
 #include "progress.hpp"
 #include "shizuku/io/pov_writer.hpp"
 #include "shizuku/io/resources.hpp"
+#include "shizuku/io/results.hpp"
 #include "shizuku/io/scene_reader.hpp"
 #include "shizuku/io/surface_mesh.hpp"
 #include "shizuku/world.hpp"
@@ -26,7 +27,7 @@ std::vector<std::string> pov_frames(const std::string& dir) {
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
-    if (e.is_regular_file() && name.starts_with("fluid_") && name.ends_with(".pov"))
+    if (e.is_regular_file() && io::is_frame_file_name(name, "pov"))
       frames.push_back(e.path().string());
   }
   std::sort(frames.begin(), frames.end());  // zero-padded numbers sort in time order

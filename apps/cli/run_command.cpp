@@ -188,14 +188,7 @@ void remove_temporaries(const fs::path& dir) {
 void remove_earlier_frames_and_plots(const fs::path& dir) {
   std::error_code ec;
   auto is_frame = [](const std::string& name) {
-    if (name == "fluid.pvd" || name == "boundary.vtu") return true;
-    const std::size_t dot = name.rfind('.');  // fluid_NNNNNN.ext, six digits or more
-    if (!name.starts_with("fluid_") || dot == std::string::npos || dot < 12) return false;
-    if (!std::all_of(name.begin() + 6, name.begin() + std::ptrdiff_t(dot),
-                     [](char c) { return c >= '0' && c <= '9'; }))
-      return false;
-    const std::string ext = name.substr(dot);
-    return ext == ".vtu" || ext == ".pov" || ext == ".obj" || ext == ".ply";
+    return name == "fluid.pvd" || name == "boundary.vtu" || io::is_frame_file_name(name);
   };
   std::vector<fs::path> frames;
   for (const auto& e : fs::directory_iterator(dir / "frames", ec))
@@ -355,10 +348,10 @@ int run_command(const RunOptions& opt) {
       mo.spacing = w.constants().spacing;
       mo.walls = io::contact_walls(w);
       const io::TriangleMesh m = io::reconstruct_surface(w.fluid(), mo);
-      char name[32];
       const bool obj = scene.output.mesh == MeshFormat::kObj;
-      std::snprintf(name, sizeof name, "fluid_%06d.%s", mesh_frames++, obj ? "obj" : "ply");
-      const std::string path = (out / "frames" / name).string();
+      const std::string path =
+          (out / "frames" / io::frame_file_name(std::size_t(mesh_frames++), obj ? "obj" : "ply"))
+              .string();
       if (obj)
         io::write_obj(path, m);
       else
@@ -378,8 +371,7 @@ int run_command(const RunOptions& opt) {
         loop.frame_times = vtk->times();
       }
       if (scene.output.pov) {
-        char name[32];
-        std::snprintf(name, sizeof name, "fluid_%06d.pov", pov_frames++);
+        const std::string name = io::frame_file_name(std::size_t(pov_frames++), "pov");
         io::write_pov((out / "frames" / name).string(), w.scene(), w.fluid(), w.constants().spacing,
                       w.time());
       }

@@ -9,6 +9,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <bit>
 #include <cerrno>
 #include <cstdio>
@@ -270,10 +271,26 @@ void VtkSeries::write_boundary(const BoundaryParticles& b) {
                     {"solid", 1, scalar(b.solid, n, "solid")}});
 }
 
+std::string frame_file_name(std::size_t index, const char* extension) {
+  char digits[24];
+  std::snprintf(digits, sizeof digits, "%06zu", index);
+  return std::string("fluid_") + digits + "." + extension;
+}
+
+bool is_frame_file_name(const std::string& name, const char* extension) {
+  const std::size_t dot = name.rfind('.');  // fluid_NNNNNN.ext, six digits or more
+  if (!name.starts_with("fluid_") || dot == std::string::npos || dot < 12) return false;
+  if (!std::all_of(name.begin() + 6, name.begin() + std::ptrdiff_t(dot),
+                   [](char c) { return c >= '0' && c <= '9'; }))
+    return false;
+  const std::string ext = name.substr(dot + 1);
+  if (extension) return ext == extension;
+  return ext == "vtu" || ext == "pov" || ext == "obj" || ext == "ply";
+}
+
 void VtkSeries::write_frame(const FluidParticles& f, double time) {
   const std::size_t n = f.size();
-  char name[32];
-  std::snprintf(name, sizeof name, "fluid_%06d.vtu", frames());
+  const std::string name = frame_file_name(times_.size(), "vtu");
   // Float32 holds ids and neighbour counts exactly up to 2^24 (16.7 million particles).
   write_vtu_points(join_path(dir_, name), interleave(f.x, f.y, f.z, n, "position"),
                    {{"velocity", 3, interleave(f.vx, f.vy, f.vz, n, "velocity")},
@@ -295,9 +312,8 @@ void VtkSeries::write_frame(const FluidParticles& f, double time) {
       "header_type=\"UInt64\">\n"
       "  <Collection>\n";
   for (std::size_t i = 0; i < times_.size(); ++i) {
-    std::snprintf(name, sizeof name, "fluid_%06zu.vtu", i);
     pvd += "    <DataSet timestep=\"" + formatted("%.9g", times_[i]) +
-           "\" group=\"\" part=\"0\" file=\"" + name + "\"/>\n";
+           "\" group=\"\" part=\"0\" file=\"" + frame_file_name(i, "vtu") + "\"/>\n";
   }
   pvd += "  </Collection>\n</VTKFile>\n";
   write_file_atomic(join_path(dir_, "fluid.pvd"), pvd);

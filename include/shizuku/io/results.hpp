@@ -36,6 +36,12 @@ class MetricsCsv {
   std::string text_;
 };
 
+/// The name of output frame `index` in frames/: fluid_NNNNNN.EXT, six digits or more
+/// (`extension` without the dot: vtu, pov, obj, ply), so names sort in time order.
+std::string frame_file_name(std::size_t index, const char* extension);
+/// Whether `name` is one frame_file_name writes with `extension` (any of the four if null).
+bool is_frame_file_name(const std::string& name, const char* extension = nullptr);
+
 /// VTK XML (.vtu, binary appended raw data) frames plus a .pvd time series, for ParaView.
 class VtkSeries {
  public:
