@@ -463,10 +463,13 @@ TEST(ViewerSession, FitsTheYoungLaplaceAngleNowAndThen) {
   s.young_laplace_every = 1.0;  // the next fit (by 32 ms) is the last for a second
   s.advance_to(0.032);
   const float carried = s.last_metrics.young_laplace_angle;
+  const float carried_height = s.last_metrics.young_laplace_height;
   ASSERT_TRUE(std::isfinite(carried));
+  ASSERT_TRUE(std::isfinite(carried_height));
   s.advance_to(0.05);
   EXPECT_GE(s.history.size(), 20u);
   EXPECT_EQ(s.last_metrics.young_laplace_angle, carried) << "carried between fits";
+  EXPECT_EQ(s.last_metrics.young_laplace_height, carried_height) << "the fitted drop with it";
   const float now = s.world().measure({}, true).young_laplace_angle;
   EXPECT_NE(now, carried) << "the drop moved on: a fit now would differ";
   s.reset();  // fits again at once

@@ -100,13 +100,16 @@ void Session::maybe_measure() {
   if (world_->time() + 1e-12 < next_measure_) return;
   Vec3 hint = key_accel + drag_accel;
   const bool fit = world_->time() + 1e-12 >= next_fit_;  // the costly fit, now and then
-  const float carried = last_metrics.young_laplace_angle;
+  const DropMetrics carried = last_metrics;
   last_metrics = world_->measure(hint, fit);
   last_measure_time = world_->time();
-  if (fit)
+  if (fit) {
     next_fit_ = world_->time() + young_laplace_every;
-  else
-    last_metrics.young_laplace_angle = carried;
+  } else {  // the last fit's drop: its angle and lengths
+    last_metrics.young_laplace_angle = carried.young_laplace_angle;
+    last_metrics.young_laplace_height = carried.young_laplace_height;
+    last_metrics.young_laplace_footprint_radius = carried.young_laplace_footprint_radius;
+  }
   history.add(float(world_->time()), last_metrics);
   next_measure_ = world_->time() + measure_every;
 }

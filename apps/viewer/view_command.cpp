@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -638,6 +639,14 @@ class App {
             "every %.2f s of simulated time); the relaxing liquid's angle tables "
             "are measured by it, the cohesive liquid's by the cap fit",
             session_.young_laplace_every);
+      if (const std::string off = young_laplace_mismatch(m, session_.world().constants().spacing);
+          !off.empty()) {
+        ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1.0f),
+                           "  no single angle: height %+.0f %%, footprint %+.0f %%",
+                           100.0 * (m.height / m.young_laplace_height - 1.0),
+                           100.0 * (m.footprint_radius / m.young_laplace_footprint_radius - 1.0));
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", off.c_str());
+      }
       ImGui::Text("height %.2f  footprint %.2f mm", m.height * 1e3f, m.footprint_radius * 1e3f);
       ImGui::Text("speed %.1f mm/s", length(m.centroid_velocity) * 1e3f);
       const MetricHistory& hst = session_.history;
