@@ -285,6 +285,30 @@ TEST_F(Cli, CalibrateByTheYoungLaplaceFit) {
   EXPECT_LT(last_angle(yl), last_angle(cap) + 10) << yl << cap;
 }
 
+// A calibration by the Young-Laplace fit says which of its drops have no single angle (on the
+// progress line) and how many (after the table): drops caught 4 ms into their settling, still
+// spreading, of which some are off the fitted drop's shape.
+TEST_F(Cli, CalibrateNamesItsDropsOfNoSingleAngle) {
+  const Result r = run_shizuku(
+      "calibrate --relaxing-betas 1,2 --resolutions 3.3 --duration 0.004 --young-laplace "
+      "--threads 2");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::size_t marked = 0;
+  for (std::size_t at = r.output.find("(no single angle)"); at != std::string::npos;
+       at = r.output.find("(no single angle)", at + 1))
+    ++marked;
+  const std::size_t note = r.output.find("note: ");
+  int counted = 0, drops = 0;
+  ASSERT_NE(r.output.find("drops have no single angle"), std::string::npos) << r.output;
+  const std::size_t line = r.output.find(" drops have no single angle");
+  const std::size_t start = r.output.rfind("note: ", line) + 6;
+  ASSERT_EQ(std::sscanf(r.output.c_str() + start, "%d of %d", &counted, &drops), 2) << r.output;
+  EXPECT_NE(note, std::string::npos);
+  EXPECT_EQ(drops, 4) << "two betas, two caps";
+  EXPECT_GE(counted, 1);
+  EXPECT_EQ(std::size_t(counted), marked) << r.output;
+}
+
 // --spacing S names the experiment's resolution by its particle spacing (the issue's
 // `calibrate --spacing S`): R/s = 1 mm / S, so 0.3 mm is the 150-particle row, R/s 3.333.
 TEST_F(Cli, CalibrateTakesSpacingsForResolutions) {

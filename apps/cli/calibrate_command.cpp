@@ -41,9 +41,35 @@ calibration::AngleFit fit_of(const CalibrateOptions& opt) {
                            : calibration::AngleFit::kSphericalCap;
 }
 
-/// The settled drop's angle by that fit (the costly Young–Laplace fit only where it is read).
-float angle_of(const World& w, const CalibrateOptions& opt) {
-  return calibration::angle_by(w.measure({}, opt.young_laplace), fit_of(opt));
+/// A settled drop's angle by the table's fit, and whether the drop has the shape of one angle
+/// (its height and footprint those of the fitted Young–Laplace drop: young_laplace_mismatch;
+/// always so by the cap fit, which does not fit that drop).
+struct Reading {
+  float angle = 0;
+  bool no_single_angle = false;
+};
+
+/// The settled drop's reading by that fit (the costly Young–Laplace fit only where it is read).
+Reading angle_of(const World& w, const CalibrateOptions& opt) {
+  const DropMetrics m = w.measure({}, opt.young_laplace);
+  return {calibration::angle_by(m, fit_of(opt)),
+          !young_laplace_mismatch(m, w.constants().spacing).empty()};
+}
+
+/// " (no single angle)" after a progress line's angle where the drop has none.
+const char* shape_mark(const Reading& r) {
+  return r.no_single_angle ? " (no single angle)" : "";
+}
+
+/// After a table: how many of its drops had no single angle, if any.
+void note_no_single_angle(const std::vector<char>& off) {
+  const auto n = std::count(off.begin(), off.end(), char(1));
+  if (n > 0)
+    std::printf(
+        "note: %td of %zu drops have no single angle: their height or footprint is more than "
+        "10 %% and a spacing off the Young-Laplace drop fitted to them (frozen or still "
+        "spreading), so their points are uncertain (docs/measurements.md, section 6b)\n",
+        n, off.size());
 }
 
 /// The estimator, for the tables' comment lines.
@@ -76,8 +102,9 @@ bool write_table(const std::string& path, const std::string& csv) {
   return true;
 }
 
-/// Runs one calibration experiment single-threaded and returns the settled angle.
-float settled_angle(float resolution, float k_ift, const CalibrateOptions& opt, int placement = 0) {
+/// Runs one calibration experiment single-threaded and returns the settled drop's reading.
+Reading settled_angle(float resolution, float k_ift, const CalibrateOptions& opt,
+                      int placement = 0) {
   SceneConfig sc = calibration::experiment(resolution, k_ift, opt.beta, opt.c, placement);
   sc.simulation.duration = float(opt.duration);
   World w(sc);
@@ -257,11 +284,11 @@ int calibrate_kinetic(const CalibrateOptions& opt) {
   return 0;
 }
 
-/// Settled angle of the relaxing (or long-range) liquid's experiment from one cap,
+/// Settled drop's reading of the relaxing (or long-range) liquid's experiment from one cap,
 /// single-threaded.
-float relaxing_angle(float resolution, float beta, float cap_deg, const CalibrateOptions& opt,
-                     float colour = 0, int placement = 0,
-                     LiquidModel liquid = LiquidModel::kRelaxing) {
+Reading relaxing_angle(float resolution, float beta, float cap_deg, const CalibrateOptions& opt,
+                       float colour = 0, int placement = 0,
+                       LiquidModel liquid = LiquidModel::kRelaxing) {
   SceneConfig sc =
       calibration::relaxing_experiment(resolution, beta, cap_deg, colour, placement, liquid);
   if (opt.duration_given) sc.simulation.duration = float(opt.duration);
@@ -324,6 +351,7 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
       table.points.push_back({r, b, 0});
     }
   std::vector<float> angle(jobs.size(), 0.0f);
+  std::vector<char> off(jobs.size(), 0);  // drops of no single angle
   const int total = int(jobs.size());
   const int threads = opt.threads > 0 ? opt.threads : omp_get_max_threads();
   const auto t0 = Clock::now();
@@ -333,13 +361,15 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
     const Job& j = jobs[std::size_t(i)];
     const calibration::Point& p = table.points[j.point];
     const float cap = calibration::kRelaxingCaps[j.cap];
-    angle[std::size_t(i)] = run(p.resolution, p.value, cap, j.placement);
+    const Reading got = run(p.resolution, p.value, cap, j.placement);
+    angle[std::size_t(i)] = got.angle;
+    off[std::size_t(i)] = got.no_single_angle;
 #pragma omp critical
     {
-      char what[112];
-      std::snprintf(what, sizeof what, "R/s %.2f  %s %.3f  cap %.0f  placement %d -> %.1f deg",
+      char what[144];
+      std::snprintf(what, sizeof what, "R/s %.2f  %s %.3f  cap %.0f  placement %d -> %.1f deg%s",
                     double(p.resolution), name, double(p.value), double(cap), j.placement,
-                    double(angle[std::size_t(i)]));
+                    double(got.angle), shape_mark(got));
       report(++done, total, std::chrono::duration<double>(Clock::now() - t0).count(), what);
     }
   }
@@ -360,6 +390,7 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
   }
   if (spread > 0)
     std::printf("note: at %d point(s) the two deposits differ by more than 5 deg\n", spread);
+  note_no_single_angle(off);
   if (!all_measured(table)) return 1;
   if (!opt.out.empty() && !long_range && table.fit != calibration::shipped_relaxing().fit)
     // The colour table continues the beta table: the library takes the pair only by one fit.
@@ -395,8 +426,8 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
   }
   if (!opt.check.empty())
     check_table(table, resolutions, opt.check, threads, [&run](float r, float value) {
-      return 0.5f * (run(r, value, calibration::kRelaxingCaps[0]) +
-                     run(r, value, calibration::kRelaxingCaps[1]));
+      return 0.5f * (run(r, value, calibration::kRelaxingCaps[0]).angle +
+                     run(r, value, calibration::kRelaxingCaps[1]).angle);
     });
   return 0;
 }
@@ -540,6 +571,7 @@ int calibrate_command(const CalibrateOptions& options) {
     for (float k : opt.k_ift) table.points.push_back({r, k, 0});
   // One job per point and placement; a point's angle is the mean over its placements.
   std::vector<float> angle(table.points.size() * std::size_t(np), 0.0f);
+  std::vector<char> off(angle.size(), 0);  // drops of no single angle
   const int total = int(angle.size());
   const auto t0 = Clock::now();
   int done = 0;
@@ -548,12 +580,15 @@ int calibrate_command(const CalibrateOptions& options) {
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (int i = 0; i < total; ++i) {
     const calibration::Point& p = table.points[std::size_t(i / np)];
-    angle[std::size_t(i)] = settled_angle(p.resolution, p.value, opt, i % np);
+    const Reading got = settled_angle(p.resolution, p.value, opt, i % np);
+    angle[std::size_t(i)] = got.angle;
+    off[std::size_t(i)] = got.no_single_angle;
 #pragma omp critical
     {
-      char what[96];
-      std::snprintf(what, sizeof what, "R/s %.2f  k_ift %+.3f  placement %d -> %.1f deg",
-                    double(p.resolution), double(p.value), i % np, double(angle[std::size_t(i)]));
+      char what[128];
+      std::snprintf(what, sizeof what, "R/s %.2f  k_ift %+.3f  placement %d -> %.1f deg%s",
+                    double(p.resolution), double(p.value), i % np, double(got.angle),
+                    shape_mark(got));
       report(++done, total, std::chrono::duration<double>(Clock::now() - t0).count(), what);
     }
   }
@@ -566,6 +601,7 @@ int calibrate_command(const CalibrateOptions& options) {
     std::printf("%10.3f %8.3f %10.2f %8.2f\n", double(p.resolution), double(p.value),
                 double(p.angle), double(sd));
   }
+  note_no_single_angle(off);
   if (!all_measured(table)) return 1;
   if (!opt.out.empty()) {
     const std::string comment =
@@ -582,7 +618,7 @@ int calibrate_command(const CalibrateOptions& options) {
   if (!opt.check.empty())
     check_table(table, opt.resolutions, opt.check, threads, [&opt, np](float r, float k) {
       std::vector<float> a;
-      for (int q = 0; q < np; ++q) a.push_back(settled_angle(r, k, opt, q));
+      for (int q = 0; q < np; ++q) a.push_back(settled_angle(r, k, opt, q).angle);
       return calibration::mean_and_sd(a).first;
     });
   return 0;
