@@ -174,6 +174,7 @@ DropMetrics measure_young_laplace_drop(double radius, double resolution, float t
   const DropMetrics unfitted = measure_drop(in);
   EXPECT_TRUE(std::isnan(unfitted.young_laplace_angle));
   EXPECT_TRUE(std::isnan(unfitted.young_laplace_height));
+  EXPECT_TRUE(std::isnan(young_laplace_shape_error(unfitted).height));
   EXPECT_EQ(young_laplace_mismatch(unfitted, s), "");
   return m;
 }
@@ -204,6 +205,10 @@ TEST(MeasureYoungLaplace, ADropOfNoSingleAngleIsReported) {
   EXPECT_GT(std::max(std::fabs(m.young_laplace_height - m.height),
                      std::fabs(m.young_laplace_footprint_radius - m.footprint_radius)),
             2 * kS);
+  const YoungLaplaceShapeError e = young_laplace_shape_error(m);
+  EXPECT_NEAR(e.height, m.height / m.young_laplace_height - 1, 1e-6);
+  EXPECT_NEAR(e.footprint, m.footprint_radius / m.young_laplace_footprint_radius - 1, 1e-6);
+  EXPECT_GT(std::max(std::fabs(e.height), std::fabs(e.footprint)), kYoungLaplaceShapeTolerance);
   EXPECT_NE(note.find("does not have the shape of a single contact angle"), std::string::npos)
       << note;
 }

@@ -41,9 +41,9 @@ calibration::AngleFit fit_of(const CalibrateOptions& opt) {
                            : calibration::AngleFit::kSphericalCap;
 }
 
-/// A settled drop's angle by the table's fit, and whether the drop has the shape of one angle
-/// (its height and footprint those of the fitted Young–Laplace drop: young_laplace_mismatch;
-/// always so by the cap fit, which does not fit that drop).
+/// A settled drop's angle by the table's fit, and whether it has no single angle (its height or
+/// footprint off the fitted Young–Laplace drop's: young_laplace_mismatch; never flagged by the
+/// cap fit, which fits no such drop).
 struct Reading {
   float angle = 0;
   bool no_single_angle = false;

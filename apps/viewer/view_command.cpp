@@ -641,10 +641,10 @@ class App {
             session_.young_laplace_every);
       if (const std::string off = young_laplace_mismatch(m, session_.world().constants().spacing);
           !off.empty()) {
+        const YoungLaplaceShapeError e = young_laplace_shape_error(m);
         ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1.0f),
                            "  no single angle: height %+.0f %%, footprint %+.0f %%",
-                           100.0 * (m.height / m.young_laplace_height - 1.0),
-                           100.0 * (m.footprint_radius / m.young_laplace_footprint_radius - 1.0));
+                           100.0 * e.height, 100.0 * e.footprint);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", off.c_str());
       }
       ImGui::Text("height %.2f  footprint %.2f mm", m.height * 1e3f, m.footprint_radius * 1e3f);

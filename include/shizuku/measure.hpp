@@ -82,6 +82,14 @@ DropMetrics measure_drop(const MeasureInput& in);
 /// tolerance (docs/calibration.md); a difference of one spacing or less is always within.
 inline constexpr float kYoungLaplaceShapeTolerance = 0.10f;
 
+/// The measured height and footprint radius relative to those of the drop young_laplace_angle
+/// was read off (measured / fitted - 1); NaN where there is no fit or nothing was measured.
+struct YoungLaplaceShapeError {
+  double height = std::numeric_limits<double>::quiet_NaN();
+  double footprint = std::numeric_limits<double>::quiet_NaN();
+};
+YoungLaplaceShapeError young_laplace_shape_error(const DropMetrics& m);
+
 /// Where a measured drop is not the Young–Laplace drop its young_laplace_angle was read off
 /// (its height or footprint differs from that drop's by more than kYoungLaplaceShapeTolerance
 /// and more than `spacing`): a sentence that says by how much, and that the angle is then

@@ -737,18 +737,23 @@ DropMetrics measure_drop(const MeasureInput& in) {
   return m;
 }
 
-std::string young_laplace_mismatch(const DropMetrics& m, float spacing) {
+YoungLaplaceShapeError young_laplace_shape_error(const DropMetrics& m) {
   const double fit_h = m.young_laplace_height, fit_r = m.young_laplace_footprint_radius;
-  if (!(fit_h > 0) || !(fit_r > 0) || !(m.height > 0) || !(m.footprint_radius > 0)) return "";
-  // The relative difference of a measured length from the fitted drop's, if it is past both the
-  // shape tolerance and a spacing; 0 where it is within either.
-  auto off = [spacing](double measured, double fitted) {
-    const double d = measured - fitted;
-    return std::fabs(d) > kYoungLaplaceShapeTolerance * fitted && std::fabs(d) > spacing
-               ? d / fitted
-               : 0.0;
+  if (!(fit_h > 0) || !(fit_r > 0) || !(m.height > 0) || !(m.footprint_radius > 0)) return {};
+  return {m.height / fit_h - 1, m.footprint_radius / fit_r - 1};
+}
+
+std::string young_laplace_mismatch(const DropMetrics& m, float spacing) {
+  const YoungLaplaceShapeError e = young_laplace_shape_error(m);
+  if (!std::isfinite(e.height) || !std::isfinite(e.footprint)) return "";
+  const double fit_h = m.young_laplace_height, fit_r = m.young_laplace_footprint_radius;
+  // A relative difference if it is past both the shape tolerance and a spacing; 0 where it is
+  // within either.
+  auto off = [spacing](double rel, double fitted) {
+    return std::fabs(rel) > kYoungLaplaceShapeTolerance && std::fabs(rel * fitted) > spacing ? rel
+                                                                                             : 0.0;
   };
-  const double dh = off(m.height, fit_h), dr = off(m.footprint_radius, fit_r);
+  const double dh = off(e.height, fit_h), dr = off(e.footprint, fit_r);
   if (dh == 0 && dr == 0) return "";
   std::string what;
   auto say = [&what](double d, const char* more, const char* less) {
