@@ -433,6 +433,22 @@ TEST(MeasureDynamic, VelocityOverridesHintAboveRestSpeed) {
   EXPECT_NEAR(measure_drop(in_slow).motion_direction.x, -1, 1e-6);
 }
 
+TEST(MeasureDynamic, InternalSpeedIsTheSpreadAboutTheCentroidVelocity) {
+  Cloud cl = cloud_of(cap(90, 2000));
+  const std::size_t n = cl.x.size();
+  cl.vx.assign(n, 0.01f), cl.vy.assign(n, 0.0f), cl.vz.assign(n, -0.02f);
+  EXPECT_NEAR(measure_drop(input_of(cl)).internal_speed, 0, 1e-6) << "a drop moving as a whole";
+  // Every other particle 3 mm/s faster along z, the rest 3 mm/s slower (one left over when n
+  // is odd): the drop still moves at its speed and its particles at 3 mm/s about it.
+  for (std::size_t i = 0; i + 1 < n; i += 2) cl.vz[i] += 0.003f, cl.vz[i + 1] -= 0.003f;
+  const DropMetrics m = measure_drop(input_of(cl));
+  EXPECT_NEAR(m.centroid_velocity.z, -0.02, 1e-6);
+  EXPECT_NEAR(m.internal_speed, 0.003, 1e-5);
+  // Without velocities there is nothing to report.
+  cl.vx.clear(), cl.vy.clear(), cl.vz.clear();
+  EXPECT_EQ(measure_drop(input_of(cl)).internal_speed, 0);
+}
+
 TEST(MeasureDynamic, CentroidVelocityAndInPlaneDirection) {
   Cloud cl = cloud_of(cap(90, 2000));
   const std::size_t n = cl.x.size();

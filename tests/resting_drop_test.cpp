@@ -45,8 +45,18 @@ TEST(RestingDrop, SettlesWithSmallDensityErrorAndNoLeak) {
   EXPECT_GE(lowest, 0.0f) << "a particle centre went below the plate surface";
   EXPECT_GT(peak_ke, 0.0f);
   EXPECT_LT(late_ke, 0.01f * peak_ke) << "kinetic energy decays towards rest";
-  std::printf("resting drop: mean density error %.3f %%, max particle %.2f %%, KE %.3g -> %.3g J\n",
-              100.0 * worst_mean_error, 100.0 * late_max_error, double(peak_ke), double(late_ke));
+  // ... inside too, well below the capillary speed sqrt(gamma / (rho R)) = 0.3 m/s: 2.0-4.4
+  // mm/s at 0.3-0.6 s (the Abe force, which is no potential's gradient, keeps a little motion
+  // going). The balanced wall of the relaxing and long-range liquids does work on the contact
+  // line: the same drop on the long-range liquid at beta 2 moves at 18-23 mm/s inside
+  // (docs/models.md, "What lets drops relax").
+  const float internal = w.measure().internal_speed;
+  EXPECT_LT(internal, 0.01f) << "the resting drop's particles move about its centroid";
+  std::printf(
+      "resting drop: mean density error %.3f %%, max particle %.2f %%, KE %.3g -> %.3g J, "
+      "internal speed %.3g m/s\n",
+      100.0 * worst_mean_error, 100.0 * late_max_error, double(peak_ke), double(late_ke),
+      double(internal));
 }
 
 /// Two touching 150-particle drops in zero gravity; returns the merged drop's aspect ratio

@@ -67,6 +67,7 @@ json drop_json(const DropMetrics& m, float spacing) {
             {"receding_angle", m.receding_angle},
             {"centroid", vec(m.centroid)},
             {"centroid_velocity", vec(m.centroid_velocity)},
+            {"internal_speed", m.internal_speed},
             {"motion_direction", vec(m.motion_direction)}};
   // null where the drop has the shape of its fitted angle (or there is no fit)
   const std::string mismatch = young_laplace_mismatch(m, spacing);
@@ -585,10 +586,11 @@ int run_command(const RunOptions& opt) {
                     double(d.y), double(d.z));
     std::fprintf(stderr,
                  "shizuku: drop: contact %.1f deg (Young-Laplace fit %s), %s, height %.3g m, "
-                 "footprint %.3g m; density error %.2f %%; results in %s\n",
+                 "footprint %.3g m, internal speed %.3g m/s rms; density error %.2f %%; "
+                 "results in %s\n",
                  double(last.contact_angle), yl, dynamic, double(last.height),
-                 double(last.footprint_radius), 100.0 * loop.worst_mean_error,
-                 out.string().c_str());
+                 double(last.footprint_radius), double(last.internal_speed),
+                 100.0 * loop.worst_mean_error, out.string().c_str());
     if (const std::string mismatch = young_laplace_mismatch(last, w.constants().spacing);
         !mismatch.empty())
       std::fprintf(stderr, "shizuku: note: %s\n", mismatch.c_str());

@@ -41,10 +41,13 @@ struct DropMetrics {
   /// at all (young_laplace_mismatch) [m]
   float young_laplace_height = std::numeric_limits<float>::quiet_NaN();
   float young_laplace_footprint_radius = std::numeric_limits<float>::quiet_NaN();
-  float advancing_angle = 0;       ///< front angle along the direction of motion [deg]
-  float receding_angle = 0;        ///< back angle along the direction of motion [deg]
-  Vec3 centroid;                   ///< [m]
-  Vec3 centroid_velocity;          ///< [m/s]
+  float advancing_angle = 0;  ///< front angle along the direction of motion [deg]
+  float receding_angle = 0;   ///< back angle along the direction of motion [deg]
+  Vec3 centroid;              ///< [m]
+  Vec3 centroid_velocity;     ///< [m/s]
+  /// Root-mean-square speed of the drop's particles relative to centroid_velocity [m/s]: how
+  /// much the liquid moves inside a drop whose shape may be steady (docs/measurements.md §1).
+  float internal_speed = 0;
   Vec3 motion_direction{1, 0, 0};  ///< in-plane unit direction used for advancing/receding
   /// Whether motion_direction is the drop's own (its in-plane speed above 1e-4 m/s); if not it
   /// is MeasureInput::motion_hint or the plane's first axis, and advancing / receding are the

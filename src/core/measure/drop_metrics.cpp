@@ -479,7 +479,7 @@ DropMetrics measure_drop(const MeasureInput& in) {
   }
   std::vector<Local> q;  // the drop, in plane coordinates
   std::vector<int> qlinks;
-  std::array<double, 6> sum{};  // position and velocity sums
+  std::array<double, 7> sum{};  // position, velocity and squared-speed sums
   const bool has_v = in.vx && in.vy && in.vz;
   for (std::size_t i = 0; i < pts.size(); ++i) {
     if (uf.find(i) != best) continue;
@@ -487,7 +487,11 @@ DropMetrics measure_drop(const MeasureInput& in) {
     qlinks.push_back(links[i]);
     const std::size_t k = src[i];
     sum[0] += in.x[k], sum[1] += in.y[k], sum[2] += in.z[k];
-    if (has_v) sum[3] += in.vx[k], sum[4] += in.vy[k], sum[5] += in.vz[k];
+    if (has_v) {
+      sum[3] += in.vx[k], sum[4] += in.vy[k], sum[5] += in.vz[k];
+      sum[6] +=
+          double(in.vx[k]) * in.vx[k] + double(in.vy[k]) * in.vy[k] + double(in.vz[k]) * in.vz[k];
+    }
   }
   const std::size_t n = q.size();
   for (double& v : sum) v /= static_cast<double>(n);
@@ -499,6 +503,8 @@ DropMetrics measure_drop(const MeasureInput& in) {
   m.volume = static_cast<float>(V);
   m.centroid = vec(sum[0], sum[1], sum[2]);
   m.centroid_velocity = vec(sum[3], sum[4], sum[5]);
+  m.internal_speed = static_cast<float>(
+      std::sqrt(std::max(0.0, sum[6] - (sum[3] * sum[3] + sum[4] * sum[4] + sum[5] * sum[5]))));
   const Local c = frame.to_local(sum[0], sum[1], sum[2]);
 
   // ---- 2. Base plane of the liquid ----
