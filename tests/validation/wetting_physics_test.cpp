@@ -188,38 +188,32 @@ float settled_from_cap(const SceneConfig& sc, float cap_deg) {
   return a;
 }
 
-TEST(WettingValidation, SettledAngleDoesNotDependOnTheDeposit) {
-  // 75 deg at R/s 6.6 (1204 particles, 1 mm): put down as caps of 45 and 110 deg instead of a
-  // sphere one spacing above the plate.
+/// The "liquid" row of a 1 mm drop of `fluid` asked for `angle` at R/s 6.6 (1204 particles): the
+/// angle it settles at put down as a cap of 110 deg, less that from a cap of 45 deg.
+void deposit_row(const char* name, const FluidConfig& fluid, float angle) {
   SceneConfig sc = calibration::experiment(6.6f, 0.0f, 0.9f, 15.0f);
-  sc.solids[0].wetting.contact_angle_deg = 75;
-  record({"liquid", "75 deg, deposited at 110 vs 45 deg (1204 p)", "angle difference",
-          settled_from_cap(sc, 110) - settled_from_cap(sc, 45), 0.0, 5.0, false});
+  sc.fluid = fluid;
+  sc.solids[0].wetting.contact_angle_deg = angle;
+  record({"liquid", name, "angle difference", settled_from_cap(sc, 110) - settled_from_cap(sc, 45),
+          0.0, 5.0, false});
+}
+
+TEST(WettingValidation, SettledAngleDoesNotDependOnTheDeposit) {
+  // 75 deg: put down as caps of 45 and 110 deg instead of a sphere one spacing above the plate.
+  deposit_row("75 deg, deposited at 110 vs 45 deg (1204 p)", FluidConfig{}, 75);
   // The relaxing liquid at 120 deg (its beta table; the table's own runs are at these caps
   // too, so this row is about the deposit, and the next group about the angle).
-  SceneConfig rl = calibration::experiment(6.6f, 0.0f, 0.9f, 15.0f);
-  rl.fluid = relaxing_liquid();
-  rl.solids[0].wetting.contact_angle_deg = 120;
-  record({"liquid", "relaxing liquid, 120 deg: at 110 vs 45 deg", "angle difference",
-          settled_from_cap(rl, 110) - settled_from_cap(rl, 45), 0.0, 5.0, false});
+  deposit_row("relaxing liquid, 120 deg: at 110 vs 45 deg", relaxing_liquid(), 120);
 }
 
 TEST(LongRangeValidation, SettledAngleDoesNotDependOnTheDeposit) {
   // The long-range liquid at 120 deg (its beta table, measured from these caps too).
-  SceneConfig lr = calibration::experiment(6.6f, 0.0f, 0.9f, 15.0f);
-  lr.fluid = long_range_liquid();
-  lr.solids[0].wetting.contact_angle_deg = 120;
-  record({"liquid", "long-range liquid, 120 deg: at 110 vs 45 deg", "angle difference",
-          settled_from_cap(lr, 110) - settled_from_cap(lr, 45), 0.0, 5.0, false});
+  deposit_row("long-range liquid, 120 deg: at 110 vs 45 deg", long_range_liquid(), 120);
 }
 
 TEST(RelaxingValidation, LowAngleDoesNotDependOnTheDeposit) {
   // The relaxing liquid at 60 deg, set by the solid's colour (below its beta table).
-  SceneConfig rl = calibration::experiment(6.6f, 0.0f, 0.9f, 15.0f);
-  rl.fluid = relaxing_liquid();
-  rl.solids[0].wetting.contact_angle_deg = 60;
-  record({"liquid", "relaxing liquid, 60 deg (colour): at 110 vs 45 deg", "angle difference",
-          settled_from_cap(rl, 110) - settled_from_cap(rl, 45), 0.0, 5.0, false});
+  deposit_row("relaxing liquid, 60 deg (colour): at 110 vs 45 deg", relaxing_liquid(), 60);
 }
 
 // The relaxing liquid in degrees (its beta table, data/relaxing_angle_calibration.csv),
