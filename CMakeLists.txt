@@ -205,6 +205,11 @@ if(SHIZUKU_BUILD_TESTS)
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/validation_merge_test.sh
                    ${CMAKE_SOURCE_DIR}/scripts/validation_merge.sh)
   set_tests_properties(validation_merge PROPERTIES LABELS quick TIMEOUT 60)
+  # The sliding-onset plot of validate.sh (scripts/plot_onsets.sh) on a fixed table.
+  add_test(NAME plot_onsets
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/plot_onsets_test.sh
+                   ${CMAKE_SOURCE_DIR}/scripts/plot_onsets.sh)
+  set_tests_properties(plot_onsets PROPERTIES LABELS quick TIMEOUT 60)
   # Every name tests/long_tests.cmake labels is in the suite (CTest ignores unknown names).
   add_test(NAME long_tests_names
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/long_tests_names_test.sh

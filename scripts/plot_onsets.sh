@@ -5,7 +5,10 @@
 # rows scripts/validate.sh collects). A point above the diagonal has its label on its left, one
 # on or below it on its right, so labels lie off the band where the points crowd; of two
 # points side by side, the left one's label goes left and the right one's right.
-# Called by validate.sh; runs alone on an assembled table.
+# Called by validate.sh; runs alone on an assembled table. With PLOT_ONSETS_POINTS=FILE it also
+# writes the plotted points there, one a line: Furmidge's tilt, the measured tilt, pass (1/0),
+# "label", label on the left (1/0), sd over placements, the label's height
+# (tests/plot_onsets_test.sh).
 set -euo pipefail
 if [[ $# -ne 2 ]]; then
   echo "usage: bash scripts/plot_onsets.sh TABLE.md OUT.png" >&2
@@ -53,6 +56,7 @@ END {
   for (i = 1; i <= n; i++)
     printf "%s %s %d \"%s\" %d %s %s\n", x[i], y[i], p[i], l[i], side[i], e[i], ly[i]
 }' "$table" > "$points"
+if [[ -n "${PLOT_ONSETS_POINTS:-}" ]]; then cp "$points" "$PLOT_ONSETS_POINTS"; fi
 if [[ ! -s "$points" ]]; then
   echo "plot_onsets: $table has no sliding-onset critical-tilt rows; nothing plotted" >&2
   exit 0
