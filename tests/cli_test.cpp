@@ -228,13 +228,24 @@ TEST_F(Cli, GoodRunWritesTheResultFiles) {
   for (const char* key :
        {"height", "footprint_radius", "volume", "contact_angle", "young_laplace_angle",
         "young_laplace_height", "young_laplace_footprint_radius", "young_laplace_mismatch",
-        "advancing_angle", "receding_angle", "centroid", "centroid_velocity"})
+        "advancing_angle", "receding_angle", "centroid", "centroid_velocity", "internal_speed",
+        "internal_motion"})
     EXPECT_TRUE(s["drop"].contains(key)) << key;
   // A drop off the shape of its fitted angle is named in summary.json and on the terminal, or
   // in neither. (Here: a ball 6 ms after it was put down, still spreading.)
   const bool off_shape = s["drop"]["young_laplace_mismatch"].is_string();
   EXPECT_EQ(off_shape, r.output.find("shizuku: note: the drop is ") != std::string::npos)
       << r.output;
+  // So is one that moves inside: this one, still settling (0.067 m/s, 17 % of its capillary
+  // speed, 2026-12-25).
+  const bool stirred = s["drop"]["internal_motion"].is_string();
+  EXPECT_TRUE(stirred) << s["drop"].dump();
+  EXPECT_EQ(stirred,
+            r.output.find("shizuku: note: the drop's particles move at") != std::string::npos)
+      << r.output;
+  if (stirred) {
+    EXPECT_NE(r.output.find(s["drop"]["internal_motion"].get<std::string>()), std::string::npos);
+  }
   EXPECT_EQ(s["particles"], 60);
   EXPECT_TRUE(s["notes"].empty()) << "the default liquid and plate have nothing to note";
   EXPECT_NEAR(s["sim_time"].get<double>(), 0.006, 1e-6);  // --set took effect

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <numbers>
 #include <random>
 #include <sstream>
 #include <string>
@@ -447,6 +448,31 @@ TEST(MeasureDynamic, InternalSpeedIsTheSpreadAboutTheCentroidVelocity) {
   // Without velocities there is nothing to report.
   cl.vx.clear(), cl.vy.clear(), cl.vz.clear();
   EXPECT_EQ(measure_drop(input_of(cl)).internal_speed, 0);
+}
+
+TEST(MeasureDynamic, InternalMotionIsNotedAboveATenthOfTheCapillarySpeed) {
+  Cloud cl = cloud_of(cap(90, 2000));
+  const std::size_t n = cl.x.size();
+  const float gamma = 0.0728f, rho = 1000.0f;
+  const DropMetrics at_rest = measure_drop(input_of(cl));
+  const double radius = std::cbrt(3.0 * at_rest.volume / (4.0 * std::numbers::pi));
+  const double capillary = std::sqrt(gamma / (rho * radius));
+  // Particles at +-u along x about a drop at rest: noted above a tenth of the capillary speed.
+  auto stirred = [&](double share, float drift) {
+    const auto u = static_cast<float>(share * capillary);
+    cl.vx.assign(n, drift), cl.vy.assign(n, 0.0f), cl.vz.assign(n, 0.0f);
+    for (std::size_t i = 0; i + 1 < n; i += 2) cl.vx[i] += u, cl.vx[i + 1] -= u;
+    return measure_drop(input_of(cl));
+  };
+  EXPECT_EQ(internal_motion_note(at_rest, gamma, rho), "") << "no velocities: nothing moves";
+  EXPECT_EQ(internal_motion_note(stirred(0.09, 0), gamma, rho), "");
+  const DropMetrics hot = stirred(0.2, 0);
+  const std::string note = internal_motion_note(hot, gamma, rho);
+  EXPECT_NE(note.find("rms about its centroid (20 % of its capillary speed"), std::string::npos)
+      << note;
+  // A drop that slides as fast as its particles move about it has a flow of its own.
+  EXPECT_EQ(internal_motion_note(stirred(0.2, hot.internal_speed), gamma, rho), "");
+  EXPECT_NE(internal_motion_note(stirred(0.2, 0.4f * hot.internal_speed), gamma, rho), "");
 }
 
 TEST(MeasureDynamic, CentroidVelocityAndInPlaneDirection) {

@@ -54,7 +54,7 @@ Vec3 active_push(const SceneConfig& sc, double t) {
   return a;
 }
 
-json drop_json(const DropMetrics& m, float spacing) {
+json drop_json(const DropMetrics& m, float spacing, const FluidConfig& fluid) {
   json d = {{"particles", m.particles},
             {"height", m.height},
             {"footprint_radius", m.footprint_radius},
@@ -72,6 +72,9 @@ json drop_json(const DropMetrics& m, float spacing) {
   // null where the drop has the shape of its fitted angle (or there is no fit)
   const std::string mismatch = young_laplace_mismatch(m, spacing);
   d["young_laplace_mismatch"] = mismatch.empty() ? json(nullptr) : json(mismatch);
+  // null where the drop is at rest inside (or moves as a whole)
+  const std::string stirred = internal_motion_note(m, fluid.surface_tension, fluid.density);
+  d["internal_motion"] = stirred.empty() ? json(nullptr) : json(stirred);
   return d;
 }
 
@@ -422,7 +425,7 @@ int run_command(const RunOptions& opt) {
           {"final_mean_density_error", w.mean_density_error()},
           {"final_max_particle_density_error", w.max_density_error()},
           {"ift_particles", w.ift_particle_count()},
-          {"drop", drop_json(last, k.spacing)},
+          {"drop", drop_json(last, k.spacing, w.scene().fluid)},
           {"state_hash", io::hex64(io::state_hash(w))},
           {"dt_retries", loop.retries},
           {"sessions", loop.sessions},
@@ -594,6 +597,11 @@ int run_command(const RunOptions& opt) {
     if (const std::string mismatch = young_laplace_mismatch(last, w.constants().spacing);
         !mismatch.empty())
       std::fprintf(stderr, "shizuku: note: %s\n", mismatch.c_str());
+    const FluidConfig& fluid = w.scene().fluid;
+    if (const std::string stirred =
+            internal_motion_note(last, fluid.surface_tension, fluid.density);
+        !stirred.empty())
+      std::fprintf(stderr, "shizuku: note: %s\n", stirred.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "\nshizuku: run failed: %s\n", e.what());
     return kExitFailure;

@@ -648,12 +648,18 @@ class App {
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", off.c_str());
       }
       ImGui::Text("height %.2f  footprint %.2f mm", m.height * 1e3f, m.footprint_radius * 1e3f);
-      ImGui::Text("speed %.1f mm/s, inside %.1f mm/s", length(m.centroid_velocity) * 1e3f,
-                  m.internal_speed * 1e3f);
+      const FluidConfig& fluid = session_.world().scene().fluid;
+      const std::string stirred = internal_motion_note(m, fluid.surface_tension, fluid.density);
+      const ImVec4 colour = stirred.empty() ? ImGui::GetStyleColorVec4(ImGuiCol_Text)
+                                            : ImVec4(1.0f, 0.7f, 0.3f, 1.0f);
+      ImGui::TextColored(colour, "speed %.1f mm/s, inside %.1f mm/s",
+                         length(m.centroid_velocity) * 1e3f, m.internal_speed * 1e3f);
       if (ImGui::IsItemHovered())
-        ImGui::SetTooltip(
-            "the drop's centroid speed, and its particles' rms speed about it: a drop whose "
-            "shape is steady can still move inside (docs/measurements.md, section 1)");
+        ImGui::SetTooltip("%s", stirred.empty()
+                                    ? "the drop's centroid speed, and its particles' rms speed "
+                                      "about it: a drop whose shape is steady can still move "
+                                      "inside (docs/measurements.md, section 1)"
+                                    : stirred.c_str());
       const MetricHistory& hst = session_.history;
       const int n = int(hst.size());
       const ImVec2 size(150, 34);

@@ -100,6 +100,17 @@ YoungLaplaceShapeError young_laplace_shape_error(const DropMetrics& m);
 /// liquid that holds its shape, has no single angle (docs/measurements.md §6b).
 std::string young_laplace_mismatch(const DropMetrics& m, float spacing);
 
+/// Share of a drop's capillary speed sqrt(gamma / (rho R)) (R the radius of a sphere of its
+/// volume) above which its internal_speed is noted.
+inline constexpr float kInternalMotionShare = 0.1f;
+
+/// Where a drop's particles move about its centroid faster than kInternalMotionShare of its
+/// capillary speed and twice as fast as the drop itself moves (a sliding drop's own flow is of
+/// the order of its speed): a sentence that says so, and why it may be (still settling, or a
+/// wall that stirs the contact line, docs/models.md "What lets drops relax"); empty otherwise.
+/// `surface_tension` [N/m] and `density` [kg/m^3] are the liquid's.
+std::string internal_motion_note(const DropMetrics& m, float surface_tension, float density);
+
 /// The connected drops among `count` particles, joined by links shorter than 1.5 spacings as
 /// in measure_drop: for each particle the number of its drop, 0 the largest, then in order of
 /// size (equal sizes by their first particle); -1 for a particle whose position is not finite.

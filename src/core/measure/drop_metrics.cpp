@@ -749,6 +749,23 @@ YoungLaplaceShapeError young_laplace_shape_error(const DropMetrics& m) {
   return {m.height / fit_h - 1, m.footprint_radius / fit_r - 1};
 }
 
+std::string internal_motion_note(const DropMetrics& m, float surface_tension, float density) {
+  if (!(m.volume > 0) || !(surface_tension > 0) || !(density > 0)) return "";
+  const double radius = std::cbrt(3.0 * m.volume / (4.0 * std::numbers::pi));
+  const double capillary = std::sqrt(surface_tension / (density * radius));
+  const double inside = m.internal_speed, speed = length(m.centroid_velocity);
+  if (!(inside > kInternalMotionShare * capillary) || !(inside > 2 * speed)) return "";
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "the drop's particles move at %.3g m/s rms about its centroid (%.0f %% of its "
+                "capillary speed sqrt(gamma / (rho R)), %.3g m/s; the drop itself at %.3g m/s): "
+                "it is still settling, or its wall stirs its contact line, as the relaxing and "
+                "long-range liquids' wall does, more at higher beta (docs/models.md, \"What "
+                "lets drops relax\")",
+                inside, 100 * inside / capillary, capillary, speed);
+  return line;
+}
+
 std::string young_laplace_mismatch(const DropMetrics& m, float spacing) {
   const YoungLaplaceShapeError e = young_laplace_shape_error(m);
   if (!std::isfinite(e.height) || !std::isfinite(e.footprint)) return "";
