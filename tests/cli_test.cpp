@@ -149,19 +149,21 @@ TEST_F(Cli, BadCalibrationValuesAreNamed) {
       {"calibrate --k-ca 0.2,-1", "--k-ca: must be from 0 to 10 gamma s, got -1"},
       {"calibrate --k-ca 0.2 --young-laplace", "--young-laplace: only for the angle tables"},
       {"calibrate --resolutions 1", "--resolutions: R/s must be from 2 to 40, got 1"},
-      {"calibrate --relaxing-betas 0.5,-0.2",
-       "--relaxing-betas: beta must be from 0 to 5, got -0.2"},
-      {"calibrate --relaxing-betas 0.5,0.9 --duration 0", "--duration: must be > 0 s, got 0"},
-      {"calibrate --relaxing-betas 0.5,0.9 --k-ift 0,1",
-       "--k-ift: only for the k_ift table, not with --relaxing-betas"},
+      {"calibrate --betas 0.5,-0.2", "--betas: beta must be from 0 to 5, got -0.2"},
+      {"calibrate --betas 0.5,0.9 --duration 0", "--duration: must be > 0 s, got 0"},
+      {"calibrate --betas 0.5,0.9 --k-ift 0,1",
+       "--k-ift: only for the k_ift table, not with --betas"},
       {"calibrate --k-ca 0.2 --liquid water",
        "--liquid: expected cohesive, relaxing or long_range, got 'water'"},
       {"calibrate --relaxing-colours 0.5,0.9 --liquid relaxing",
-       "--liquid: only with --k-ca or --relaxing-betas"},
-      {"calibrate --relaxing-betas 0.5,0.9 --liquid cohesive",
-       "--liquid: with --relaxing-betas, expected relaxing or long_range, got 'cohesive'"},
+       "--liquid: only with --k-ca or --betas"},
+      {"calibrate --betas 0.5,0.9 --liquid cohesive",
+       "--liquid: with --betas, expected relaxing or long_range, got 'cohesive'"},
+      {"calibrate --betas 0.5,11 --liquid long_range",
+       "--betas: beta must be from 0 to 10, got 11"},
+      // its older name still works
       {"calibrate --relaxing-betas 0.5,11 --liquid long_range",
-       "--relaxing-betas: beta must be from 0 to 10, got 11"},
+       "--betas: beta must be from 0 to 10, got 11"},
       {"calibrate --resolutions 3.3 --angle 100", "--angle: only with --k-ca"},
       {"calibrate --k-ca 0.2 --angle 180", "--angle: must be between 0 and 180 deg, got 180"},
       {"calibrate --k-ca 0.2 --angle 150",
@@ -171,16 +173,15 @@ TEST_F(Cli, BadCalibrationValuesAreNamed) {
        "--resolutions / --spacing: --k-ca takes one R/s, got 2"},
       {"calibrate --k-ca 0.2 --resolutions 50", "--resolutions: R/s must be from 2 to 40, got 50"},
       {"calibrate --resolutions 3.3 --placements 0", "--placements: must be from 1 to 64, got 0"},
-      {"calibrate --relaxing-betas 0.5,0.9 --placements 0",
-       "--placements: must be from 1 to 64, got 0"},
+      {"calibrate --betas 0.5,0.9 --placements 0", "--placements: must be from 1 to 64, got 0"},
       {"calibrate --k-ca 0.2 --placements 65", "--placements: must be from 1 to 64, got 65"},
       {"calibrate --relaxing-colours 0.5,3.5",
        "--relaxing-colours: colour must be from 0 to 3, got 3.5"},
       {"calibrate --relaxing-colours 1", "--relaxing-colours: give at least two values"},
       {"calibrate --relaxing-colours 0.5,1 --beta 0.5",
        "--beta: only for the k_ift table, not with --relaxing-colours"},
-      {"calibrate --relaxing-colours 0.5,1 --relaxing-betas 0.5,0.9",
-       "--k-ca, --relaxing-betas and --relaxing-colours: give one calibration at a time"},
+      {"calibrate --relaxing-colours 0.5,1 --betas 0.5,0.9",
+       "--k-ca, --betas and --relaxing-colours: give one calibration at a time"},
       // Refused before any run (they aborted inside the parallel runs), and an --out that
       // cannot be written before hours of runs.
       {"calibrate --resolutions 3.3 --k-ift nan,0.5", "--k-ift: expected finite values"},
@@ -301,7 +302,7 @@ TEST_F(Cli, CalibrateByTheYoungLaplaceFit) {
 // spreading, of which some are off the fitted drop's shape.
 TEST_F(Cli, CalibrateNamesItsDropsOfNoSingleAngle) {
   const Result r = run_shizuku(
-      "calibrate --relaxing-betas 1,2 --resolutions 3.3 --duration 0.004 --young-laplace "
+      "calibrate --betas 1,2 --resolutions 3.3 --duration 0.004 --young-laplace "
       "--threads 2");
   ASSERT_EQ(r.status, 0) << r.output;
   std::size_t marked = 0;
@@ -361,8 +362,7 @@ TEST_F(Cli, CalibrateTakesSpacingsForResolutions) {
 TEST_F(Cli, RelaxingTableByTheOtherFitSaysToRemeasureItsPartner) {
   const std::string csv = (dir_ / "relaxing.csv").string();
   const Result r = run_shizuku(
-      "calibrate --relaxing-betas 0.5,0.9 --resolutions 3.3 --duration 0.002 --threads 2 --out " +
-      csv);
+      "calibrate --betas 0.5,0.9 --resolutions 3.3 --duration 0.002 --threads 2 --out " + csv);
   EXPECT_NE(r.output.find("shizuku: note: the shipped relaxing tables are measured by the "
                           "young-laplace fit and this one by the spherical-cap fit"),
             std::string::npos)

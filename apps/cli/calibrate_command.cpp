@@ -2,7 +2,7 @@
 // asked, in parallel (one single-threaded run per core):
 //  - default: the k_ift table (data/contact_angle_calibration.csv, calibration::experiment) for
 //    every resolution and k_ift;
-//  - --relaxing-betas: the relaxing liquid's beta table (data/relaxing_angle_calibration.csv,
+//  - --betas: the relaxing liquid's beta table (data/relaxing_angle_calibration.csv,
 //    calibration::relaxing_experiment from both of its caps); --relaxing-colours: its colour
 //    table (data/relaxing_colour_calibration.csv, the same experiment at kRelaxingColourBeta);
 //  - --k-ca: a sliding-onset curve of calibration::kRetentionCurves, at one --resolutions R/s
@@ -312,7 +312,7 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
   const bool long_range = liquid == LiquidModel::kLongRange;
   const std::vector<float>& values = by_colour ? opt.relaxing_colours : opt.relaxing_betas;
   const char* name = by_colour ? "colour" : "beta";
-  const std::string option = by_colour ? "--relaxing-colours" : "--relaxing-betas";
+  const std::string option = by_colour ? "--relaxing-colours" : "--betas";
   // The long-range liquid's adhesion is scaled with its cohesion (beta / weight 0.9 is about
   // 130 deg), so its betas reach further.
   const float most = by_colour ? 3.0f : long_range ? 10.0f : 5.0f;
@@ -399,7 +399,7 @@ int calibrate_relaxing(const CalibrateOptions& opt) {
         "the %s fit; the library refuses the pair until both are measured by one: remeasure "
         "the other table (%s)%s too\n",
         calibration::fit_name(calibration::shipped_relaxing().fit),
-        calibration::fit_name(table.fit), by_colour ? "--relaxing-betas" : "--relaxing-colours",
+        calibration::fit_name(table.fit), by_colour ? "--betas" : "--relaxing-colours",
         opt.young_laplace ? " with --young-laplace" : " without --young-laplace");
   if (!opt.out.empty()) {
     std::string command = (long_range ? "--liquid long_range " : "") + option + " ", res;
@@ -458,7 +458,7 @@ int calibrate_command(const CalibrateOptions& options) {
                     int(!opt.relaxing_colours.empty());
   if (modes > 1) {
     std::fprintf(stderr,
-                 "shizuku: --k-ca, --relaxing-betas and --relaxing-colours: give one calibration "
+                 "shizuku: --k-ca, --betas and --relaxing-colours: give one calibration "
                  "at a time\n");
     return kExitBadInput;
   }
@@ -467,7 +467,7 @@ int calibrate_command(const CalibrateOptions& options) {
                  opt.k_ift_table_options.front().c_str(),
                  !opt.k_ca.empty()            ? "--k-ca"
                  : opt.relaxing_betas.empty() ? "--relaxing-colours"
-                                              : "--relaxing-betas");
+                                              : "--betas");
     return kExitBadInput;
   }
   if (opt.placements < 1 || opt.placements > 64) {
@@ -497,14 +497,14 @@ int calibrate_command(const CalibrateOptions& options) {
   }
   if (opt.liquid_given && opt.k_ca.empty() && opt.relaxing_betas.empty()) {
     std::fprintf(stderr,
-                 "shizuku: --liquid: only with --k-ca or --relaxing-betas (the default is the "
+                 "shizuku: --liquid: only with --k-ca or --betas (the default is the "
                  "cohesive liquid's k_ift table, --relaxing-colours the relaxing liquid's)\n");
     return kExitBadInput;
   }
   if (opt.liquid_given && !opt.relaxing_betas.empty() && opt.liquid != "relaxing" &&
       opt.liquid != "long_range") {
     std::fprintf(stderr,
-                 "shizuku: --liquid: with --relaxing-betas, expected relaxing or long_range, got "
+                 "shizuku: --liquid: with --betas, expected relaxing or long_range, got "
                  "'%s' (the cohesive liquid's table is against k_ift: --k-ift)\n",
                  opt.liquid.c_str());
     return kExitBadInput;

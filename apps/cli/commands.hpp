@@ -66,7 +66,7 @@ struct CalibrateOptions {
   bool young_laplace = false;
   bool duration_given = false;     ///< --duration was given (else each experiment's own)
   bool resolutions_given = false;  ///< --resolutions was given (else each table's own)
-  /// Options of the k_ift table given beside --relaxing-betas or --k-ca (refused there).
+  /// Options of the k_ift table given beside --betas or --k-ca (refused there).
   std::vector<std::string> k_ift_table_options;
 };
 int calibrate_command(const CalibrateOptions& options);

@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
   auto* cal_cmd = app.add_subcommand(
       "calibrate",
       "Regenerate a calibration: angle against k_ift per resolution (default), against beta "
-      "for the relaxing liquid (--relaxing-betas; below that table, against the solid's colour: "
+      "for the relaxing liquid (--betas; below that table, against the solid's colour: "
       "--relaxing-colours), or the sliding onset per k_ca (--k-ca)");
   auto* resolutions_opt =
       cal_cmd->add_option("--resolutions", cal.resolutions, "Drop radius / spacing values")
@@ -124,12 +124,14 @@ int main(int argc, char** argv) {
                       "cohesive liquid, 120 for the relaxing one)");
   cal_cmd->add_option("--liquid", cal.liquid,
                       "With --k-ca: the liquid whose sliding onset to measure (cohesive, "
-                      "relaxing, long_range); with --relaxing-betas: whose beta table (relaxing, "
+                      "relaxing, long_range); with --betas: whose beta table (relaxing, "
                       "long_range: data/long_range_angle_calibration.csv)");
   cal_cmd
-      ->add_option("--relaxing-betas", cal.relaxing_betas,
-                   "Calibrate the relaxing liquid instead: angle for each beta (table "
-                   "data/relaxing_angle_calibration.csv; resolutions 4.924,6.6,9.85 unless given)")
+      ->add_option("--betas,--relaxing-betas", cal.relaxing_betas,
+                   "Calibrate the relaxing liquid (or with --liquid long_range the long-range "
+                   "one) instead: angle for each beta (table data/relaxing_angle_calibration.csv "
+                   "or data/long_range_angle_calibration.csv; resolutions 4.924,6.6,9.85 unless "
+                   "given). --relaxing-betas is its older name")
       ->delimiter(',');
   cal_cmd
       ->add_option("--relaxing-colours", cal.relaxing_colours,
