@@ -38,6 +38,8 @@ namespace {
 constexpr int kExitBadInput = 2;
 constexpr std::size_t kSingleThreadBelow = 5000;  // particles
 constexpr float kDeg = 3.14159265f / 180.0f;
+/// The colour of a Drop-panel readout that the measurement flags (no single angle, stirred).
+const ImVec4 kFlaggedColour(1.0f, 0.7f, 0.3f, 1.0f);
 
 /// Where the panel's text wraps [px from the panel's left edge]: a long note makes the panel
 /// taller, not wider (ImGui::TextWrapped wraps at the panel's edge, and the panel's width
@@ -642,16 +644,15 @@ class App {
       if (const std::string off = young_laplace_mismatch(m, session_.world().constants().spacing);
           !off.empty()) {
         const YoungLaplaceShapeError e = young_laplace_shape_error(m);
-        ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1.0f),
-                           "  no single angle: height %+.0f %%, footprint %+.0f %%",
+        ImGui::TextColored(kFlaggedColour, "  no single angle: height %+.0f %%, footprint %+.0f %%",
                            100.0 * e.height, 100.0 * e.footprint);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", off.c_str());
       }
       ImGui::Text("height %.2f  footprint %.2f mm", m.height * 1e3f, m.footprint_radius * 1e3f);
       const FluidConfig& fluid = session_.world().scene().fluid;
       const std::string stirred = internal_motion_note(m, fluid.surface_tension, fluid.density);
-      const ImVec4 colour = stirred.empty() ? ImGui::GetStyleColorVec4(ImGuiCol_Text)
-                                            : ImVec4(1.0f, 0.7f, 0.3f, 1.0f);
+      const ImVec4 colour =
+          stirred.empty() ? ImGui::GetStyleColorVec4(ImGuiCol_Text) : kFlaggedColour;
       ImGui::TextColored(colour, "speed %.1f mm/s, inside %.1f mm/s",
                          length(m.centroid_velocity) * 1e3f, m.internal_speed * 1e3f);
       if (ImGui::IsItemHovered())
